@@ -1,0 +1,143 @@
+"""The ``drake-curio`` command.
+
+    drake-curio scenes
+    drake-curio view SCENE [--seconds S] [--html FILE]
+    drake-curio snapshot SCENE --camera NAME --out FILE.png
+    drake-curio demo [--out DIR]
+
+User mistakes (a wrong scene or camera name, a bad number) print one line to
+stderr and exit with status 2; no traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+EXIT_USAGE = 2
+
+
+class UsageError(Exception):
+    """A mistake in what the user asked for; printed as one line, exit 2."""
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return EXIT_USAGE
+    try:
+        return args.run(args)
+    except UsageError as error:
+        print(f"drake-curio: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        return 130
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="drake-curio", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command")
+
+    scenes = sub.add_parser("scenes", help="list the scenes")
+    scenes.set_defaults(run=_scenes)
+
+    view = sub.add_parser("view", help="open a scene in Meshcat holding the home pose")
+    view.add_argument("scene")
+    view.add_argument("--seconds", type=_positive_float, default=2.0, help="simulated seconds (default 2)")
+    view.add_argument("--html", type=Path, help="write a self-contained Meshcat replay here")
+    view.add_argument("--wait", action="store_true", help="keep Meshcat open until Ctrl-C")
+    view.set_defaults(run=_view)
+
+    snap = sub.add_parser("snapshot", help="render one camera of a scene to PNG (RGB, and 16-bit depth beside)")
+    snap.add_argument("scene")
+    snap.add_argument("--camera", required=True)
+    snap.add_argument("--out", type=Path, required=True)
+    snap.set_defaults(run=_snapshot)
+
+    demo = sub.add_parser("demo", help="write a Meshcat replay and camera pictures of the scenes")
+    demo.add_argument("--out", type=Path, default=Path("out/demo"))
+    demo.set_defaults(run=_demo)
+    return parser
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+    return value
+
+
+def _check_scene(scene: str, camera: str | None = None) -> None:
+    from drake_curio.scenes.scenario import UnknownName, load_scenario
+
+    try:
+        scenario = load_scenario(scene)
+        if camera is not None:
+            scenario.camera(camera)
+    except UnknownName as error:
+        raise UsageError(str(error)) from None
+
+
+def _scenes(args) -> int:
+    from drake_curio.scenes.scenario import load_scenario, scene_names
+
+    for name in scene_names():
+        scenario = load_scenario(name)
+        cameras = ", ".join(camera.name for camera in scenario.cameras)
+        print(f"{name:14s} {scenario.description}  [cameras: {cameras}]")
+    return 0
+
+
+def _view(args) -> int:
+    _check_scene(args.scene)
+    from drake_curio.scenes.viewing import view
+
+    meshcat = view(args.scene, args.seconds, args.html)
+    print(f"Meshcat: {meshcat.web_url()}")
+    if args.html:
+        print(f"replay written to {args.html}")
+    if args.wait:
+        print("Ctrl-C to quit")
+        while True:
+            time.sleep(1.0)
+    return 0
+
+
+def _snapshot(args) -> int:
+    _check_scene(args.scene, args.camera)
+    from drake_curio.scenes.viewing import snapshot, write_snapshot
+
+    shot = snapshot(args.scene, args.camera)
+    rgb, depth = write_snapshot(shot, args.out)
+    print(f"{rgb} (RGB {shot.rgb.shape[1]}x{shot.rgb.shape[0]}), {depth} (depth, uint16 millimetres)")
+    return 0
+
+
+def _demo(args) -> int:
+    from drake_curio.scenes.scenario import load_scenario, scene_names
+    from drake_curio.scenes.viewing import snapshot, view, write_snapshot
+
+    out: Path = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for scene in scene_names():
+        html = out / f"{scene}.html"
+        view(scene, 1.0, html)
+        written.append(html)
+        for camera in load_scenario(scene).cameras:
+            shot = snapshot(scene, camera.name)
+            written.extend(write_snapshot(shot, out / f"{scene}_{camera.name}.png"))
+        print(f"{scene}: replay and camera pictures written")
+    print(f"demo output in {out.resolve()}/ ({len(written)} files: Meshcat replays *.html, camera images *.png)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

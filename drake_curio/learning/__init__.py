@@ -1,0 +1,1 @@
+"""Learners: numpy, scipy and scikit-learn only; this package never imports pydrake."""

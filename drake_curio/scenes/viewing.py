@@ -1,0 +1,121 @@
+"""Look at a scene: hold the home pose in Meshcat, record a replay, take pictures."""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
+
+from drake_curio.scenes.station import Station, build_station
+
+DEPTH_PNG_SCALE = 1000.0
+"""Depth PNGs store millimetres as uint16 (0 where no surface is in range)."""
+
+
+@dc.dataclass
+class HomeHold:
+    """A station whose controlled joints track the home pose, ready to simulate."""
+
+    diagram: Diagram
+    station: Station
+    visualizer: MeshcatVisualizer | None
+
+    def station_context(self, root_context):
+        return self.diagram.GetSubsystemByName("station").GetMyContextFromRoot(root_context)
+
+
+def hold_home(station: Station | str, meshcat: Meshcat | None = None) -> HomeHold:
+    """``station`` with a constant desired state at home (and Meshcat if given)."""
+    if isinstance(station, str):
+        station = build_station(station)
+    builder = DiagramBuilder()
+    plant_station = builder.AddNamedSystem("station", station.diagram)
+    home = builder.AddNamedSystem("home", ConstantVectorSource(station.home_controlled_state()))
+    builder.Connect(home.get_output_port(), plant_station.GetInputPort(f"{station.robot_name}.desired_state"))
+    visualizer = None
+    if meshcat is not None:
+        visualizer = MeshcatVisualizer.AddToBuilder(
+            builder,
+            plant_station.GetOutputPort("query_object"),
+            meshcat,
+            MeshcatVisualizerParams(role=Role.kIllustration),
+        )
+    diagram = builder.Build()
+    diagram.set_name(f"{station.scenario.name}_home")
+    return HomeHold(diagram, station, visualizer)
+
+
+def view(scene: str, seconds: float, html: Path | None = None, meshcat: Meshcat | None = None) -> Meshcat:
+    """Simulate ``seconds`` of the home pose in Meshcat; with ``html`` also
+    write a self-contained replay (Meshcat.StaticHtml of the recording)."""
+    meshcat = meshcat or Meshcat()
+    held = hold_home(scene, meshcat)
+    simulator = Simulator(held.diagram)
+    if html is not None:
+        held.visualizer.StartRecording(set_visualizations_while_recording=False)
+    simulator.AdvanceTo(seconds)
+    if html is not None:
+        held.visualizer.PublishRecording()
+        write_text(Path(html), meshcat.StaticHtml())
+    return meshcat
+
+
+@dc.dataclass
+class Snapshot:
+    rgb: np.ndarray
+    """(H, W, 3) uint8."""
+    depth: np.ndarray
+    """(H, W) float32 metres; +inf where nothing is in range."""
+    label: np.ndarray
+    """(H, W) int16 render labels."""
+    seconds_to_build: float
+    seconds_to_render: float
+
+
+def snapshot(scene: str, camera: str) -> Snapshot:
+    """Render ``camera`` of ``scene`` at the home pose."""
+    start = time.perf_counter()
+    station = build_station(scene)
+    station.scenario.camera(camera)  # clear error for a bad camera name
+    held = hold_home(station)
+    context = held.diagram.CreateDefaultContext()
+    built = time.perf_counter()
+    station_context = held.station_context(context)
+    ports = held.diagram.GetSubsystemByName("station")
+    rgb = np.array(ports.GetOutputPort(f"{camera}.color_image").Eval(station_context).data)[:, :, :3]
+    depth = np.array(ports.GetOutputPort(f"{camera}.depth_image").Eval(station_context).data)[:, :, 0]
+    label = np.array(ports.GetOutputPort(f"{camera}.label_image").Eval(station_context).data)[:, :, 0]
+    rendered = time.perf_counter()
+    return Snapshot(rgb.copy(), depth.copy(), label.copy(), built - start, rendered - built)
+
+
+def write_snapshot(shot: Snapshot, out: Path) -> tuple[Path, Path]:
+    """Write the RGB PNG at ``out`` and the depth as 16-bit PNG (mm) beside it."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    depth_path = out.with_name(out.stem + "_depth.png")
+    depth_mm = np.where(np.isfinite(shot.depth), shot.depth * DEPTH_PNG_SCALE, 0.0)
+    _imwrite(out, cv2.cvtColor(shot.rgb, cv2.COLOR_RGB2BGR))
+    _imwrite(depth_path, np.clip(depth_mm, 0, np.iinfo(np.uint16).max).astype(np.uint16))
+    return out, depth_path
+
+
+def _imwrite(path: Path, image: np.ndarray) -> None:
+    tmp = path.with_name(path.name + ".tmp.png")
+    if not cv2.imwrite(str(tmp), image):
+        raise OSError(f"could not write image {path}")
+    tmp.replace(path)
+
+
+def write_text(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)

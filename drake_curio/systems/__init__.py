@@ -1,0 +1,1 @@
+"""systems layer (see docs/architecture.md)."""
