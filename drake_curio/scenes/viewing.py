@@ -59,7 +59,7 @@ def view(scene: str, seconds: float, html: Path | None = None, meshcat: Meshcat 
     held = hold_home(scene, meshcat)
     simulator = Simulator(held.diagram)
     if html is not None:
-        held.visualizer.StartRecording(set_visualizations_while_recording=False)
+        held.visualizer.StartRecording(set_transforms_while_recording=False)
     simulator.AdvanceTo(seconds)
     if html is not None:
         held.visualizer.PublishRecording()

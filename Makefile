@@ -1,0 +1,27 @@
+# Quick start: `make demo` and `make test` (each creates .venv and installs first).
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: install demo test diagrams clean
+
+install: $(STAMP)
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/drake-curio demo --out out/demo
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+diagrams: $(STAMP)
+	for script in diagrams/*.py; do $(BIN)/python $$script --out out/diagrams || exit 1; done
+
+clean:
+	rm -rf out .pytest_cache

@@ -1,0 +1,179 @@
+"""Station diagrams: parsing, joints, holding the home pose, cameras."""
+
+import logging
+import time
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.analysis import Simulator
+
+from drake_curio.scenes.icub_assets import ICUB_MODEL, icub_source_root
+
+log = logging.getLogger(__name__)
+
+SCENES = ["poppy-tablet", "icub-table", "icub-cup", "icub-toys"]
+POPPY_JOINTS = [
+    "abs_z", "bust_y", "bust_x", "head_z", "head_y",
+    "l_shoulder_y", "l_shoulder_x", "l_arm_z", "l_elbow_y",
+    "r_shoulder_y", "r_shoulder_x", "r_arm_z", "r_elbow_y",
+]
+POPPY_LEARNING_JOINTS = ["abs_z", "bust_y", "r_shoulder_y", "r_shoulder_x", "r_arm_z", "r_elbow_y"]
+END_EFFECTOR = {"poppy-tablet": "stylus_tip", "icub-table": "r_hand", "icub-cup": "r_hand", "icub-toys": "r_hand"}
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_station_builds_and_exports_ports(scene, held_of):
+    start = time.perf_counter()
+    held = held_of(scene)
+    station = held.station
+    built = time.perf_counter() - start
+    context = held.diagram.CreateDefaultContext()
+    ports = held.diagram.GetSubsystemByName("station")
+    first = time.perf_counter()
+    image = ports.GetOutputPort(f"{station.cameras[0]}.color_image").Eval(held.station_context(context))
+    log.info("%s: station built in %.2f s (cached after the first test), first image %dx%d in %.2f s",
+             scene, built, image.width(), image.height(), time.perf_counter() - first)
+    assert station.plant.is_finalized()
+    robot = station.robot_name
+    assert station.diagram.HasInputPort(f"{robot}.desired_state")
+    for port in [f"{robot}.state", "body_poses", "query_object", "contact_results"]:
+        assert station.diagram.HasOutputPort(port), port
+    for camera in station.cameras:
+        for kind in ["color_image", "depth_image", "label_image"]:
+            assert station.diagram.HasOutputPort(f"{camera}.{kind}")
+    size = station.diagram.GetInputPort(f"{robot}.desired_state").size()
+    assert size == 2 * len(station.controlled_joints)
+
+
+def test_poppy_has_the_source_joints_and_six_learning_joints(held_of):
+    station = held_of("poppy-tablet").station
+    assert sorted(station.joint_names) == sorted(POPPY_JOINTS)
+    assert station.controlled_joints == POPPY_LEARNING_JOINTS
+    assert set(POPPY_LEARNING_JOINTS) <= set(station.actuated_joints)
+    plant = station.plant
+    assert plant.HasFrameNamed("stylus_tip") and plant.HasFrameNamed("active_area")
+
+
+@pytest.mark.parametrize("scene", ["icub-table", "icub-toys"])
+def test_icub_joint_count_is_what_the_urdf_declares(scene, held_of):
+    source = ET.parse(icub_source_root() / "robots" / ICUB_MODEL / "model.urdf").getroot()
+    declared = sorted(joint.get("name") for joint in source.iter("joint") if joint.get("type") == "revolute")
+    station = held_of(scene).station
+    assert sorted(station.joint_names) == declared
+    assert len(declared) == 32
+    assert sorted(station.actuated_joints) == declared
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_two_seconds_at_home_stay_finite_without_drift(scene, held_of):
+    held = held_of(scene)
+    station = held.station
+    simulator = Simulator(held.diagram)
+    context = simulator.get_mutable_context()
+    plant, plant_context = station.plant, station.plant_context(context)
+    tip = plant.GetFrameByName(END_EFFECTOR[scene])
+    p0 = tip.CalcPoseInWorld(plant_context).translation()
+    q0 = plant.GetPositions(plant_context, station.robot)
+    start = time.perf_counter()
+    simulator.AdvanceTo(2.0)
+    log.info("%s: 2 s at home simulated in %.2f s", scene, time.perf_counter() - start)
+    state = plant.GetPositionsAndVelocities(plant_context)
+    assert np.all(np.isfinite(state))
+    drift = np.linalg.norm(tip.CalcPoseInWorld(plant_context).translation() - p0)
+    assert drift < 0.003, f"{END_EFFECTOR[scene]} drifted {drift * 1000:.1f} mm"
+    assert np.abs(plant.GetPositions(plant_context, station.robot) - q0).max() < 0.01
+    np.testing.assert_allclose(q0, [station.scenario.robot.home.get(n, 0.0) for n in station.joint_names])
+
+
+def _render(held, camera, positions=None):
+    station = held.station
+    context = held.diagram.CreateDefaultContext()
+    if positions:
+        plant_context = station.plant_context(context)
+        for joint, angle in positions.items():
+            station.plant.GetJointByName(joint).set_angle(plant_context, angle)
+    ports = held.diagram.GetSubsystemByName("station")
+    station_context = held.station_context(context)
+    rgb = np.array(ports.GetOutputPort(f"{camera}.color_image").Eval(station_context).data)[:, :, :3]
+    depth = np.array(ports.GetOutputPort(f"{camera}.depth_image").Eval(station_context).data)[:, :, 0]
+    label = np.array(ports.GetOutputPort(f"{camera}.label_image").Eval(station_context).data)[:, :, 0]
+    return rgb, depth, label
+
+
+def _pixel(config, p_W):
+    """Pinhole projection of world point p_W for a camera fixed in the world."""
+    X_WC = config.X_PB.GetDeterministicValue()
+    p_C = X_WC.inverse() @ np.asarray(p_W)
+    color, _ = config.MakeCameras()
+    K = color.core().intrinsics().intrinsic_matrix()
+    u, v, w = K @ p_C
+    return int(round(v / w)), int(round(u / w)), p_C[2]
+
+
+VISIBLE = {
+    ("poppy-tablet", "tablet_camera"): {"body", "stylus", "top", "r_forearm"},
+    ("icub-table", "left_eye"): {"top"},
+    ("icub-table", "right_eye"): {"top", "r_hand"},
+    ("icub-table", "overhead"): {"top", "head", "r_hand", "l_hand"},
+    ("icub-cup", "left_eye"): {"top", "cup"},
+    ("icub-cup", "right_eye"): {"top", "cup", "r_hand"},
+    ("icub-cup", "overhead"): {"top", "cup", "r_hand"},
+    ("icub-toys", "left_eye"): {"top", "dog"},
+    ("icub-toys", "right_eye"): {"top", "dog", "r_hand"},
+    ("icub-toys", "overhead"): {"top", "dog", "r_hand"},
+}
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_cameras_have_configured_size_and_show_the_scene(scene, held_of):
+    held = held_of(scene)
+    plant = held.station.plant
+    for config in held.station.scenario.cameras:
+        rgb, depth, label = _render(held, config.name)
+        assert rgb.shape == (config.height, config.width, 3)
+        assert depth.shape == label.shape == (config.height, config.width)
+        ids, counts = np.unique(label, return_counts=True)
+        seen = {plant.get_body(BodyIndex(int(i))).name() for i, c in zip(ids, counts) if i < plant.num_bodies() and c >= 100}
+        expected = VISIBLE[(scene, config.name)]
+        assert expected <= seen, f"{config.name} misses {expected - seen}"
+        assert np.isfinite(depth).mean() > 0.9, f"{config.name}: depth has few valid pixels"
+        if len(expected) > 1:
+            assert rgb.reshape(-1, 3).std(axis=0).max() > 10, f"{config.name} image looks uniform"
+
+
+@pytest.mark.parametrize(
+    "scene, camera, body, point",
+    [
+        ("icub-table", "overhead", ("top", "table"), [0.55, 0.20, 0.50]),
+        ("icub-toys", "overhead", ("top", "table"), [0.60, -0.20, 0.50]),
+        ("poppy-tablet", "tablet_camera", ("body", "tablet"), [0.15, 0.02, 0.73]),
+    ],
+)
+def test_fixed_camera_sees_the_table_where_geometry_says(scene, camera, body, point, held_of):
+    held = held_of(scene)
+    station = held.station
+    config = station.scenario.camera(camera)
+    rgb, depth, label = _render(held, camera)
+    row, col, distance = _pixel(config, point)
+    plant = station.plant
+    body_label = int(plant.GetBodyByName(body[0], plant.GetModelInstanceByName(body[1])).index())
+    window = label[row - 3: row + 4, col - 3: col + 4]
+    assert (window == body_label).all(), f"expected {body} at pixel {(row, col)}"
+    assert abs(depth[row, col] - distance) < 0.01
+
+
+@pytest.mark.parametrize("camera", ["left_eye", "right_eye"])
+def test_eye_cameras_move_with_the_head(camera, held_of):
+    held = held_of("icub-toys")
+    home, _, _ = _render(held, camera)
+    turned, _, _ = _render(held, camera, {"neck_yaw": 0.5})
+    assert np.abs(home.astype(int) - turned.astype(int)).mean() > 5
+
+
+def test_eyes_see_different_views(held_of):
+    held = held_of("icub-toys")
+    left, _, _ = _render(held, "left_eye")
+    right, _, _ = _render(held, "right_eye")
+    assert np.abs(left.astype(int) - right.astype(int)).mean() > 1
