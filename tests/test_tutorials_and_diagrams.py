@@ -1,0 +1,30 @@
+"""Tutorials and diagram scripts run as they are, so they never rot."""
+
+import runpy
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "tutorials").glob("*.py")), ids=lambda p: p.name)
+def test_tutorial_runs(path, tmp_path, monkeypatch):
+    monkeypatch.setenv("DRAKE_CURIO_OUT", str(tmp_path))
+    runpy.run_path(str(path), run_name="__main__")
+    assert (tmp_path / "poppy-tablet.html").stat().st_size > 10_000
+    assert (tmp_path / "poppy-tablet_tablet_camera.png").exists()
+
+
+@pytest.mark.parametrize(
+    "path", sorted(p for p in (ROOT / "diagrams").glob("*.py") if not p.name.startswith("_")), ids=lambda p: p.name
+)
+def test_diagram_script_writes_graphviz(path, tmp_path, monkeypatch):
+    monkeypatch.syspath_prepend(str(ROOT / "diagrams"))
+    monkeypatch.setattr(sys, "argv", [str(path), "--out", str(tmp_path)])
+    runpy.run_path(str(path), run_name="__main__")
+    written = list(tmp_path.glob("*.dot"))
+    assert len(written) == 1
+    text = written[0].read_text()
+    assert text.startswith("digraph") and "plant" in text and "scene_graph" in text
