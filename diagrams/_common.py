@@ -33,8 +33,8 @@ def write_graphviz(diagram: Diagram, out: Path, name: str, max_depth: int = 2) -
 def show(scene: str, seconds: float = 5.0) -> None:
     from drake_curio.scenes.viewing import view
 
-    meshcat = view(scene, seconds)
-    print(f"Meshcat: {meshcat.web_url()} (Ctrl-C to quit)")
+    held = view(scene, seconds)
+    print(f"Meshcat: {held.visualizer_meshcat.web_url()} (Ctrl-C to quit)")
     try:
         while True:
             time.sleep(1.0)

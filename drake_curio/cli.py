@@ -99,8 +99,8 @@ def _view(args) -> int:
     _check_scene(args.scene)
     from drake_curio.scenes.viewing import view
 
-    meshcat = view(args.scene, args.seconds, args.html)
-    print(f"Meshcat: {meshcat.web_url()}")
+    held = view(args.scene, args.seconds, args.html)
+    print(f"Meshcat: {held.visualizer_meshcat.web_url()}")
     if args.html:
         print(f"replay written to {args.html}")
     if args.wait:
@@ -121,19 +121,23 @@ def _snapshot(args) -> int:
 
 
 def _demo(args) -> int:
-    from drake_curio.scenes.scenario import load_scenario, scene_names
-    from drake_curio.scenes.viewing import snapshot, view, write_snapshot
+    from pydrake.geometry import Meshcat
+
+    from drake_curio.scenes.scenario import scene_names
+    from drake_curio.scenes.viewing import hold_home, record, snapshot, write_snapshot
 
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     written = []
+    meshcat = Meshcat()
     for scene in scene_names():
+        meshcat.Delete()
+        held = hold_home(scene, meshcat)
         html = out / f"{scene}.html"
-        view(scene, 1.0, html)
+        record(held, 1.0, html)
         written.append(html)
-        for camera in load_scenario(scene).cameras:
-            shot = snapshot(scene, camera.name)
-            written.extend(write_snapshot(shot, out / f"{scene}_{camera.name}.png"))
+        for camera in held.station.cameras:
+            written.extend(write_snapshot(snapshot(held, camera), out / f"{scene}_{camera}.png"))
         print(f"{scene}: replay and camera pictures written")
     print(f"demo output in {out.resolve()}/ ({len(written)} files: Meshcat replays *.html, camera images *.png)")
     return 0

@@ -26,6 +26,7 @@ class HomeHold:
     diagram: Diagram
     station: Station
     visualizer: MeshcatVisualizer | None
+    visualizer_meshcat: Meshcat | None = None
 
     def station_context(self, root_context):
         return self.diagram.GetSubsystemByName("station").GetMyContextFromRoot(root_context)
@@ -49,22 +50,29 @@ def hold_home(station: Station | str, meshcat: Meshcat | None = None) -> HomeHol
         )
     diagram = builder.Build()
     diagram.set_name(f"{station.scenario.name}_home")
-    return HomeHold(diagram, station, visualizer)
+    return HomeHold(diagram, station, visualizer, meshcat)
 
 
-def view(scene: str, seconds: float, html: Path | None = None, meshcat: Meshcat | None = None) -> Meshcat:
-    """Simulate ``seconds`` of the home pose in Meshcat; with ``html`` also
-    write a self-contained replay (Meshcat.StaticHtml of the recording)."""
-    meshcat = meshcat or Meshcat()
-    held = hold_home(scene, meshcat)
+def view(scene: str, seconds: float, html: Path | None = None, meshcat: Meshcat | None = None) -> HomeHold:
+    """Simulate ``seconds`` of ``scene`` at home in Meshcat (a new server unless
+    ``meshcat`` is given); with ``html`` also write a self-contained replay."""
+    held = hold_home(scene, meshcat or Meshcat())
+    record(held, seconds, html)
+    return held
+
+
+def record(held: HomeHold, seconds: float, html: Path | None = None) -> None:
+    """Simulate ``held`` for ``seconds`` in its Meshcat; with ``html`` write the
+    recording as one self-contained page (Meshcat.StaticHtml)."""
+    if held.visualizer is None:
+        raise ValueError("record() needs a HomeHold built with a Meshcat")
     simulator = Simulator(held.diagram)
     if html is not None:
         held.visualizer.StartRecording(set_transforms_while_recording=False)
     simulator.AdvanceTo(seconds)
     if html is not None:
         held.visualizer.PublishRecording()
-        write_text(Path(html), meshcat.StaticHtml())
-    return meshcat
+        write_text(Path(html), held.visualizer_meshcat.StaticHtml())
 
 
 @dc.dataclass
@@ -79,12 +87,11 @@ class Snapshot:
     seconds_to_render: float
 
 
-def snapshot(scene: str, camera: str) -> Snapshot:
-    """Render ``camera`` of ``scene`` at the home pose."""
+def snapshot(scene: str | HomeHold, camera: str) -> Snapshot:
+    """Render ``camera`` at the home pose (``scene`` is a name or a HomeHold)."""
     start = time.perf_counter()
-    station = build_station(scene)
-    station.scenario.camera(camera)  # clear error for a bad camera name
-    held = hold_home(station)
+    held = hold_home(scene) if isinstance(scene, str) else scene
+    held.station.scenario.camera(camera)  # clear error for a bad camera name
     context = held.diagram.CreateDefaultContext()
     built = time.perf_counter()
     station_context = held.station_context(context)
