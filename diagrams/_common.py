@@ -40,3 +40,14 @@ def show(scene: str, seconds: float = 5.0) -> None:
             time.sleep(1.0)
     except KeyboardInterrupt:
         pass
+
+
+def main(scene: str) -> None:
+    """Build ``scene``'s station held at home, write its Graphviz picture, and
+    with ``--meshcat`` show it."""
+    from drake_curio.scenes.viewing import hold_home
+
+    args = arguments(f"Draw the {scene} station Diagram; optionally open Meshcat.")
+    print(write_graphviz(hold_home(scene).diagram, args.out, scene))
+    if args.meshcat:
+        show(scene)

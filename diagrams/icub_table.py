@@ -1,15 +1,6 @@
-"""Build the `icub-table` station, draw its Diagram (Graphviz), optionally open Meshcat.
+"""The `icub-table` station: `python diagrams/icub_table.py [--out out/diagrams] [--meshcat]`."""
 
-    python diagrams/icub_table.py [--out out/diagrams] [--meshcat]
-"""
-
-from _common import arguments, show, write_graphviz
-
-from drake_curio.scenes.viewing import hold_home
+from _common import main
 
 if __name__ == "__main__":
-    args = arguments(__doc__.splitlines()[0])
-    held = hold_home("icub-table")
-    print(write_graphviz(held.diagram, args.out, "icub-table"))
-    if args.meshcat:
-        show("icub-table")
+    main("icub-table")
