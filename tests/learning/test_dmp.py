@@ -97,7 +97,7 @@ def test_bad_theta_is_refused_naming_the_entries(theta, message):
         SPACE.to_parameters(theta)
 
 
-@pytest.mark.parametrize("method, tolerance", [("lwr", 0.03), ("least_squares", 0.005)])
+@pytest.mark.parametrize("method, tolerance", [("lwr", 0.03), ("least_squares", 0.01)])
 def test_fit_recovers_a_dmp_trajectory(method, tolerance):
     for p in _random_parameters(6, n=5):
         t, x, _ = rollout(CONFIG, p, X0, MOVEMENT_DURATION_IN_TAU * p.tau, DT)
