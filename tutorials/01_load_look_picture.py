@@ -56,15 +56,12 @@ print("Meshcat:", meshcat.web_url(), " stylus tip at", np.round(p_tip, 3))
 
 # %% [markdown]
 # ## Take a picture
-# Camera images are output ports of the station: evaluate them in the
-# station's context.
+# Camera images are output ports of the station
+# (`tablet_camera.color_image`, `.depth_image`, `.label_image`);
+# `held.images` evaluates the three in the station's part of the context.
 
 # %%
-ports = held.diagram.GetSubsystemByName("station")
-station_context = held.station_context(context)
-rgb = np.array(ports.GetOutputPort("tablet_camera.color_image").Eval(station_context).data)[:, :, :3]
-depth = np.array(ports.GetOutputPort("tablet_camera.depth_image").Eval(station_context).data)[:, :, 0]
-label = np.array(ports.GetOutputPort("tablet_camera.label_image").Eval(station_context).data)[:, :, 0]
+rgb, depth, label = held.images(context, "tablet_camera")
 paths = write_snapshot(Snapshot(rgb, depth, label, 0.0, 0.0), out / "poppy-tablet_tablet_camera.png")
 print("picture:", *paths)
 print(f"nearest surface {np.nanmin(depth[np.isfinite(depth)]):.3f} m from the camera")

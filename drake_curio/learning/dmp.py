@@ -23,6 +23,7 @@ are ours (see :class:`DmpConfig`).
 from __future__ import annotations
 
 import dataclasses as dc
+import functools
 
 import numpy as np
 
@@ -53,11 +54,11 @@ class DmpConfig:
         if self.n_basis < 2:
             raise ValueError(f"DmpConfig.n_basis={self.n_basis}; must be >= 2")
 
-    @property
+    @functools.cached_property
     def centres(self) -> np.ndarray:
         return np.exp(-self.alpha * np.linspace(0.0, 1.0, self.n_basis))
 
-    @property
+    @functools.cached_property
     def widths(self) -> np.ndarray:
         gaps = np.abs(np.diff(self.centres))
         gaps = np.append(gaps, gaps[-1])

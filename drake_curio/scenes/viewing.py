@@ -31,6 +31,17 @@ class HomeHold:
     def station_context(self, root_context):
         return self.diagram.GetSubsystemByName("station").GetMyContextFromRoot(root_context)
 
+    def images(self, root_context, camera: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Evaluate ``camera``'s three output ports in ``root_context``: RGB
+        (H, W, 3) uint8, depth (H, W) float32 metres, label (H, W) int16."""
+        ports = self.diagram.GetSubsystemByName("station")
+        station_context = self.station_context(root_context)
+
+        def plane(kind):
+            return np.array(ports.GetOutputPort(f"{camera}.{kind}").Eval(station_context).data)
+
+        return plane("color_image")[:, :, :3], plane("depth_image")[:, :, 0], plane("label_image")[:, :, 0]
+
 
 def hold_home(station: Station | str, meshcat: Meshcat | None = None) -> HomeHold:
     """``station`` with a constant desired state at home (and Meshcat if given)."""
@@ -94,13 +105,9 @@ def snapshot(scene: str | HomeHold, camera: str) -> Snapshot:
     held.station.scenario.camera(camera)  # clear error for a bad camera name
     context = held.diagram.CreateDefaultContext()
     built = time.perf_counter()
-    station_context = held.station_context(context)
-    ports = held.diagram.GetSubsystemByName("station")
-    rgb = np.array(ports.GetOutputPort(f"{camera}.color_image").Eval(station_context).data)[:, :, :3]
-    depth = np.array(ports.GetOutputPort(f"{camera}.depth_image").Eval(station_context).data)[:, :, 0]
-    label = np.array(ports.GetOutputPort(f"{camera}.label_image").Eval(station_context).data)[:, :, 0]
+    rgb, depth, label = held.images(context, camera)
     rendered = time.perf_counter()
-    return Snapshot(rgb.copy(), depth.copy(), label.copy(), built - start, rendered - built)
+    return Snapshot(rgb, depth, label, built - start, rendered - built)
 
 
 def write_snapshot(shot: Snapshot, out: Path) -> tuple[Path, Path]:

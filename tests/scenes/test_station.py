@@ -94,12 +94,7 @@ def _render(held, camera, positions=None):
         plant_context = station.plant_context(context)
         for joint, angle in positions.items():
             station.plant.GetJointByName(joint).set_angle(plant_context, angle)
-    ports = held.diagram.GetSubsystemByName("station")
-    station_context = held.station_context(context)
-    rgb = np.array(ports.GetOutputPort(f"{camera}.color_image").Eval(station_context).data)[:, :, :3]
-    depth = np.array(ports.GetOutputPort(f"{camera}.depth_image").Eval(station_context).data)[:, :, 0]
-    label = np.array(ports.GetOutputPort(f"{camera}.label_image").Eval(station_context).data)[:, :, 0]
-    return rgb, depth, label
+    return held.images(context, camera)
 
 
 def _pixel(config, p_W):
