@@ -26,6 +26,7 @@ import dataclasses as dc
 import functools
 
 import numpy as np
+from scipy.signal import lfilter
 
 
 @dc.dataclass(frozen=True)
@@ -105,24 +106,44 @@ def derivatives(config: DmpConfig, p: DmpParameters, x0, x, v, s):
 def step(config: DmpConfig, p: DmpParameters, x0, x, v, s, dt: float):
     """One step of length ``dt``: semi-implicit Euler on eqs. 1-2 and the exact
     phase decay of eq. 4.  Returns (x, v, s)."""
-    _, dv, _ = derivatives(config, p, x0, x, v, s)
-    v = v + dt * dv
-    x = x + dt * v / p.tau
-    return x, v, s * np.exp(-config.alpha * dt / p.tau)
+    return step_arrays(config, p.tau, p.goal, p.weights, x0, x, v, s, dt)
+
+
+def step_arrays(config: DmpConfig, tau: float, goal, weights, x0, x, v, s: float, dt: float):
+    """:func:`step` on bare arrays (no :class:`DmpParameters` built), for
+    callers that step at 1 kHz."""
+    psi = np.exp(-config.widths * (s - config.centres) ** 2)
+    f = weights @ psi * (s / psi.sum())  # eq. 3
+    K = config.stiffness
+    v = v + dt * (K * (goal - x) - config.damping * v - K * (goal - x0) * s + K * f) / tau  # eq. 1
+    x = x + dt * v / tau  # eq. 2
+    return x, v, s * np.exp(-config.alpha * dt / tau)  # eq. 4
 
 
 def rollout(config: DmpConfig, p: DmpParameters, x0, duration: float, dt: float):
     """Integrate from rest at ``x0`` (s = 1) for ``duration``; returns
-    ``t`` (N+1,), ``x`` and ``xdot`` (N+1, J), where xdot = v / tau."""
+    ``t`` (N+1,), ``x`` and ``xdot`` (N+1, J), where xdot = v / tau.
+
+    The samples are those of repeated :func:`step` calls, computed at once:
+    with a = dt / tau, eliminating v from the semi-implicit Euler step gives
+    the linear recursion, for y_k = x_k - x0 (seed 001 eqs. 1-2),
+
+        y_{k+1} = (2 - a D - a^2 K) y_k - (1 - a D) y_{k-1}
+                  + a^2 K ((g - x0)(1 - s_k) + f(s_k)),   y_0 = y_{-1} = 0,
+
+    which :func:`scipy.signal.lfilter` evaluates along time for all joints.
+    """
     n = int(round(duration / dt))
     x0 = np.asarray(x0, dtype=float)
-    xs, vs = np.empty((n + 1, x0.size)), np.empty((n + 1, x0.size))
-    x, v, s = x0.copy(), np.zeros_like(x0), 1.0
-    xs[0], vs[0] = x, v
-    for k in range(1, n + 1):
-        x, v, s = step(config, p, x0, x, v, s, dt)
-        xs[k], vs[k] = x, v
-    return np.arange(n + 1) * dt, xs, vs / p.tau
+    a = dt / p.tau
+    K, D = config.stiffness, config.damping
+    s = np.exp(-config.alpha * a * np.arange(n + 1))  # eq. 4, exact
+    forcing = config.basis(s) @ p.weights.T  # eq. 3, (N+1, J)
+    drive = K * ((p.goal - x0) * (1.0 - s[:, None]) + forcing)
+    y = lfilter([0.0, a * a], [1.0, -(2.0 - a * D - a * a * K), 1.0 - a * D], drive, axis=0)
+    x = x0 + y
+    xdot = np.vstack([np.zeros((1, x0.size)), np.diff(x, axis=0) / dt])
+    return np.arange(n + 1) * dt, x, xdot
 
 
 FIT_METHODS = ("lwr", "least_squares")

@@ -24,7 +24,8 @@ import dataclasses as dc
 
 import numpy as np
 from pydrake.geometry import RenderEngineVtkParams, MakeRenderEngineVtk, SceneGraph
-from pydrake.math import RigidTransform
+from pydrake.common.eigen_geometry import AngleAxis
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import LoadModelDirectives, ProcessModelDirectives
 from pydrake.multibody.plant import (
     AddMultibodyPlant,
@@ -71,8 +72,14 @@ class Station:
         return self.plant.GetMyContextFromRoot(diagram_context)
 
 
-def build_station(scenario: Scenario | str) -> Station:
-    """Build the station Diagram of ``scenario`` (a Scenario or a scene name)."""
+def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> Station:
+    """Build the station Diagram of ``scenario`` (a Scenario or a scene name).
+
+    ``weld_uncontrolled`` replaces every revolute joint that is not a
+    controlled joint by a weld at its home angle: the robot keeps its bodies
+    and masses but only the controlled joints remain degrees of freedom (the
+    Poppy learning runs: 6 of 13 joints move, seed 001 Sec. III-C.1).
+    """
     if isinstance(scenario, str):
         scenario = load_scenario(scenario)
     robot_cfg = scenario.robot
@@ -92,6 +99,12 @@ def build_station(scenario: Scenario | str) -> Station:
     unknown += sorted(set(robot_cfg.controlled_joints) - set(joint_names))
     if unknown:
         raise ValueError(f"scene {scenario.name}: joints not in {robot_cfg.model_instance}: {unknown}")
+    if weld_uncontrolled and robot_cfg.controlled_joints:
+        for joint in joints:
+            if joint.name() not in robot_cfg.controlled_joints:
+                _weld_at(plant, joint, robot_cfg.home.get(joint.name(), 0.0))
+        joints = _revolute_joints(plant, robot)
+        joint_names = [joint.name() for joint in joints]
     for joint in joints:
         kp, kd = robot_cfg.gains.get(joint.name(), [robot_cfg.kp, robot_cfg.kd])
         actuator = plant.AddJointActuator(joint.name(), joint, effort_limit=np.inf)
@@ -134,6 +147,17 @@ def _revolute_joints(plant: MultibodyPlant, robot: ModelInstanceIndex) -> list[R
         for joint in (plant.get_joint(index) for index in plant.GetJointIndices(robot))
         if isinstance(joint, RevoluteJoint)
     ]
+
+
+def _weld_at(plant: MultibodyPlant, joint: RevoluteJoint, angle: float) -> None:
+    """Replace ``joint`` by a weld holding its child at ``angle``:
+    X_PC = X_PF R(axis, angle) X_MC^-1 (F, M: the joint's frames on parent, child)."""
+    X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
+    X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
+    X_FM = RigidTransform(RotationMatrix(AngleAxis(angle, joint.revolute_axis())))
+    parent, child = joint.parent_body().body_frame(), joint.child_body().body_frame()
+    plant.RemoveJoint(joint)
+    plant.WeldFrames(parent, child, X_PF @ X_FM @ X_CM.inverse())
 
 
 def _exclude_self_collisions(plant, scene_graph, robot) -> None:

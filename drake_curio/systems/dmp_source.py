@@ -10,10 +10,11 @@ Ports
 
 State (all in the Context; discrete): ``dmp`` = [x (J), v (J), s], the
 transformation and canonical systems of eqs. 1, 2, 4; ``theta`` = the policy
-latched at the episode's start; ``episode`` = its number.  A periodic discrete
-update of period ``dt`` advances the DMP with
-:func:`drake_curio.learning.dmp.step`, so the system and
-:func:`drake_curio.learning.dmp.rollout` produce the same samples.
+latched at the episode's start and ``parameters`` = [tau, goals (J), weights
+(J x n_basis)] it maps to (eq. 5, mapped once per episode, not per step);
+``episode`` = its number.  A periodic discrete update of period ``dt``
+advances the DMP with :func:`drake_curio.learning.dmp.step_arrays`, so the
+system and :func:`drake_curio.learning.dmp.rollout` produce the same samples.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from drake_curio.learning.dmp import DmpConfig, PolicySpace, step
+from drake_curio.learning.dmp import DmpConfig, PolicySpace, step_arrays
 
 NO_EPISODE = -1.0
 """Episode number held before the first episode: the output is x0 at rest."""
@@ -43,6 +44,7 @@ class DmpTrajectorySource(LeafSystem):
         self._episode_in = self.DeclareVectorInputPort("episode", 1)
         self._dmp = self.DeclareDiscreteState(np.concatenate([x0, np.zeros(n), [0.0]]))
         self._theta = self.DeclareDiscreteState(np.full(space.dim, 0.5))
+        self._parameters = self.DeclareDiscreteState(self._flatten(np.full(space.dim, 0.5)))
         self._episode = self.DeclareDiscreteState([NO_EPISODE])
         self._desired = self.DeclareVectorOutputPort(
             "desired_state", 2 * n, self._calc_desired_state,
@@ -54,6 +56,10 @@ class DmpTrajectorySource(LeafSystem):
     def space(self) -> PolicySpace:
         return self._space
 
+    def _flatten(self, theta) -> np.ndarray:
+        p = self._space.to_parameters(theta)
+        return np.concatenate([[p.tau], p.goal, p.weights.ravel()])
+
     def _update(self, context, state) -> None:
         episode = float(self._episode_in.Eval(context)[0])
         if episode != context.get_discrete_state(self._episode).GetAtIndex(0):
@@ -61,18 +67,20 @@ class DmpTrajectorySource(LeafSystem):
             n = self._space.n_joints
             state.get_mutable_vector(self._dmp).SetFromVector(np.concatenate([self._x0, np.zeros(n), [1.0]]))
             state.get_mutable_vector(self._theta).SetFromVector(theta)
+            state.get_mutable_vector(self._parameters).SetFromVector(self._flatten(theta))
             state.get_mutable_vector(self._episode).SetFromVector([episode])
             return
         if episode == NO_EPISODE:
             return
         n = self._space.n_joints
         y = context.get_discrete_state(self._dmp).value()
-        params = self._space.to_parameters(context.get_discrete_state(self._theta).value())
-        x, v, s = step(self._config, params, self._x0, y[:n], y[n:2 * n], y[-1], self._dt)
+        p = context.get_discrete_state(self._parameters).value()
+        weights = p[1 + n:].reshape(n, self._space.n_basis)
+        x, v, s = step_arrays(self._config, p[0], p[1:1 + n], weights, self._x0, y[:n], y[n:2 * n], y[-1], self._dt)
         state.get_mutable_vector(self._dmp).SetFromVector(np.concatenate([x, v, [s]]))
 
     def _calc_desired_state(self, context, output: BasicVector) -> None:
         n = self._space.n_joints
         y = context.get_discrete_state(self._dmp).value()
-        tau = self._space.to_parameters(context.get_discrete_state(self._theta).value()).tau
+        tau = context.get_discrete_state(self._parameters).GetAtIndex(0)
         output.SetFromVector(np.concatenate([y[:n], y[n:2 * n] / tau]))

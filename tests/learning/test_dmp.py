@@ -10,6 +10,7 @@ from drake_curio.learning.dmp import (
     derivatives,
     fit,
     rollout,
+    step,
 )
 
 CONFIG = DmpConfig()
@@ -74,6 +75,16 @@ def test_discrete_steps_agree_with_continuous_integration():
         errors.append(np.abs(x - exact.y[:n].T).max())
     assert errors[0] < 1e-2  # 1 ms steps, the rate the station's plant runs at
     assert 1.8 < errors[0] / errors[1] < 2.2  # first-order convergence to the continuous solution
+
+
+def test_rollout_is_the_sequence_of_steps():
+    p = _random_parameters(6)[0]
+    _, x, xdot = rollout(CONFIG, p, X0, 0.5, DT)
+    xk, vk, sk = X0.copy(), np.zeros_like(X0), 1.0
+    for k in range(1, x.shape[0]):
+        xk, vk, sk = step(CONFIG, p, X0, xk, vk, sk, DT)
+        np.testing.assert_allclose(x[k], xk, atol=1e-10)
+        np.testing.assert_allclose(xdot[k], vk / p.tau, atol=1e-7)
 
 
 def test_policy_map_round_trips():

@@ -1,0 +1,177 @@
+"""What the tablet of seed 001 senses, and the task spaces built from it.
+
+Seed 001, Sec. III-C.2: "the tablet sends the list of all points (x, y)
+touched by the robot at the end of the movement"; the observables are
+M_start (first point touched), M_end (last point touched) and l, the length
+of the drawing over the whole attempt.  Sec. III-C.3: the task spaces are the
+normalised combinations Omega_1 = {M_start} = [0,1]^2,
+Omega_2 = {M_start, M_end} = [0,1]^4 and Omega_3 = {M_start, M_end, l} = [0,1]^5.
+
+Points are in the tablet's active-area frame (metres, origin at a corner, x
+along the long side) and normalised per axis by the area's size.  The drawn
+length is summed in metres over consecutive touched samples of one stroke
+(lifting the stylus ends a stroke; the gap to the next stroke is not drawn)
+and normalised by :attr:`ActiveArea.max_length`, the area's diagonal unless
+given: a straight line across the tablet has l <= 1, longer drawings
+saturate at 1.  The seed gives no normalisation; this one is ours.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+
+import numpy as np
+
+TASK_SPACES = {"omega1": 2, "omega2": 4, "omega3": 5}
+"""Task-space name -> dimension (seed 001 Sec. III-C.3)."""
+
+
+@dc.dataclass(frozen=True)
+class ActiveArea:
+    """The touch-sensitive rectangle of the tablet (models/props/tablet.sdf:
+    0.217 x 0.136 m, a 10-inch tablet, seed 001 Sec. III-A)."""
+
+    size: tuple[float, float] = (0.217, 0.136)
+    max_length: float | None = None
+
+    def __post_init__(self):
+        if len(self.size) != 2 or not all(side > 0 for side in self.size):
+            raise ValueError(f"ActiveArea.size={self.size}; need two positive sides in metres")
+        if self.max_length is not None and not self.max_length > 0:
+            raise ValueError(f"ActiveArea.max_length={self.max_length}; must be > 0")
+
+    @property
+    def length_scale(self) -> float:
+        return self.max_length if self.max_length is not None else float(np.hypot(*self.size))
+
+    def contains(self, xy) -> np.ndarray:
+        """Whether points (..., 2) in metres lie in the area (boundary included)."""
+        xy = np.asarray(xy, dtype=float)
+        return np.all((xy >= 0.0) & (xy <= np.asarray(self.size)), axis=-1)
+
+
+def touching(tip, area: ActiveArea, tip_radius: float) -> np.ndarray:
+    """Whether a stylus tip ball of ``tip_radius`` centred at ``tip`` (..., 3),
+    in the active-area frame (z up from the surface), touches the active area:
+    the ball reaches the surface plane (centre height <= radius) above a point
+    inside the area.  A touch outside the area is not a touch."""
+    tip = np.asarray(tip, dtype=float)
+    return (tip[..., 2] <= tip_radius) & area.contains(tip[..., :2])
+
+
+def stroke_numbers(touched) -> np.ndarray:
+    """Stroke number (0, 1, ...) of each touched sample of a sample sequence
+    whose touch flags are ``touched``: a new stroke starts at every sample
+    touched after one that was not."""
+    touched = np.asarray(touched, dtype=bool)
+    starts = touched & ~np.r_[False, touched[:-1]]
+    return (np.cumsum(starts) - 1)[touched]
+
+
+@dc.dataclass(frozen=True)
+class Outcome:
+    """One episode as the tablet saw it.
+
+    ``points`` (N, 2): touched points in touch order, normalised to [0,1]^2;
+    ``strokes`` (N,): stroke number of each point; ``length``: l normalised
+    (module docstring).  ``touched`` is False when N = 0; then there are no
+    observables and no task-space vector.
+    """
+
+    points: np.ndarray
+    strokes: np.ndarray
+    length: float
+
+    @property
+    def touched(self) -> bool:
+        return len(self.points) > 0
+
+    @property
+    def m_start(self) -> np.ndarray | None:
+        return self.points[0] if self.touched else None
+
+    @property
+    def m_end(self) -> np.ndarray | None:
+        return self.points[-1] if self.touched else None
+
+    def task(self, space: str) -> np.ndarray | None:
+        """The outcome's vector in task space ``space`` (seed 001 Sec. III-C.3),
+        None when the tablet was not touched."""
+        if space not in TASK_SPACES:
+            raise ValueError(f"unknown task space {space!r}; known: {', '.join(TASK_SPACES)}")
+        if not self.touched:
+            return None
+        vector = np.concatenate([self.m_start, self.m_end, [self.length]])
+        return vector[: TASK_SPACES[space]]
+
+    def to_json(self) -> dict:
+        return {
+            "touched": self.touched,
+            "points": np.round(self.points, 6).tolist(),
+            "strokes": self.strokes.tolist(),
+            "length": round(float(self.length), 6),
+            **{space: (None if (v := self.task(space)) is None else np.round(v, 6).tolist()) for space in TASK_SPACES},
+        }
+
+    @staticmethod
+    def from_json(data: dict) -> "Outcome":
+        return Outcome(
+            points=np.asarray(data["points"], dtype=float).reshape(-1, 2),
+            strokes=np.asarray(data["strokes"], dtype=int),
+            length=float(data["length"]),
+        )
+
+
+NO_TOUCH = Outcome(points=np.zeros((0, 2)), strokes=np.zeros(0, dtype=int), length=0.0)
+
+
+def outcome_of(points, strokes, area: ActiveArea) -> Outcome:
+    """The :class:`Outcome` of touched ``points`` (N, 2) in metres in the
+    active-area frame, with their stroke numbers (N,)."""
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    strokes = np.asarray(strokes, dtype=int).reshape(-1)
+    if len(points) == 0:
+        return NO_TOUCH
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    drawn = steps[np.diff(strokes) == 0].sum()  # the gaps between strokes are not drawn
+    return Outcome(
+        points=points / np.asarray(area.size),
+        strokes=strokes,
+        length=float(min(drawn / area.length_scale, 1.0)),
+    )
+
+
+@dc.dataclass(frozen=True)
+class TabletNoise:
+    """The stochastic tablet of seed 001 (Sec. III, Fig. 2: repeating one
+    movement 20 times scatters the sensed points and misses the tablet
+    126 times in 680).  Two explicit sources, both Gaussian, both drawn from
+    the run's seeded generator:
+
+    ``execution_std`` (m, per axis): one offset of the stylus tip per episode,
+        the robot's repeatability; it moves the whole drawing and, along z,
+        decides near-grazing touches;
+    ``sensing_std`` (m, per axis): independent error of each sensed point.
+
+    The seed gives no figures; the defaults (2 mm, 1 mm) are ours.
+    """
+
+    execution_std: float = 0.002
+    sensing_std: float = 0.001
+
+    def __post_init__(self):
+        for name in ("execution_std", "sensing_std"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"TabletNoise.{name}={getattr(self, name)}; must be >= 0 (metres)")
+
+    def tip_offset(self, rng: np.random.Generator) -> np.ndarray:
+        return rng.normal(0.0, self.execution_std, size=3) if self.execution_std > 0 else np.zeros(3)
+
+    def sense(self, points, area: ActiveArea, rng: np.random.Generator) -> np.ndarray:
+        """``points`` (N, 2) in metres with the sensing error added; the
+        tablet reports positions inside its area, so they are clipped to it."""
+        points = np.asarray(points, dtype=float)
+        if self.sensing_std == 0 or len(points) == 0:
+            return points
+        noisy = points + rng.normal(0.0, self.sensing_std, size=points.shape)
+        return np.clip(noisy, 0.0, np.asarray(area.size))

@@ -1,0 +1,58 @@
+import numpy as np
+import pytest
+
+from drake_curio.learning.tablet import (
+    NO_TOUCH,
+    TASK_SPACES,
+    ActiveArea,
+    Outcome,
+    TabletNoise,
+    outcome_of,
+    stroke_numbers,
+    touching,
+)
+
+AREA = ActiveArea()
+
+
+def test_stroke_numbers_count_touch_onsets():
+    touched = np.array([0, 1, 1, 0, 0, 1, 0, 1, 1], dtype=bool)
+    assert list(stroke_numbers(touched)) == [0, 0, 1, 2, 2]
+    assert stroke_numbers(np.zeros(4, dtype=bool)).size == 0
+
+
+def test_touching_needs_the_ball_on_the_surface_inside_the_area():
+    tips = np.array([[0.1, 0.05, 0.004], [0.1, 0.05, 0.0041], [0.1, 0.05, -0.01], [0.3, 0.05, 0.0], [0.1, -0.001, 0.0]])
+    assert list(touching(tips, AREA, 0.004)) == [True, False, True, False, False]
+
+
+def test_task_space_vectors_are_nested():
+    outcome = outcome_of([[0.0, 0.0], [0.217, 0.136]], [0, 0], AREA)
+    assert outcome.task("omega1").tolist() == [0.0, 0.0]
+    assert outcome.task("omega2").tolist() == [0.0, 0.0, 1.0, 1.0]
+    np.testing.assert_allclose(outcome.task("omega3"), [0, 0, 1, 1, 1])
+    assert {space: outcome.task(space).size for space in TASK_SPACES} == TASK_SPACES
+    with pytest.raises(ValueError, match="omega4"):
+        outcome.task("omega4")
+
+
+def test_long_drawings_saturate_and_json_round_trips():
+    zigzag = [[0.0, 0.0], [0.217, 0.136]] * 3
+    outcome = outcome_of(zigzag, [0] * 6, AREA)
+    assert outcome.length == 1.0
+    again = Outcome.from_json(outcome.to_json())
+    np.testing.assert_allclose(again.points, outcome.points)
+    assert again.length == outcome.length
+    assert NO_TOUCH.to_json()["omega1"] is None and not Outcome.from_json(NO_TOUCH.to_json()).touched
+
+
+def test_noise_is_seeded_and_stays_on_the_tablet():
+    noise = TabletNoise(execution_std=0.002, sensing_std=0.01)
+    points = np.array([[0.0, 0.0], [0.1, 0.05]])
+    a = noise.sense(points, AREA, np.random.default_rng(3))
+    b = noise.sense(points, AREA, np.random.default_rng(3))
+    np.testing.assert_array_equal(a, b)
+    assert np.all(a >= 0) and not np.allclose(a, points)
+    assert np.all(TabletNoise(0.0, 0.0).tip_offset(np.random.default_rng(0)) == 0)
+    with pytest.raises(ValueError, match="sensing_std"):
+        TabletNoise(sensing_std=-1.0)
