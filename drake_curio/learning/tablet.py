@@ -145,33 +145,22 @@ def outcome_of(points, strokes, area: ActiveArea) -> Outcome:
 class TabletNoise:
     """The stochastic tablet of seed 001 (Sec. III, Fig. 2: repeating one
     movement 20 times scatters the sensed points and misses the tablet
-    126 times in 680).  Two explicit sources, both Gaussian, both drawn from
-    the run's seeded generator:
+    126 times in 680), modelled as one source: a Gaussian offset of the
+    sensed stylus tip, drawn once per episode from the run's seeded
+    generator, ``execution_std`` metres per world axis.  It stands for the
+    robot's repeatability: it moves the whole drawing and, along z, decides
+    near-grazing touches.  The seed gives no figure; 3 mm is ours.
 
-    ``execution_std`` (m, per axis): one offset of the stylus tip per episode,
-        the robot's repeatability; it moves the whole drawing and, along z,
-        decides near-grazing touches;
-    ``sensing_std`` (m, per axis): independent error of each sensed point.
-
-    The seed gives no figures; the defaults (2 mm, 1 mm) are ours.
+    Independent per-sample jitter is deliberately not modelled: at the
+    tablet's 100 Hz it would add about 1.8 sigma per sample to the drawn
+    length l, so l would measure the noise rather than the drawing.
     """
 
-    execution_std: float = 0.002
-    sensing_std: float = 0.001
+    execution_std: float = 0.003
 
     def __post_init__(self):
-        for name in ("execution_std", "sensing_std"):
-            if not getattr(self, name) >= 0:
-                raise ValueError(f"TabletNoise.{name}={getattr(self, name)}; must be >= 0 (metres)")
+        if not self.execution_std >= 0:
+            raise ValueError(f"TabletNoise.execution_std={self.execution_std}; must be >= 0 (metres)")
 
     def tip_offset(self, rng: np.random.Generator) -> np.ndarray:
         return rng.normal(0.0, self.execution_std, size=3) if self.execution_std > 0 else np.zeros(3)
-
-    def sense(self, points, area: ActiveArea, rng: np.random.Generator) -> np.ndarray:
-        """``points`` (N, 2) in metres with the sensing error added; the
-        tablet reports positions inside its area, so they are clipped to it."""
-        points = np.asarray(points, dtype=float)
-        if self.sensing_std == 0 or len(points) == 0:
-            return points
-        noisy = points + rng.normal(0.0, self.sensing_std, size=points.shape)
-        return np.clip(noisy, 0.0, np.asarray(area.size))

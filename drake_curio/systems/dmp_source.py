@@ -1,31 +1,39 @@
 """DmpTrajectorySource: the DMP of seed 001 (eqs. 1-5) as a Drake LeafSystem.
 
 Ports
-  input  ``theta``         policy parameters theta in [0, 1]^37 (eq. 5)
-  input  ``episode``       episode number (1-vector); when it changes, a new
-                           movement starts from ``x0`` (the home pose) with the
-                           theta present at that instant
-  output ``desired_state`` [x, xdot] of the J joints, for a station's
-                           ``<robot>.desired_state`` input
+  input  ``theta``          policy parameters theta in [0, 1]^37 (eq. 5), held
+                            constant during an episode by whoever drives it
+  input  ``episode_start``  the time the current episode began (1-vector);
+                            negative (:data:`NO_EPISODE`) before the first one
+  output ``desired_state``  [x, xdot] of the J joints, for a station's
+                            ``<robot>.desired_state`` input
 
-State (all in the Context; discrete): ``dmp`` = [x (J), v (J), s], the
-transformation and canonical systems of eqs. 1, 2, 4; ``theta`` = the policy
-latched at the episode's start and ``parameters`` = [tau, goals (J), weights
-(J x n_basis)] it maps to (eq. 5, mapped once per episode, not per step);
-``episode`` = its number.  A periodic discrete update of period ``dt``
-advances the DMP with :func:`drake_curio.learning.dmp.step_arrays`, so the
-system and :func:`drake_curio.learning.dmp.rollout` produce the same samples.
+Every episode starts at rest at ``x0`` (the home pose).  At time t of an
+episode begun at t0 the output is sample k = round((t - t0) / dt) of the
+movement: the k-th step of :func:`drake_curio.learning.dmp.step` from x0,
+i.e. :func:`~drake_curio.learning.dmp.rollout`'s row k, and its last sample
+(t - t0 >= 2 tau, where the movement is over) afterwards.  Before the first
+episode, and before t0, the output is x0 at rest.
+
+The system has no state: the movement of the theta on the input is computed
+once, by the vectorised :func:`~drake_curio.learning.dmp.rollout`, into a
+Drake cache entry whose only prerequisite is the ``theta`` port, and the
+output reads one row of it.  So a new theta costs one rollout (about 0.2 ms)
+and a plant step one lookup, with no event at the plant's rate; a Context
+clone reproduces the output exactly.  A theta outside [0, 1]^37 is refused
+with a ValueError naming the bad entries when the output is first evaluated.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
-from drake_curio.learning.dmp import DmpConfig, PolicySpace, step_arrays
+from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
 
 NO_EPISODE = -1.0
-"""Episode number held before the first episode: the output is x0 at rest."""
+"""``episode_start`` before the first episode: the output is x0 at rest."""
 
 
 class DmpTrajectorySource(LeafSystem):
@@ -39,48 +47,43 @@ class DmpTrajectorySource(LeafSystem):
         if not dt > 0:
             raise ValueError(f"DmpTrajectorySource: dt={dt}; must be > 0")
         self._space, self._config, self._x0, self._dt = space, config, x0, dt
-        n = space.n_joints
+        self._at_rest = np.concatenate([x0, np.zeros_like(x0)])
         self._theta_in = self.DeclareVectorInputPort("theta", space.dim)
-        self._episode_in = self.DeclareVectorInputPort("episode", 1)
-        self._dmp = self.DeclareDiscreteState(np.concatenate([x0, np.zeros(n), [0.0]]))
-        self._theta = self.DeclareDiscreteState(np.full(space.dim, 0.5))
-        self._parameters = self.DeclareDiscreteState(self._flatten(np.full(space.dim, 0.5)))
-        self._episode = self.DeclareDiscreteState([NO_EPISODE])
-        self._desired = self.DeclareVectorOutputPort(
-            "desired_state", 2 * n, self._calc_desired_state,
-            prerequisites_of_calc={self.xd_ticket()},
+        self._start_in = self.DeclareVectorInputPort("episode_start", 1)
+        self._movement = self.DeclareCacheEntry(
+            "movement",
+            ValueProducer(allocate=lambda: AbstractValue.Make(np.zeros((1, 2 * space.n_joints))), calc=self._calc_movement),
+            prerequisites_of_calc={self.input_port_ticket(self._theta_in.get_index())},
         )
-        self.DeclarePeriodicDiscreteUpdateEvent(dt, 0.0, self._update)
+        self.DeclareVectorOutputPort(
+            "desired_state",
+            2 * space.n_joints,
+            self._calc_desired_state,
+            prerequisites_of_calc={
+                self.time_ticket(),
+                self.input_port_ticket(self._start_in.get_index()),
+                self._movement.ticket(),
+            },
+        )
 
     @property
     def space(self) -> PolicySpace:
         return self._space
 
-    def _flatten(self, theta) -> np.ndarray:
+    def movement(self, theta) -> np.ndarray:
+        """Samples [x, xdot] (N + 1, 2 J) of theta's movement, one per ``dt``."""
         p = self._space.to_parameters(theta)
-        return np.concatenate([[p.tau], p.goal, p.weights.ravel()])
+        _, x, xdot = rollout(self._config, p, self._x0, MOVEMENT_DURATION_IN_TAU * p.tau, self._dt)
+        return np.hstack([x, xdot])
 
-    def _update(self, context, state) -> None:
-        episode = float(self._episode_in.Eval(context)[0])
-        if episode != context.get_discrete_state(self._episode).GetAtIndex(0):
-            theta = self._space.validate(self._theta_in.Eval(context))
-            n = self._space.n_joints
-            state.get_mutable_vector(self._dmp).SetFromVector(np.concatenate([self._x0, np.zeros(n), [1.0]]))
-            state.get_mutable_vector(self._theta).SetFromVector(theta)
-            state.get_mutable_vector(self._parameters).SetFromVector(self._flatten(theta))
-            state.get_mutable_vector(self._episode).SetFromVector([episode])
-            return
-        if episode == NO_EPISODE:
-            return
-        n = self._space.n_joints
-        y = context.get_discrete_state(self._dmp).value()
-        p = context.get_discrete_state(self._parameters).value()
-        weights = p[1 + n:].reshape(n, self._space.n_basis)
-        x, v, s = step_arrays(self._config, p[0], p[1:1 + n], weights, self._x0, y[:n], y[n:2 * n], y[-1], self._dt)
-        state.get_mutable_vector(self._dmp).SetFromVector(np.concatenate([x, v, [s]]))
+    def _calc_movement(self, context, value) -> None:
+        value.set_value(self.movement(self._theta_in.Eval(context)))
 
     def _calc_desired_state(self, context, output: BasicVector) -> None:
-        n = self._space.n_joints
-        y = context.get_discrete_state(self._dmp).value()
-        tau = context.get_discrete_state(self._parameters).GetAtIndex(0)
-        output.SetFromVector(np.concatenate([y[:n], y[n:2 * n] / tau]))
+        start = self._start_in.Eval(context)[0]
+        elapsed = context.get_time() - start
+        if start < 0 or elapsed < -0.5 * self._dt:
+            output.SetFromVector(self._at_rest)
+            return
+        samples = self._movement.Eval(context)
+        output.SetFromVector(samples[min(int(round(elapsed / self._dt)), len(samples) - 1)])

@@ -2,9 +2,10 @@
 
 Ports
   input  ``body_poses``    the plant's body poses (``std::vector<RigidTransform>``)
-  input  ``episode``       episode number (1-vector); when it changes the list of
-                           touched points is cleared (same convention as
-                           :class:`~drake_curio.systems.dmp_source.DmpTrajectorySource`)
+  input  ``episode_start`` the time the current episode began (1-vector, as for
+                           :class:`~drake_curio.systems.dmp_source.DmpTrajectorySource`);
+                           when it changes the list of touched points is cleared;
+                           negative: no episode, nothing is recorded
   output ``observables``   [touched, M_start (2), M_end (2), l] (6): M in [0,1]^2,
                            l normalised (:mod:`drake_curio.learning.tablet`);
                            zeros after ``touched`` = 0 when nothing was touched
@@ -25,7 +26,7 @@ sensed tip: the per-episode execution noise of
 
 State (discrete): ``touches`` = capacity x [x, y, stroke] (metres in the
 active-area frame), ``count`` = [points stored, last sample touched, strokes
-begun], ``episode``.  Touches beyond ``capacity`` are not stored.
+begun], ``episode_start`` (the latched input).  Touches beyond ``capacity`` are not stored.
 """
 
 from __future__ import annotations
@@ -36,8 +37,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_curio.learning.tablet import NO_TOUCH, ActiveArea, Outcome, outcome_of, touching
-
-NO_EPISODE = -1.0
+from drake_curio.systems.dmp_source import NO_EPISODE
 
 
 class TabletTouchSensor(LeafSystem):
@@ -63,11 +63,11 @@ class TabletTouchSensor(LeafSystem):
         self._p_BT = np.asarray(p_BT, dtype=float)
         self._tip_radius, self._area, self._capacity = tip_radius, area, capacity
         self._poses_in = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self._episode_in = self.DeclareVectorInputPort("episode", 1)
+        self._start_in = self.DeclareVectorInputPort("episode_start", 1)
         self._offset = self.DeclareNumericParameter(BasicVector(np.zeros(3)))
         self._touches = self.DeclareDiscreteState(np.zeros(3 * capacity))
         self._count = self.DeclareDiscreteState(np.zeros(3))
-        self._episode = self.DeclareDiscreteState([NO_EPISODE])
+        self._start = self.DeclareDiscreteState([NO_EPISODE])
         state_only = {self.xd_ticket()}
         self.DeclareVectorOutputPort("observables", 6, self._calc_observables, prerequisites_of_calc=state_only)
         self.DeclareAbstractOutputPort(
@@ -90,12 +90,12 @@ class TabletTouchSensor(LeafSystem):
         return self._X_AW.multiply(p_W)
 
     def _update(self, context, state) -> None:
-        episode = float(self._episode_in.Eval(context)[0])
-        if episode != context.get_discrete_state(self._episode).GetAtIndex(0):
+        start = float(self._start_in.Eval(context)[0])
+        if start != context.get_discrete_state(self._start).GetAtIndex(0):
             state.get_mutable_vector(self._count).SetFromVector(np.zeros(3))
-            state.get_mutable_vector(self._episode).SetFromVector([episode])
+            state.get_mutable_vector(self._start).SetFromVector([start])
             return
-        if episode == NO_EPISODE:
+        if start < 0 or context.get_time() < start:
             return
         stored, was_touching, strokes = context.get_discrete_state(self._count).value()
         tip = self.tip_in_area_frame(context)

@@ -20,7 +20,8 @@
   l_elbow_y < 0) and their inertials are mirrored in y to match.
 
   Added to the source tree: a stylus rigidly held by the right hand
-  (link "stylus", fixed to r_forearm) with the frame "stylus_tip" at its tip.
+  (link "stylus", fixed to r_forearm) ending in a 4 mm-radius ball; the frame
+  "stylus_tip" is at the centre of that ball (the tablet senses the ball).
 -->
 <robot name="poppy_torso">
   <material name="shell"><color rgba="0.92 0.92 0.90 1"/></material>
@@ -199,7 +200,7 @@
       <geometry><sphere radius="0.004"/></geometry>
     </collision>
   </link>
-  <frame name="stylus_tip" link="stylus" xyz="0 0.23 0" rpy="0 0 0"/>
+  <frame name="stylus_tip" link="stylus" xyz="0 0.226 0" rpy="0 0 0"/>
 
   <link name="l_shoulder">
     <inertial>

@@ -46,13 +46,11 @@ def test_long_drawings_saturate_and_json_round_trips():
     assert NO_TOUCH.to_json()["omega1"] is None and not Outcome.from_json(NO_TOUCH.to_json()).touched
 
 
-def test_noise_is_seeded_and_stays_on_the_tablet():
-    noise = TabletNoise(execution_std=0.002, sensing_std=0.01)
-    points = np.array([[0.0, 0.0], [0.1, 0.05]])
-    a = noise.sense(points, AREA, np.random.default_rng(3))
-    b = noise.sense(points, AREA, np.random.default_rng(3))
+def test_noise_is_seeded():
+    noise = TabletNoise(execution_std=0.002)
+    a, b = noise.tip_offset(np.random.default_rng(3)), noise.tip_offset(np.random.default_rng(3))
     np.testing.assert_array_equal(a, b)
-    assert np.all(a >= 0) and not np.allclose(a, points)
-    assert np.all(TabletNoise(0.0, 0.0).tip_offset(np.random.default_rng(0)) == 0)
-    with pytest.raises(ValueError, match="sensing_std"):
-        TabletNoise(sensing_std=-1.0)
+    assert a.shape == (3,) and np.all(a != 0)
+    assert np.all(TabletNoise(0.0).tip_offset(np.random.default_rng(0)) == 0)
+    with pytest.raises(ValueError, match="execution_std"):
+        TabletNoise(execution_std=-1.0)

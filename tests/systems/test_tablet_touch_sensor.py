@@ -21,7 +21,7 @@ def _scripted(tip_positions_in_area, period=0.01, offset=None):
     context = simulator.get_mutable_context()
     if offset is not None:
         sensor.set_tip_offset(context, offset)
-    sensor.GetInputPort("episode").FixValue(context, [0.0])
+    sensor.GetInputPort("episode_start").FixValue(context, [0.0])
     poses = sensor.GetInputPort("body_poses")
     poses.FixValue(context, [RigidTransform(), X_WA @ RigidTransform([0.1, 0.05, 0.5])])
     simulator.AdvanceTo(0.5 * period)  # the first sample starts the episode
@@ -75,7 +75,7 @@ def test_a_new_episode_clears_the_list_and_the_offset_moves_the_tip():
     sensor, context = _scripted(_line([0.05, 0.05], [0.06, 0.05], 3, 0.0))
     assert sensor.GetOutputPort("outcome").Eval(context).touched
     simulator = Simulator(sensor, context)
-    sensor.GetInputPort("episode").FixValue(context, [1.0])
+    sensor.GetInputPort("episode_start").FixValue(context, [context.get_time()])
     simulator.AdvanceTo(context.get_time() + 0.01)
     assert not sensor.GetOutputPort("outcome").Eval(context).touched
 

@@ -1,0 +1,218 @@
+"""The poppy-tablet world of seed 001: Poppy executes a DMP policy theta and
+the tablet reports what was touched.
+
+:func:`build_poppy_tablet_diagram` wires the station (the 6 learning joints
+free, the other 7 welded at home), a
+:class:`~drake_curio.systems.dmp_source.DmpTrajectorySource` and a
+:class:`~drake_curio.systems.tablet_touch_sensor.TabletTouchSensor` into one
+Diagram with inputs ``theta``, ``episode_start`` and outputs ``observables``,
+``outcome``, ``poppy.state``.
+
+:class:`PoppyTablet` is the environment around it; its one call is
+``execute(theta) -> Outcome``.  Every episode starts at the home pose and
+lasts the movement, ``MOVEMENT_DURATION_IN_TAU * tau``.  Two fidelity modes:
+
+``dynamic``    the full simulation: PD tracking by the plant at 1 ms, contact
+               between the stylus ball and the tablet, the sensor sampling the
+               simulated tip;
+``kinematic``  the same DMP samples (:func:`~drake_curio.learning.dmp.rollout`
+               equals the source's steps), clipped to the joint limits the
+               plant enforces, and the tip from the plant's forward kinematics
+               at the sensor's rate; the same touch test.
+
+Noise (:class:`~drake_curio.learning.tablet.TabletNoise`) is drawn from a
+generator seeded by ``PoppyTabletConfig.seed``, one draw per episode in both
+modes, so equal seeds give equal runs.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import Diagram, DiagramBuilder
+
+from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
+from drake_curio.learning.tablet import ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, touching
+from drake_curio.scenes.scenario import load_scenario
+from drake_curio.scenes.station import Station, build_station
+from drake_curio.systems.dmp_source import DmpTrajectorySource
+from drake_curio.systems.tablet_touch_sensor import TabletTouchSensor
+
+SCENE = "poppy-tablet"
+MODES = ("kinematic", "dynamic")
+TIP_FRAME, TIP_RADIUS = "stylus_tip", 0.004
+"""The stylus ends in a 4 mm ball centred on this frame (models/poppy_torso)."""
+
+
+@dc.dataclass(frozen=True)
+class PoppyTabletConfig:
+    """The world's parameters.  ``sample_period``: the tablet's sampling
+    period (100 Hz, ours); ``dmp_dt``: the DMP step, equal to the plant step
+    (1 ms); ``tau_min``, ``tau_max``, ``weight_max``: the policy-space ranges
+    of :class:`~drake_curio.learning.dmp.PolicySpace`; ``noise``: None for a
+    deterministic tablet."""
+
+    mode: str = "kinematic"
+    noise: TabletNoise | None = TabletNoise()
+    seed: int = 0
+    sample_period: float = 0.01
+    dmp_dt: float = 0.001
+    tau_min: float = 0.4
+    tau_max: float = 1.0
+    weight_max: float = 1.0
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise ValueError(f"PoppyTabletConfig.mode={self.mode!r}; allowed: {', '.join(MODES)}")
+        for name in ("sample_period", "dmp_dt"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"PoppyTabletConfig.{name}={getattr(self, name)}; must be > 0")
+        if not self.sample_period >= self.dmp_dt:
+            raise ValueError(f"PoppyTabletConfig.sample_period={self.sample_period} must be >= dmp_dt={self.dmp_dt}")
+
+
+@dc.dataclass
+class PoppyTabletDiagram:
+    diagram: Diagram
+    station: Station
+    source: DmpTrajectorySource
+    sensor: TabletTouchSensor
+    space: PolicySpace
+    X_WA: RigidTransform
+
+
+def build_learning_station() -> Station:
+    """The poppy-tablet station as the learning runs use it: the 7 joints
+    seed 001 does not move welded at home, and no cameras (a scene graph
+    with a renderer updates render poses at every plant step, which costs
+    0.17 s per simulated 2 s here even when nothing is rendered)."""
+    scenario = dc.replace(load_scenario(SCENE), cameras=[])
+    return build_station(scenario, weld_uncontrolled=True)
+
+
+def policy_space(station: Station, config: PoppyTabletConfig) -> PolicySpace:
+    """Seed 001 eq. 5 over the station's controlled joints: goals span the
+    joint limits of the URDF."""
+    joints = [station.plant.GetJointByName(name, station.robot) for name in station.controlled_joints]
+    return PolicySpace(
+        lower=tuple(float(j.position_lower_limits()[0]) for j in joints),
+        upper=tuple(float(j.position_upper_limits()[0]) for j in joints),
+        tau_min=config.tau_min,
+        tau_max=config.tau_max,
+        weight_max=config.weight_max,
+    )
+
+
+def build_poppy_tablet_diagram(config: PoppyTabletConfig = PoppyTabletConfig(), station: Station | None = None):
+    """The Diagram station + DmpTrajectorySource + TabletTouchSensor."""
+    station = station or build_learning_station()
+    plant = station.plant
+    plant_context = plant.CreateDefaultContext()
+    X_WA = plant.GetFrameByName("active_area").CalcPoseInWorld(plant_context)
+    tip = plant.GetFrameByName(TIP_FRAME)
+    space = policy_space(station, config)
+    x0 = station.home_controlled_state()[: len(station.controlled_joints)]
+
+    builder = DiagramBuilder()
+    plant_station = builder.AddNamedSystem("station", station.diagram)
+    source = builder.AddNamedSystem("dmp", DmpTrajectorySource(space, x0, DmpConfig(), dt=config.dmp_dt))
+    sensor = builder.AddNamedSystem(
+        "tablet",
+        TabletTouchSensor(
+            X_WA,
+            body_index=int(tip.body().index()),
+            p_BT=tip.GetFixedPoseInBodyFrame().translation(),
+            tip_radius=TIP_RADIUS,
+            period=config.sample_period,
+        ),
+    )
+    builder.Connect(source.GetOutputPort("desired_state"), plant_station.GetInputPort(f"{station.robot_name}.desired_state"))
+    builder.Connect(plant_station.GetOutputPort("body_poses"), sensor.GetInputPort("body_poses"))
+    builder.ExportInput(source.GetInputPort("theta"), "theta")
+    start = builder.ExportInput(source.GetInputPort("episode_start"), "episode_start")
+    builder.ConnectInput(start, sensor.GetInputPort("episode_start"))
+    builder.ExportOutput(sensor.GetOutputPort("observables"), "observables")
+    builder.ExportOutput(sensor.GetOutputPort("outcome"), "outcome")
+    builder.ExportOutput(plant_station.GetOutputPort(f"{station.robot_name}.state"), f"{station.robot_name}.state")
+    diagram = builder.Build()
+    diagram.set_name("poppy_tablet")
+    return PoppyTabletDiagram(diagram, station, source, sensor, space, X_WA)
+
+
+class PoppyTablet:
+    """The environment: ``execute(theta) -> Outcome`` (module docstring)."""
+
+    def __init__(self, config: PoppyTabletConfig = PoppyTabletConfig()):
+        self.config = config
+        self.world = build_poppy_tablet_diagram(config)
+        self.space = self.world.space
+        self.area: ActiveArea = self.world.sensor.area
+        self._rng = np.random.default_rng(config.seed)
+        station = self.world.station
+        plant = station.plant
+        self._x0 = station.home_controlled_state()[: len(station.controlled_joints)]
+        self._lower, self._upper = np.array(self.space.lower), np.array(self.space.upper)
+        # Forward kinematics for the kinematic mode.
+        self._plant_context = plant.CreateDefaultContext()
+        self._position_index = [plant.GetJointByName(n, station.robot).position_start() for n in station.controlled_joints]
+        tip = plant.GetFrameByName(TIP_FRAME)
+        self._tip_body, self._p_BT = tip.body(), tip.GetFixedPoseInBodyFrame().translation()
+        self._X_AW = self.world.X_WA.inverse()
+        # The dynamic mode's simulator, reset to this context at each episode.
+        self._simulator = Simulator(self.world.diagram)
+        self._initial = self._simulator.get_context().Clone()
+
+    @property
+    def home(self) -> np.ndarray:
+        return self._x0.copy()
+
+    def episode_duration(self, theta) -> float:
+        return MOVEMENT_DURATION_IN_TAU * self.space.to_parameters(theta).tau
+
+    def execute(self, theta) -> Outcome:
+        """Run one episode of policy ``theta`` (validated: a ValueError names
+        bad entries) from the home pose and return what the tablet sensed."""
+        theta = self.space.validate(theta)
+        offset = self.config.noise.tip_offset(self._rng) if self.config.noise else np.zeros(3)
+        if self.config.mode == "kinematic":
+            return self._execute_kinematic(theta, offset)
+        return self._execute_dynamic(theta, offset)
+
+    def joint_trajectory(self, theta) -> tuple[np.ndarray, np.ndarray]:
+        """The kinematic mode's joint samples at the tablet's rate: times (N,)
+        and positions (N, 6), clipped to the joint limits."""
+        p = self.space.to_parameters(theta)
+        t, x, _ = rollout(DmpConfig(), p, self._x0, MOVEMENT_DURATION_IN_TAU * p.tau, self.config.dmp_dt)
+        every = int(round(self.config.sample_period / self.config.dmp_dt))
+        return t[::every], np.clip(x[::every], self._lower, self._upper)
+
+    def tip_positions(self, q) -> np.ndarray:
+        """The stylus ball centre in the active-area frame for joint positions q (N, 6)."""
+        plant, context = self.world.station.plant, self._plant_context
+        positions = plant.GetPositions(context)
+        tips = np.empty((len(q), 3))
+        for k, qk in enumerate(q):
+            positions[self._position_index] = qk
+            plant.SetPositions(context, positions)
+            tips[k] = plant.EvalBodyPoseInWorld(context, self._tip_body).multiply(self._p_BT)
+        return tips
+
+    def _execute_kinematic(self, theta, offset) -> Outcome:
+        _, q = self.joint_trajectory(theta)
+        tips = (self.tip_positions(q) + offset) @ self._X_AW.rotation().matrix().T + self._X_AW.translation()
+        touched = touching(tips, self.area, TIP_RADIUS)
+        return outcome_of(tips[touched, :2], stroke_numbers(touched), self.area)
+
+    def _execute_dynamic(self, theta, offset) -> Outcome:
+        diagram, simulator = self.world.diagram, self._simulator
+        context = simulator.get_mutable_context()
+        context.SetTimeStateAndParametersFrom(self._initial)
+        self.world.sensor.set_tip_offset(self.world.sensor.GetMyContextFromRoot(context), offset)
+        diagram.GetInputPort("theta").FixValue(context, theta)
+        diagram.GetInputPort("episode_start").FixValue(context, [0.0])
+        simulator.Initialize()
+        simulator.AdvanceTo(self.episode_duration(theta))
+        return diagram.GetOutputPort("outcome").Eval(context)
