@@ -189,8 +189,9 @@ class PoppyTablet:
         every = int(round(self.config.sample_period / self.config.dmp_dt))
         return t[::every], np.clip(x[::every], self._lower, self._upper)
 
-    def tip_positions(self, q) -> np.ndarray:
-        """The stylus ball centre in the active-area frame for joint positions q (N, 6)."""
+    def tip_positions(self, q, offset=(0.0, 0.0, 0.0)) -> np.ndarray:
+        """The stylus ball centre, shifted by ``offset`` (world frame), in the
+        active-area frame, for joint positions q (N, 6)."""
         plant, context = self.world.station.plant, self._plant_context
         positions = plant.GetPositions(context)
         tips = np.empty((len(q), 3))
@@ -198,11 +199,11 @@ class PoppyTablet:
             positions[self._position_index] = qk
             plant.SetPositions(context, positions)
             tips[k] = plant.EvalBodyPoseInWorld(context, self._tip_body).multiply(self._p_BT)
-        return tips
+        return (tips + offset) @ self._X_AW.rotation().matrix().T + self._X_AW.translation()
 
     def _execute_kinematic(self, theta, offset) -> Outcome:
         _, q = self.joint_trajectory(theta)
-        tips = (self.tip_positions(q) + offset) @ self._X_AW.rotation().matrix().T + self._X_AW.translation()
+        tips = self.tip_positions(q, offset)
         touched = touching(tips, self.area, TIP_RADIUS)
         return outcome_of(tips[touched, :2], stroke_numbers(touched), self.area)
 

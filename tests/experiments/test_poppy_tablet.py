@@ -1,0 +1,66 @@
+"""The poppy-tablet environment of seed 001: both fidelity modes, noise, validation."""
+
+import numpy as np
+import pytest
+
+from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig
+from drake_curio.learning.tablet import TabletNoise
+
+START_TOLERANCE = 0.03
+"""Metres between the kinematic and the dynamic M_start where both touch: the
+PD-tracked arm lags the DMP and contact stops the ball at the surface."""
+
+
+@pytest.fixture(scope="module")
+def worlds():
+    return (
+        PoppyTablet(PoppyTabletConfig(mode="kinematic", noise=None)),
+        PoppyTablet(PoppyTabletConfig(mode="dynamic", noise=None)),
+    )
+
+
+def test_kinematic_and_dynamic_modes_agree(worlds):
+    kinematic, dynamic = worlds
+    rng = np.random.default_rng(11)
+    batch = rng.uniform(size=(300, 37))
+    touching = [theta for theta in batch if kinematic.execute(theta).touched][:10]
+    thetas = touching + list(rng.uniform(size=(10, 37)))  # 10 that touch kinematically, 10 uniform
+    agree, distances = 0, []
+    for theta in thetas:
+        a, b = kinematic.execute(theta), dynamic.execute(theta)
+        agree += a.touched == b.touched
+        if a.touched and b.touched:
+            distances.append(np.linalg.norm((a.m_start - b.m_start) * kinematic.area.size))
+    print(f"touch agreement {agree}/20; M_start distance (m) where both touch: {np.round(distances, 4)}")
+    assert len(touching) == 10
+    assert agree >= 16
+    assert len(distances) >= 8 and max(distances) < START_TOLERANCE
+
+
+def test_home_is_above_the_tablet_and_episodes_restart_there(worlds):
+    kinematic, dynamic = worlds
+    tip = kinematic.tip_positions(kinematic.home[None])[0]
+    np.testing.assert_allclose(tip, [0.1085, 0.068, 0.05], atol=0.005)  # 5 cm above the centre (scene YAML)
+    theta = np.random.default_rng(2).uniform(size=37)
+    first, second = dynamic.execute(theta), dynamic.execute(theta)
+    np.testing.assert_array_equal(first.points, second.points)  # same start, deterministic tablet
+
+
+def test_noise_is_seeded():
+    thetas = np.random.default_rng(3).uniform(size=(200, 37))
+    runs = []
+    for seed in (5, 5, 6):
+        world = PoppyTablet(PoppyTabletConfig(mode="kinematic", noise=TabletNoise(0.01), seed=seed))
+        runs.append([world.execute(theta).points for theta in thetas])
+    assert all(np.array_equal(a, b) for a, b in zip(runs[0], runs[1]))
+    assert not all(a.shape == b.shape and np.array_equal(a, b) for a, b in zip(runs[0], runs[2]))
+
+
+def test_bad_theta_and_config_are_refused(worlds):
+    kinematic, _ = worlds
+    with pytest.raises(ValueError, match=r"theta\[0\]=nan"):
+        kinematic.execute(np.r_[np.nan, np.full(36, 0.5)])
+    with pytest.raises(ValueError, match="expected"):
+        kinematic.execute(np.full(36, 0.5))
+    with pytest.raises(ValueError, match="mode"):
+        PoppyTabletConfig(mode="fast")
