@@ -53,7 +53,13 @@ class PoppyTabletConfig:
     period (100 Hz, ours); ``dmp_dt``: the DMP step, equal to the plant step
     (1 ms); ``tau_min``, ``tau_max``, ``weight_max``: the policy-space ranges
     of :class:`~drake_curio.learning.dmp.PolicySpace`; ``noise``: None for a
-    deterministic tablet."""
+    deterministic tablet.
+
+    ``joint_offsets`` (rad, one per learning joint) and ``base_offset`` (m,
+    world frame) describe a robot that differs from the model: its joints sit
+    at q + joint_offsets when commanded q and its base is translated.  Seed
+    001 Sec. III-D: the teacher's demonstrations were recorded on such a
+    robot (the correspondence problem).  Kinematic mode only."""
 
     mode: str = "kinematic"
     noise: TabletNoise | None = TabletNoise()
@@ -63,8 +69,14 @@ class PoppyTabletConfig:
     tau_min: float = 0.4
     tau_max: float = 1.0
     weight_max: float = 1.0
+    joint_offsets: tuple[float, ...] = (0.0,) * 6
+    base_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def __post_init__(self):
+        if len(self.joint_offsets) != 6 or len(self.base_offset) != 3:
+            raise ValueError("PoppyTabletConfig: joint_offsets needs 6 values and base_offset 3")
+        if self.mode == "dynamic" and (any(self.joint_offsets) or any(self.base_offset)):
+            raise ValueError("PoppyTabletConfig: joint_offsets and base_offset are supported in kinematic mode only")
         if self.mode not in MODES:
             raise ValueError(f"PoppyTabletConfig.mode={self.mode!r}; allowed: {', '.join(MODES)}")
         for name in ("sample_period", "dmp_dt"):
@@ -203,7 +215,8 @@ class PoppyTablet:
 
     def _execute_kinematic(self, theta, offset) -> Outcome:
         _, q = self.joint_trajectory(theta)
-        tips = self.tip_positions(q, offset)
+        q = np.clip(q + np.asarray(self.config.joint_offsets), self._lower, self._upper)
+        tips = self.tip_positions(q, offset + np.asarray(self.config.base_offset))
         touched = touching(tips, self.area, TIP_RADIUS)
         return outcome_of(tips[touched, :2], stroke_numbers(touched), self.area)
 
