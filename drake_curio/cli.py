@@ -4,6 +4,8 @@
     drake-curio view SCENE [--seconds S] [--html FILE]
     drake-curio snapshot SCENE --camera NAME --out FILE.png
     drake-curio demo [--out DIR]
+    drake-curio run poppy-tablet --policy random --episodes N [--mode kinematic|dynamic]
+                                 [--seed S] [--out DIR] [--html]
 
 User mistakes (a wrong scene or camera name, a bad number) print one line to
 stderr and exit with status 2; no traceback.
@@ -61,7 +63,56 @@ def _parser() -> argparse.ArgumentParser:
     demo = sub.add_parser("demo", help="write a Meshcat replay and camera pictures of the scenes")
     demo.add_argument("--out", type=Path, default=Path("out/demo"))
     demo.set_defaults(run=_demo)
+
+    run = sub.add_parser("run", help="run an experiment into a directory of logs and figures")
+    run.add_argument("experiment", help="poppy-tablet")
+    run.add_argument("--policy", default="random", help="random (uniform policies, no learning)")
+    run.add_argument("--episodes", type=_positive_int, required=True)
+    run.add_argument("--mode", default="kinematic", help="kinematic (forward kinematics) or dynamic (full simulation)")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--out", type=Path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
+    run.add_argument("--html", action="store_true", help="also write a Meshcat replay of the first episodes")
+    run.set_defaults(run=_run)
     return parser
+
+
+EXPERIMENTS = ("poppy-tablet",)
+POLICIES = ("random",)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+    return value
+
+
+def _choice(kind: str, value: str, allowed) -> None:
+    if value not in allowed:
+        raise UsageError(f"unknown {kind} {value!r}; valid: {', '.join(allowed)}")
+
+
+def _run(args) -> int:
+    from drake_curio.experiments.poppy_tablet import MODES, PoppyTabletConfig
+    from drake_curio.runner.random_run import RunDirectoryInUse, run_random
+
+    _choice("experiment", args.experiment, EXPERIMENTS)
+    _choice("policy", args.policy, POLICIES)
+    _choice("mode", args.mode, MODES)
+    out = args.out or Path("out") / f"{args.experiment}-{args.policy}-{args.mode}-s{args.seed}"
+    try:
+        summary = run_random(PoppyTabletConfig(mode=args.mode, seed=args.seed), args.episodes, out, html=args.html)
+    except RunDirectoryInUse as error:
+        raise UsageError(str(error)) from None
+    rate = summary.episodes / summary.seconds
+    print(f"{summary.episodes} episodes in {summary.seconds:.1f} s ({rate:.0f}/s); "
+          f"{summary.touched} touched the tablet ({100 * summary.touched / summary.episodes:.1f}%)")
+    for path in summary.files:
+        print(f"  {path}")
+    return 0
 
 
 def _positive_float(text: str) -> float:

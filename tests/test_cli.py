@@ -36,3 +36,51 @@ def test_snapshot_command_writes_files(tmp_path, capsys):
     out = tmp_path / "shot.png"
     assert main(["snapshot", "icub-cup", "--camera", "overhead", "--out", str(out)]) == 0
     assert out.exists() and (tmp_path / "shot_depth.png").exists()
+
+
+def test_run_random_writes_the_log_and_the_touch_plot_and_never_overwrites(tmp_path, capsys):
+    import json
+
+    out = tmp_path / "run"
+    assert main(["run", "poppy-tablet", "--policy", "random", "--episodes", "30", "--seed", "4", "--out", str(out)]) == 0
+    lines = (out / "episodes.jsonl").read_text().splitlines()
+    records = [json.loads(line) for line in lines]
+    assert [r["episode"] for r in records] == list(range(30))
+    assert all(len(r["theta"]) == 37 and "omega1" in r["outcome"] and r["wall_seconds"] > 0 for r in records)
+    assert (out / "touches.png").stat().st_size > 1000
+    summary = capsys.readouterr().out
+    assert "30 episodes" in summary
+    before = (out / "episodes.jsonl").read_bytes()
+    assert main(["run", "poppy-tablet", "--episodes", "5", "--out", str(out)]) == 2
+    assert "already holds a run" in capsys.readouterr().err
+    assert (out / "episodes.jsonl").read_bytes() == before
+
+
+def test_run_is_reproducible_from_its_seed(tmp_path):
+    import json
+
+    for name in ("a", "b"):
+        assert main(["run", "poppy-tablet", "--episodes", "20", "--seed", "9", "--out", str(tmp_path / name)]) == 0
+    strip = lambda path: [{k: v for k, v in json.loads(line).items() if k != "wall_seconds"} for line in path.read_text().splitlines()]  # noqa: E731
+    assert strip(tmp_path / "a" / "episodes.jsonl") == strip(tmp_path / "b" / "episodes.jsonl")
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["run", "poppy-fishing", "--episodes", "5"], "unknown experiment 'poppy-fishing'; valid: poppy-tablet"),
+        (["run", "poppy-tablet", "--policy", "greedy", "--episodes", "5"], "unknown policy 'greedy'"),
+        (["run", "poppy-tablet", "--mode", "fast", "--episodes", "5"], "unknown mode 'fast'; valid: kinematic, dynamic"),
+    ],
+)
+def test_run_bad_choices_exit_2_with_one_line(argv, message, capsys, tmp_path):
+    assert main(argv + ["--out", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "x").exists()
+
+
+def test_run_needs_a_positive_episode_count(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(["run", "poppy-tablet", "--episodes", "0"])
+    assert exit_.value.code == 2

@@ -28,6 +28,7 @@ modes, so equal seeds give equal runs.
 from __future__ import annotations
 
 import dataclasses as dc
+from pathlib import Path
 
 import numpy as np
 from pydrake.math import RigidTransform
@@ -230,3 +231,40 @@ class PoppyTablet:
         simulator.Initialize()
         simulator.AdvanceTo(self.episode_duration(theta))
         return diagram.GetOutputPort("outcome").Eval(context)
+
+
+def write_replay(world: PoppyTablet, thetas, html, meshcat=None) -> None:
+    """A self-contained Meshcat page replaying the movements of ``thetas``
+    one after the other (the kinematic mode's joint samples, so a dynamic
+    run's replay shows the commanded movement)."""
+    from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
+
+    from drake_curio.scenes.viewing import write_text
+
+    meshcat = meshcat or Meshcat()
+    station = build_learning_station()
+    builder = DiagramBuilder()
+    plant_station = builder.AddNamedSystem("station", station.diagram)
+    visualizer = MeshcatVisualizer.AddToBuilder(
+        builder, plant_station.GetOutputPort("query_object"), meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
+    )
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    plant = station.plant
+    plant_context = plant.GetMyMutableContextFromRoot(context)
+    visualizer_context = visualizer.GetMyContextFromRoot(context)
+    index = [plant.GetJointByName(name, station.robot).position_start() for name in station.controlled_joints]
+    positions = plant.GetPositions(plant_context)
+    visualizer.StartRecording(set_transforms_while_recording=False)
+    clock = 0.0
+    for theta in thetas:
+        times, q = world.joint_trajectory(theta)
+        for t, qk in zip(times, q):
+            positions[index] = qk
+            plant.SetPositions(plant_context, positions)
+            context.SetTime(clock + t)
+            visualizer.ForcedPublish(visualizer_context)
+        clock += times[-1] + 0.5
+    visualizer.StopRecording()
+    visualizer.PublishRecording()
+    write_text(Path(html), meshcat.StaticHtml())
