@@ -1,0 +1,151 @@
+"""Competence, competence progress (interest) and the SAGG-RIAC region tree.
+
+* Competence of reaching goal omega_g with outcome omega: the negative
+  normalised Euclidean distance (seed 001 Sec. II-A), -||omega_g - omega|| /
+  sqrt(dim) in the unit hypercube of the task space, so in [-1, 0]; an
+  episode that reached nothing in the space (a missed tablet) has the worst
+  competence, -1.
+* Interest of a region for a strategy: competence progress over a sliding
+  window of the zeta most recent goals attempted in it (seed 003 eq. 1, seed
+  000 eq. 2 with the strategy cost kappa):
+  |sum of the older half - sum of the newer half| / (zeta kappa).
+* :class:`RegionTree`: SAGG-RIAC's partition of a goal space (seed 003
+  Sec. III-A.1, after Baranes and Oudeyer): a region holding more than
+  ``max_goals`` goals splits along the cut that maximises the difference in
+  interest between its two children.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+
+import numpy as np
+
+WORST_COMPETENCE = -1.0
+
+
+def competence(goal, reached) -> float:
+    """Seed 001 Sec. II-A; None for ``reached`` means nothing was reached."""
+    if reached is None:
+        return WORST_COMPETENCE
+    goal = np.asarray(goal, dtype=float)
+    return max(-float(np.linalg.norm(goal - np.asarray(reached))) / np.sqrt(goal.size), WORST_COMPETENCE)
+
+
+def progress(competences, window: int, cost: float = 1.0) -> float:
+    """Competence progress of the last ``window`` competences (seed 003 eq. 1,
+    seed 000 eq. 2); 0 with fewer than 2 values."""
+    recent = np.asarray(competences[-window:], dtype=float)
+    half = len(recent) // 2
+    if half == 0:
+        return 0.0
+    older, newer = recent[-2 * half : -half], recent[-half:]
+    return abs(older.sum() - newer.sum()) / (2 * half * cost)
+
+
+@dc.dataclass
+class Region:
+    lower: np.ndarray
+    upper: np.ndarray
+    goals: list = dc.field(default_factory=list)
+    """(goal, strategy, competence) in the order attempted."""
+    children: tuple | None = None
+    split: tuple[int, float] | None = None
+
+    def competences(self, strategy: str | None = None) -> list[float]:
+        return [c for _, s, c in self.goals if strategy is None or s == strategy]
+
+    def interest(self, strategy: str | None, window: int, cost: float = 1.0) -> float:
+        return progress(self.competences(strategy), window, cost)
+
+    def contains(self, goal) -> bool:
+        return bool(np.all(goal >= self.lower) and np.all(goal <= self.upper))
+
+
+class RegionTree:
+    """SAGG-RIAC regions over [0, 1]^dim (module docstring)."""
+
+    def __init__(self, dim: int, max_goals: int = 40, window: int = 20, cuts_per_dim: int = 9):
+        if max_goals < 4 or window < 2:
+            raise ValueError(f"RegionTree: need max_goals >= 4 and window >= 2, got {max_goals}, {window}")
+        self.dim, self.max_goals, self.window, self.cuts_per_dim = dim, max_goals, window, cuts_per_dim
+        self.root = Region(np.zeros(dim), np.ones(dim))
+
+    def leaves(self) -> list[Region]:
+        out, stack = [], [self.root]
+        while stack:
+            region = stack.pop()
+            if region.children is None:
+                out.append(region)
+            else:
+                stack.extend(region.children)
+        return out
+
+    def leaf(self, goal) -> Region:
+        region = self.root
+        while region.children is not None:
+            axis, value = region.split
+            region = region.children[0] if goal[axis] < value else region.children[1]
+        return region
+
+    def add(self, goal, strategy: str, value: float) -> None:
+        """Record the competence of one attempted goal; split its region if full."""
+        goal = np.asarray(goal, dtype=float)
+        region = self.leaf(goal)
+        region.goals.append((goal, strategy, float(value)))
+        if len(region.goals) > self.max_goals:
+            self._split(region)
+
+    def _split(self, region: Region) -> None:
+        goals = np.array([g for g, _, _ in region.goals])
+        best = None
+        for axis in range(self.dim):
+            for value in np.linspace(region.lower[axis], region.upper[axis], self.cuts_per_dim + 2)[1:-1]:
+                left = [entry for entry, g in zip(region.goals, goals) if g[axis] < value]
+                right = [entry for entry, g in zip(region.goals, goals) if g[axis] >= value]
+                if len(left) < 2 or len(right) < 2:
+                    continue
+                difference = abs(
+                    progress([c for _, _, c in left], self.window) - progress([c for _, _, c in right], self.window)
+                )
+                # Ties (no progress anywhere yet) go to the most balanced cut.
+                key = (difference, -abs(len(left) - len(right)))
+                if best is None or key > best[0]:
+                    best = (key, axis, value, left, right)
+        if best is None:
+            return
+        _, axis, value, left, right = best
+        upper_left, lower_right = region.upper.copy(), region.lower.copy()
+        upper_left[axis] = lower_right[axis] = value
+        region.split = (axis, float(value))
+        region.children = (Region(region.lower.copy(), upper_left, left), Region(lower_right, region.upper.copy(), right))
+        region.goals = []
+
+    def to_json(self) -> dict:
+        def encode(region: Region) -> dict:
+            node = {"lower": region.lower.tolist(), "upper": region.upper.tolist()}
+            if region.children is None:
+                node["goals"] = [[g.tolist(), s, c] for g, s, c in region.goals]
+            else:
+                node["split"] = list(region.split)
+                node["children"] = [encode(child) for child in region.children]
+            return node
+
+        return {"dim": self.dim, "max_goals": self.max_goals, "window": self.window,
+                "cuts_per_dim": self.cuts_per_dim, "root": encode(self.root)}
+
+    @staticmethod
+    def from_json(data: dict) -> "RegionTree":
+        tree = RegionTree(data["dim"], data["max_goals"], data["window"], data["cuts_per_dim"])
+
+        def decode(node) -> Region:
+            region = Region(np.asarray(node["lower"]), np.asarray(node["upper"]))
+            if "children" in node:
+                region.split = (int(node["split"][0]), float(node["split"][1]))
+                region.children = tuple(decode(child) for child in node["children"])
+            else:
+                region.goals = [(np.asarray(g), s, float(c)) for g, s, c in node["goals"]]
+            return region
+
+        tree.root = decode(data["root"])
+        return tree

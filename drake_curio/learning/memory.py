@@ -1,0 +1,125 @@
+"""Episodic memory shared by all task spaces, with fast nearest-neighbour queries.
+
+Seed 001 Sec. II-B: SGIM-ACTSCL shares the observables of an episode between
+all task spaces ("an outcome reached while aiming at Omega_1 also teaches
+Omega_2 and Omega_3").  One :class:`EpisodicMemory` holds every (theta,
+outcome) pair; per task space it indexes the outcome vectors (for inverse
+models and evaluation) and the policies that produced them (for forward
+models) in :class:`IncrementalIndex` structures.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+
+class IncrementalIndex:
+    """Points added one at a time, queried for nearest neighbours.
+
+    A :class:`scipy.spatial.cKDTree` covers the first ``n_indexed`` points;
+    later points wait in a tail searched by brute force.  The tree is rebuilt
+    when the tail exceeds ``max(min_tail, rebuild_fraction * n_indexed)``, so
+    the cost per added point is O(log n) amortised and a query is a tree
+    query plus at most a bounded fraction of brute force."""
+
+    def __init__(self, dim: int, min_tail: int = 64, rebuild_fraction: float = 0.25):
+        self.dim = dim
+        self._points = np.empty((64, dim))
+        self._ids = np.empty(64, dtype=np.int64)
+        self._n = 0
+        self._tree: cKDTree | None = None
+        self._n_indexed = 0
+        self._min_tail, self._fraction = min_tail, rebuild_fraction
+
+    def __len__(self) -> int:
+        return self._n
+
+    def add(self, point, ident: int) -> None:
+        if self._n == len(self._points):
+            self._points = np.vstack([self._points, np.empty_like(self._points)])
+            self._ids = np.concatenate([self._ids, np.empty_like(self._ids)])
+        self._points[self._n] = point
+        self._ids[self._n] = ident
+        self._n += 1
+        if self._n - self._n_indexed > max(self._min_tail, self._fraction * self._n_indexed):
+            self._tree = cKDTree(self._points[: self._n])
+            self._n_indexed = self._n
+
+    @property
+    def points(self) -> np.ndarray:
+        return self._points[: self._n]
+
+    @property
+    def ids(self) -> np.ndarray:
+        return self._ids[: self._n]
+
+    def nearest(self, query, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """(distances, ids) of the ``k`` nearest points to ``query`` (fewer if
+        fewer are stored), nearest first."""
+        query = np.asarray(query, dtype=float)
+        if self._n == 0:
+            return np.zeros(0), np.zeros(0, dtype=np.int64)
+        distances, rows = [], []
+        if self._tree is not None:
+            d, i = self._tree.query(query, k=min(k, self._n_indexed))
+            distances.append(np.atleast_1d(d))
+            rows.append(np.atleast_1d(i))
+        tail = self._points[self._n_indexed : self._n]
+        if len(tail):
+            distances.append(np.linalg.norm(tail - query, axis=1))
+            rows.append(np.arange(self._n_indexed, self._n))
+        d, i = np.concatenate(distances), np.concatenate(rows)
+        order = np.argsort(d, kind="stable")[:k]
+        return d[order], self._ids[i[order]]
+
+    def nearest_distances(self, queries) -> np.ndarray:
+        """Distance from each of ``queries`` (M, dim) to its nearest point
+        (inf when empty): the evaluation of seed 001 Sec. III-E.1."""
+        queries = np.asarray(queries, dtype=float)
+        if self._n == 0:
+            return np.full(len(queries), np.inf)
+        tree = self._tree if self._n_indexed == self._n else cKDTree(self._points[: self._n])
+        return tree.query(queries, k=1)[0]
+
+
+class EpisodicMemory:
+    """Every executed (theta, outcome) pair, indexed per task space."""
+
+    def __init__(self, policy_dim: int, task_dims: dict[str, int]):
+        self.policy_dim = policy_dim
+        self.task_dims = dict(task_dims)
+        self._thetas = np.empty((256, policy_dim))
+        self._n = 0
+        self.outcomes = {space: IncrementalIndex(dim) for space, dim in task_dims.items()}
+        self.policies = {space: IncrementalIndex(policy_dim) for space in task_dims}
+
+    def __len__(self) -> int:
+        return self._n
+
+    def add(self, theta, vectors: dict[str, np.ndarray | None]) -> int:
+        """Store one execution; ``vectors`` maps task space -> outcome vector,
+        or None where the episode reached nothing in that space."""
+        if self._n == len(self._thetas):
+            self._thetas = np.vstack([self._thetas, np.empty_like(self._thetas)])
+        ident = self._n
+        self._thetas[ident] = theta
+        self._n += 1
+        for space, vector in vectors.items():
+            if vector is not None:
+                self.outcomes[space].add(vector, ident)
+                self.policies[space].add(theta, ident)
+        return ident
+
+    def theta(self, ident) -> np.ndarray:
+        return self._thetas[ident]
+
+    @property
+    def thetas(self) -> np.ndarray:
+        return self._thetas[: self._n]
+
+    def outcome(self, space: str, ident: int) -> np.ndarray:
+        """The outcome vector in ``space`` of stored execution ``ident``."""
+        index = self.outcomes[space]
+        row = np.searchsorted(index.ids, ident)
+        return index.points[row]

@@ -1,0 +1,69 @@
+"""Sensorimotor models over the episodic memory, and goal-directed action
+optimisation (seed 003 Sec. III-B.2, used by seed 001's SAGG-RIAC strategy).
+
+* :func:`inverse_nearest`: the nearest-neighbour inverse model, the policy
+  whose stored outcome is closest to the goal.
+* :class:`LocalLinearModel`: locally weighted linear regression with a
+  Gaussian kernel (seed 003: "locally weighted learning with a gaussian
+  kernel", after Atkeson, Moore and Schaal): around a policy theta_c, fit
+  omega ~ A (theta - theta_c) + b on the k nearest stored policies with
+  weights exp(-d^2 / 2 h^2), h the median neighbour distance, with a small
+  ridge term so fewer neighbours than dimensions still give a model.
+* :func:`optimise_towards`: Nelder-Mead (scipy) on the forward model inside a
+  trust region of radius ``radius`` around the start policy.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import minimize
+
+from drake_curio.learning.memory import EpisodicMemory
+
+
+def inverse_nearest(memory: EpisodicMemory, space: str, goal) -> tuple[np.ndarray, float] | None:
+    """(theta, distance) of the stored outcome nearest to ``goal``, or None."""
+    distances, ids = memory.outcomes[space].nearest(goal, k=1)
+    if len(ids) == 0:
+        return None
+    return memory.theta(ids[0]).copy(), float(distances[0])
+
+
+class LocalLinearModel:
+    def __init__(self, memory: EpisodicMemory, space: str, centre, k: int = 40, ridge: float = 1e-3):
+        self.centre = np.asarray(centre, dtype=float)
+        distances, ids = memory.policies[space].nearest(self.centre, k=k)
+        if len(ids) == 0:
+            raise ValueError(f"LocalLinearModel: no stored outcome in {space}")
+        index = memory.outcomes[space]
+        rows = np.searchsorted(index.ids, ids)
+        outcomes = index.points[rows]
+        thetas = memory.thetas[ids] - self.centre
+        h = max(float(np.median(distances)), 1e-6)
+        w = np.exp(-(distances**2) / (2 * h * h))
+        X = np.hstack([thetas, np.ones((len(ids), 1))]) * np.sqrt(w)[:, None]
+        Y = outcomes * np.sqrt(w)[:, None]
+        gram = X.T @ X + ridge * np.eye(X.shape[1])
+        self.coefficients = np.linalg.solve(gram, X.T @ Y)  # (dim + 1, task dim)
+
+    def predict(self, theta) -> np.ndarray:
+        return (np.asarray(theta) - self.centre) @ self.coefficients[:-1] + self.coefficients[-1]
+
+
+def optimise_towards(model: LocalLinearModel, goal, radius: float = 0.05, maxfev: int = 150) -> np.ndarray:
+    """The policy near ``model.centre`` whose predicted outcome is closest to
+    ``goal``: Nelder-Mead on ||M(theta) - goal||^2 plus a penalty outside the
+    trust region and outside [0, 1]^dim; the result is clipped into [0, 1]."""
+    goal = np.asarray(goal, dtype=float)
+    centre = model.centre
+
+    def objective(theta):
+        error = model.predict(theta) - goal
+        outside = max(np.linalg.norm(theta - centre) - radius, 0.0)
+        beyond = np.sum(np.clip(theta - 1.0, 0, None) + np.clip(-theta, 0, None))
+        return float(error @ error + 10.0 * (outside**2 + beyond**2))
+
+    simplex = np.vstack([centre, centre + np.eye(len(centre)) * radius / 2])
+    result = minimize(objective, centre, method="Nelder-Mead",
+                      options={"maxfev": maxfev, "initial_simplex": simplex, "xatol": 1e-4, "fatol": 1e-8})
+    return np.clip(result.x, 0.0, 1.0)
