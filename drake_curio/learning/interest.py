@@ -10,9 +10,9 @@
   000 eq. 2 with the strategy cost kappa):
   |sum of the older half - sum of the newer half| / (zeta kappa).
 * :class:`RegionTree`: SAGG-RIAC's partition of a goal space (seed 003
-  Sec. III-A.1, after Baranes and Oudeyer): a region holding more than
-  ``max_goals`` goals splits along the cut that maximises the difference in
-  interest between its two children.
+  Sec. III-A.1, after Baranes and Oudeyer, its ref. [25]): a region holding
+  more than ``max_goals`` goals splits along the cut that maximises the
+  difference in interest between its two children, weighted by their sizes.
 """
 
 from __future__ import annotations
@@ -108,8 +108,10 @@ class RegionTree:
                 difference = abs(
                     progress([c for _, _, c in left], self.window) - progress([c for _, _, c in right], self.window)
                 )
-                # Ties (no progress anywhere yet) go to the most balanced cut.
-                key = (difference, -abs(len(left) - len(right)))
+                # SAGG-RIAC's quality card(R1) card(R2) |interest(R1) - interest(R2)|: the
+                # cardinalities keep a handful of goals from deciding a cut.  Ties (no
+                # progress anywhere yet) go to the most balanced cut.
+                key = (len(left) * len(right) * difference, -abs(len(left) - len(right)))
                 if best is None or key > best[0]:
                     best = (key, axis, value, left, right)
         if best is None:

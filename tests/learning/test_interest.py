@@ -1,0 +1,38 @@
+import numpy as np
+import pytest
+
+from drake_curio.learning.interest import RegionTree, competence, progress
+
+
+def test_competence_is_the_negative_normalised_distance_and_a_miss_is_worst():
+    assert competence([0.5, 0.5], [0.5, 0.5]) == 0.0
+    np.testing.assert_allclose(competence([0, 0], [1, 1]), -1.0)
+    np.testing.assert_allclose(competence([0, 0, 0, 0], [0.5, 0, 0, 0]), -0.25)
+    assert competence([0.2, 0.3], None) == -1.0
+
+
+def test_progress_compares_the_older_and_the_newer_half_of_the_window():
+    assert progress([-1.0] * 10, window=10) == 0.0
+    np.testing.assert_allclose(progress([-1.0] * 5 + [-0.5] * 5, window=10), 2.5 / 10)
+    np.testing.assert_allclose(progress([-1.0] * 5 + [-0.5] * 5, window=10, cost=2.0), 2.5 / 20)
+    np.testing.assert_allclose(progress([-0.5] * 5 + [-1.0] * 5, window=10), 2.5 / 10)  # |regress| is interesting too
+    np.testing.assert_allclose(progress([9.0] * 50 + [-1.0] * 5 + [-0.5] * 5, window=10), 0.25)  # a sliding window
+    assert progress([-0.3], window=10) == 0.0
+
+
+def test_regions_split_where_progress_differs():
+    rng = np.random.default_rng(0)
+    tree = RegionTree(2, max_goals=40, window=20)
+    for k in range(41):
+        goal = rng.uniform(size=2)
+        # progress on the left half (competence rises with time), none on the right
+        value = -1.0 + k / 40 if goal[0] < 0.5 else -0.7
+        tree.add(goal, "autonomous", value)
+    leaves = tree.leaves()
+    assert len(leaves) == 2 and tree.root.split[0] == 0 and abs(tree.root.split[1] - 0.5) < 0.11
+    left, right = sorted(leaves, key=lambda r: r.lower[0])
+    assert left.interest("autonomous", 20) > right.interest("autonomous", 20)
+    again = RegionTree.from_json(tree.to_json())
+    assert [len(r.goals) for r in again.leaves()] == [len(r.goals) for r in tree.leaves()]
+    with pytest.raises(ValueError, match="max_goals"):
+        RegionTree(2, max_goals=2)

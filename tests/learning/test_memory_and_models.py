@@ -1,0 +1,53 @@
+import numpy as np
+import pytest
+
+from drake_curio.learning.memory import EpisodicMemory, IncrementalIndex
+from drake_curio.learning.models import LocalLinearModel, inverse_nearest, optimise_towards
+
+
+def test_incremental_index_matches_brute_force_through_rebuilds():
+    rng = np.random.default_rng(0)
+    index = IncrementalIndex(3, min_tail=8)
+    points = rng.uniform(size=(500, 3))
+    for i, p in enumerate(points):
+        index.add(p, 1000 + i)
+        if i % 37 == 0:
+            q = rng.uniform(size=3)
+            d, ids = index.nearest(q, k=5)
+            brute = np.linalg.norm(points[: i + 1] - q, axis=1)
+            np.testing.assert_allclose(d, np.sort(brute)[:5])
+            assert set(ids - 1000) == set(np.argsort(brute)[:5])
+    queries = rng.uniform(size=(50, 3))
+    brute = np.linalg.norm(points[None] - queries[:, None], axis=2).min(axis=1)
+    np.testing.assert_allclose(index.nearest_distances(queries), brute)
+    assert IncrementalIndex(2).nearest([0, 0])[1].size == 0
+
+
+def test_memory_shares_an_execution_between_the_task_spaces_it_reached():
+    memory = EpisodicMemory(4, {"a": 2, "b": 3})
+    memory.add(np.full(4, 0.1), {"a": np.array([0.2, 0.2]), "b": np.array([0.2, 0.2, 0.5])})
+    memory.add(np.full(4, 0.9), {"a": None, "b": None})
+    memory.add(np.full(4, 0.5), {"a": np.array([0.8, 0.8]), "b": None})
+    assert len(memory) == 3 and len(memory.outcomes["a"]) == 2 and len(memory.outcomes["b"]) == 1
+    theta, distance = inverse_nearest(memory, "a", [0.7, 0.7])
+    np.testing.assert_allclose(theta, 0.5)
+    np.testing.assert_allclose(memory.outcome("b", 0), [0.2, 0.2, 0.5])
+    assert inverse_nearest(EpisodicMemory(4, {"a": 2}), "a", [0, 0]) is None
+
+
+def test_local_linear_model_recovers_a_linear_map_and_the_optimiser_moves_towards_a_goal():
+    rng = np.random.default_rng(1)
+    A = rng.normal(size=(6, 2)) * 0.5
+    memory = EpisodicMemory(6, {"a": 2})
+    for theta in rng.uniform(size=(200, 6)):
+        memory.add(theta, {"a": theta @ A})
+    centre = np.full(6, 0.5)
+    model = LocalLinearModel(memory, "a", centre, k=60)
+    probe = centre + 0.03
+    np.testing.assert_allclose(model.predict(probe), probe @ A, atol=1e-2)
+    goal = centre @ A + np.array([0.02, -0.01])
+    better = optimise_towards(model, goal, radius=0.1, maxfev=400)
+    assert np.linalg.norm(better @ A - goal) < 0.5 * np.linalg.norm(centre @ A - goal)
+    assert np.linalg.norm(better - centre) <= 0.1 + 1e-6
+    with pytest.raises(ValueError, match="no stored outcome"):
+        LocalLinearModel(EpisodicMemory(6, {"a": 2}), "a", centre)

@@ -1,0 +1,84 @@
+"""The four learners of seed 001 on a toy world (no simulator): theta in [0,1]^4,
+outcome = the first two coordinates when theta[3] > 0.7 (a 'tablet' that is hard
+to hit), nothing otherwise."""
+
+import numpy as np
+import pytest
+
+from drake_curio.learning.sgim import ALGORITHMS, Demonstration, Learner, LearnerConfig, Teacher
+
+SPACES = {"omega1": 2, "omega2": 4}
+
+
+def toy(theta):
+    if theta[3] <= 0.7:
+        return {"omega1": None, "omega2": None}
+    point = theta[:2]
+    return {"omega1": point.copy(), "omega2": np.r_[point, theta[1:3]]}
+
+
+def teacher():
+    demos = []
+    for x in (0.25, 0.75):
+        theta = np.array([x, 0.5, 0.5, 0.9])
+        demos.append(Demonstration(theta, toy(theta)))
+    return Teacher("toy", demos, ("omega1",))
+
+
+def run(algorithm, n=300, seed=0, **config):
+    learner = Learner(LearnerConfig(algorithm=algorithm, **config), 4, SPACES, teacher(), seed=seed)
+    decisions = []
+    for _ in range(n):
+        decision = learner.choose()
+        learner.absorb(decision, toy(decision.theta))
+        decisions.append(decision)
+    return learner, decisions
+
+
+EVAL = {"omega1": np.random.default_rng(9).uniform(size=(50, 2)), "omega2": np.random.default_rng(9).uniform(size=(50, 4))}
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_every_configuration_runs_and_uses_only_its_strategies(algorithm):
+    learner, decisions = run(algorithm)
+    assert {d.strategy for d in decisions} <= set(learner.config.strategies) and len(learner.memory) == 300
+    assert all(np.all((d.theta >= 0) & (d.theta <= 1)) for d in decisions)
+    errors = learner.evaluate(EVAL)
+    assert set(errors) == {"omega1", "omega2", "overall"} and 0 < errors["overall"] < 2
+
+
+def test_the_same_seed_gives_the_same_run():
+    a = [d.theta for d in run("sgim-actscl", 120, seed=3)[1]]
+    b = [d.theta for d in run("sgim-actscl", 120, seed=3)[1]]
+    np.testing.assert_array_equal(a, b)
+
+
+def test_goal_directed_learners_reach_the_hard_outcomes_more_than_random():
+    hits = {alg: sum(toy(d.theta)["omega1"] is not None for d in run(alg, 400)[1]) for alg in ("random", "saggriac", "sgim-actscl")}
+    assert hits["saggriac"] > 1.5 * hits["random"] and hits["sgim-actscl"] > 1.5 * hits["random"]
+
+
+def test_imitation_repeats_the_least_chosen_demonstration_with_variations():
+    learner, decisions = run("imitation", 40, executions_per_goal=5)
+    firsts = [d for d in decisions if d.execution == 0]
+    assert all(np.array_equal(d.theta, learner.teacher.demonstrations[d.demonstration].theta) for d in firsts)
+    assert list(learner.demonstration_counts) == [4, 4]  # the least chosen first: 8 goal episodes, 4 each
+    varied = [d for d in decisions if d.execution > 0]
+    assert all(0 < np.abs(d.theta - learner.teacher.demonstrations[d.demonstration].theta).max() < 0.15 for d in varied)
+
+
+def test_competence_goes_into_the_region_tree_at_the_end_of_each_goal_episode():
+    learner, decisions = run("saggriac", 50, executions_per_goal=5)
+    recorded = sum(len(r.goals) for tree in learner.trees.values() for r in tree.leaves())
+    assert recorded == 10
+    interest = learner.interest_map()
+    assert set(interest) == set(SPACES) and all("autonomous" in region for region in interest["omega1"])
+
+
+def test_bad_configurations_are_refused():
+    with pytest.raises(ValueError, match="algorithm='greedy'"):
+        LearnerConfig(algorithm="greedy")
+    with pytest.raises(ValueError, match="p_random"):
+        LearnerConfig(p_random=1.5)
+    with pytest.raises(ValueError, match="needs a teacher"):
+        Learner(LearnerConfig(algorithm="imitation"), 4, SPACES, None)
