@@ -6,6 +6,8 @@
     drake-curio demo [--out DIR]
     drake-curio run poppy-tablet --policy random --episodes N [--mode kinematic|dynamic]
                                  [--seed S] [--out DIR] [--html]
+    drake-curio run poppy-tablet --algorithm random|saggriac|imitation|sgim-actscl
+                                 --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
 
 User mistakes (a wrong scene or camera name, a bad number) print one line to
 stderr and exit with status 2; no traceback.
@@ -66,7 +68,9 @@ def _parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="run an experiment into a directory of logs and figures")
     run.add_argument("experiment", help="poppy-tablet")
-    run.add_argument("--policy", default="random", help="random (uniform policies, no learning)")
+    run.add_argument("--policy", default=None, help="random: uniform policies, no learner")
+    run.add_argument("--algorithm", default=None, help="random, saggriac, imitation or sgim-actscl (seed 001)")
+    run.add_argument("--eval-every", type=_positive_int, default=100, help="evaluate every K episodes (default 100)")
     run.add_argument("--episodes", type=_positive_int, required=True)
     run.add_argument("--mode", default="kinematic", help="kinematic (forward kinematics) or dynamic (full simulation)")
     run.add_argument("--seed", type=int, default=0)
@@ -90,6 +94,17 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _progress(done: int, total: int) -> None:
+    """A one-line progress bar on stderr (only on a terminal)."""
+    if not sys.stderr.isatty():
+        return
+    if done == total or done % max(1, total // 200) == 0:
+        width = 40
+        filled = width * done // total
+        print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total}", end="" if done < total else "\n",
+              file=sys.stderr, flush=True)
+
+
 def _choice(kind: str, value: str, allowed) -> None:
     if value not in allowed:
         raise UsageError(f"unknown {kind} {value!r}; valid: {', '.join(allowed)}")
@@ -99,12 +114,27 @@ def _run(args) -> int:
     from drake_curio.experiments.poppy_tablet import MODES, PoppyTabletConfig
     from drake_curio.runner.random_run import RunDirectoryInUse, run_random
 
+    from drake_curio.learning.sgim import ALGORITHMS, LearnerConfig
+    from drake_curio.runner.learning_run import run_learner
+
     _choice("experiment", args.experiment, EXPERIMENTS)
-    _choice("policy", args.policy, POLICIES)
     _choice("mode", args.mode, MODES)
-    out = args.out or Path("out") / f"{args.experiment}-{args.policy}-{args.mode}-s{args.seed}"
+    if args.algorithm is not None and args.policy is not None:
+        raise UsageError("give --policy or --algorithm, not both")
+    world = PoppyTabletConfig(mode=args.mode, seed=args.seed)
     try:
-        summary = run_random(PoppyTabletConfig(mode=args.mode, seed=args.seed), args.episodes, out, html=args.html)
+        if args.algorithm is not None:
+            _choice("algorithm", args.algorithm, ALGORITHMS)
+            out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
+            summary = run_learner(world, LearnerConfig(algorithm=args.algorithm), args.episodes, out,
+                                  eval_every=args.eval_every, progress=_progress)
+            errors = ", ".join(f"{k} {v:.3f}" for k, v in summary.final_errors.items())
+            print(f"final mean distance to the evaluation sets: {errors}", file=sys.stderr)
+        else:
+            policy = args.policy or "random"
+            _choice("policy", policy, POLICIES)
+            out = args.out or Path("out") / f"{args.experiment}-{policy}-{args.mode}-s{args.seed}"
+            summary = run_random(world, args.episodes, out, html=args.html)
     except RunDirectoryInUse as error:
         raise UsageError(str(error)) from None
     rate = summary.episodes / summary.seconds

@@ -268,3 +268,28 @@ def write_replay(world: PoppyTablet, thetas, html, meshcat=None) -> None:
     visualizer.StopRecording()
     visualizer.PublishRecording()
     write_text(Path(html), meshcat.StaticHtml())
+
+
+SETTLE = 0.5
+"""Seconds the arm is given to return home between two movements in the
+in-simulator learning loop."""
+
+
+def build_curious_poppy(learner, config: PoppyTabletConfig = PoppyTabletConfig(mode="dynamic")):
+    """The learning loop inside the Simulator: a
+    :class:`~drake_curio.systems.curiosity_controller.CuriosityController`
+    driving the poppy-tablet Diagram, one episode per period of SETTLE + the
+    longest movement (2 tau_max).  Returns (diagram, controller, world)."""
+    from drake_curio.systems.curiosity_controller import CuriosityController
+
+    world = build_poppy_tablet_diagram(config)
+    builder = DiagramBuilder()
+    poppy = builder.AddNamedSystem("poppy_tablet", world.diagram)
+    period = SETTLE + MOVEMENT_DURATION_IN_TAU * config.tau_max
+    controller = builder.AddNamedSystem("curiosity", CuriosityController(learner, period=period, settle=SETTLE))
+    builder.Connect(controller.GetOutputPort("theta"), poppy.GetInputPort("theta"))
+    builder.Connect(controller.GetOutputPort("episode_start"), poppy.GetInputPort("episode_start"))
+    builder.Connect(poppy.GetOutputPort("outcome"), controller.GetInputPort("outcome"))
+    diagram = builder.Build()
+    diagram.set_name("curious_poppy")
+    return diagram, controller, world

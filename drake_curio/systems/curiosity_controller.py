@@ -1,0 +1,78 @@
+"""CuriosityController: a learner driving episodes from inside the Simulator.
+
+Ports
+  input  ``outcome``        what the sensor saw in the episode that just ended
+                            (an object with ``task(space)``, e.g.
+                            :class:`~drake_curio.learning.tablet.Outcome`)
+  output ``theta``          the policy of the current episode
+  output ``episode_start``  when the current episode's movement begins
+
+Every ``period`` seconds a periodic unrestricted update event ends one episode
+and begins the next (seed 000 Alg. IV.1, one loop iteration per event): it
+reads ``outcome``, gives it to the learner held in abstract state
+(:meth:`~drake_curio.learning.sgim.Learner.absorb`), asks the learner for the
+next decision (:meth:`~drake_curio.learning.sgim.Learner.choose`) and writes
+theta and the episode start to discrete state, which the outputs read.  The
+first event, at t = 0, only chooses.
+
+Each movement starts ``settle`` seconds after its event: until then the
+trajectory source holds the home pose, so the PD-controlled arm returns home
+(and the tablet records nothing) before the next movement — the one reset
+mechanism of the in-simulator loop.  The episode period must cover settle +
+the longest movement.
+
+The learner is abstract state, so Drake copies it before every event (the
+cost is measured in benchmarks/learner.py); everything that changes lives in
+the Context.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.common.value import AbstractValue, Value
+from pydrake.systems.framework import LeafSystem
+
+from drake_curio.learning.sgim import Decision, Learner
+from drake_curio.learning.tablet import NO_TOUCH
+from drake_curio.systems.dmp_source import NO_EPISODE
+
+
+class LearnerState:
+    """The learner and the decision whose execution is under way."""
+
+    def __init__(self, learner: Learner, pending: Decision | None = None):
+        self.learner, self.pending = learner, pending
+
+
+class CuriosityController(LeafSystem):
+    def __init__(self, learner: Learner, period: float, settle: float = 0.5):
+        super().__init__()
+        if not 0 <= settle < period:
+            raise ValueError(f"CuriosityController: need 0 <= settle < period, got settle={settle}, period={period}")
+        self._settle, self._dim = settle, learner.policy_dim
+        self._spaces = tuple(learner.task_dims)
+        self._outcome_in = self.DeclareAbstractInputPort("outcome", AbstractValue.Make(NO_TOUCH))
+        self._learner = self.DeclareAbstractState(Value[object](LearnerState(learner)))
+        self._command = self.DeclareDiscreteState(np.r_[np.full(self._dim, 0.5), NO_EPISODE])
+        state_only = {self.xd_ticket()}
+        self.DeclareVectorOutputPort("theta", self._dim, self._calc_theta, prerequisites_of_calc=state_only)
+        self.DeclareVectorOutputPort("episode_start", 1, self._calc_start, prerequisites_of_calc=state_only)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+
+    def learner_state(self, context) -> LearnerState:
+        return context.get_abstract_state(self._learner).get_value()
+
+    def _update(self, context, state) -> None:
+        held: LearnerState = state.get_mutable_abstract_state(self._learner).get_mutable_value()
+        if held.pending is not None:
+            outcome = self._outcome_in.Eval(context)
+            held.learner.absorb(held.pending, {space: outcome.task(space) for space in self._spaces})
+        held.pending = held.learner.choose()
+        start = context.get_time() + self._settle
+        state.get_mutable_discrete_state(self._command).SetFromVector(np.r_[held.pending.theta, start])
+
+    def _calc_theta(self, context, output) -> None:
+        output.SetFromVector(context.get_discrete_state(self._command).value()[: self._dim])
+
+    def _calc_start(self, context, output) -> None:
+        output.SetFromVector([context.get_discrete_state(self._command).value()[-1]])

@@ -1,0 +1,61 @@
+"""CuriosityController alone (FixValue on its input, run its events) and in the poppy-tablet loop."""
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from drake_curio.learning.sgim import Learner, LearnerConfig
+from drake_curio.learning.tablet import NO_TOUCH, TASK_SPACES, ActiveArea, outcome_of
+from drake_curio.systems.curiosity_controller import CuriosityController
+
+PERIOD, SETTLE = 2.5, 0.5
+
+
+def _controller(algorithm="random"):
+    learner = Learner(LearnerConfig(algorithm=algorithm, executions_per_goal=2), 37, TASK_SPACES, seed=0)
+    controller = CuriosityController(learner, period=PERIOD, settle=SETTLE)
+    simulator = Simulator(controller)
+    context = simulator.get_mutable_context()
+    return controller, simulator, context
+
+
+def test_each_event_absorbs_the_outcome_and_outputs_the_next_policy():
+    controller, simulator, context = _controller()
+    touch = outcome_of([[0.05, 0.05], [0.1, 0.06]], [0, 0], ActiveArea())
+    controller.GetInputPort("outcome").FixValue(context, touch)
+    simulator.AdvanceTo(0.1)  # the event at t = 0 only chooses
+    held = controller.learner_state(context)
+    assert len(held.learner.memory) == 0 and held.pending is not None
+    theta0 = controller.GetOutputPort("theta").Eval(context).copy()
+    np.testing.assert_array_equal(theta0, held.pending.theta)
+    assert controller.GetOutputPort("episode_start").Eval(context)[0] == pytest.approx(SETTLE)
+    simulator.AdvanceTo(PERIOD + 0.1)  # second event: the first episode's outcome is absorbed
+    held = controller.learner_state(context)
+    assert len(held.learner.memory) == 1 and len(held.learner.memory.outcomes["omega1"]) == 1
+    np.testing.assert_allclose(held.learner.memory.thetas[0], theta0)
+    assert controller.GetOutputPort("episode_start").Eval(context)[0] == pytest.approx(PERIOD + SETTLE)
+    assert not np.array_equal(controller.GetOutputPort("theta").Eval(context), theta0)
+    controller.GetInputPort("outcome").FixValue(context, NO_TOUCH)
+    simulator.AdvanceTo(2 * PERIOD + 0.1)
+    memory = controller.learner_state(context).learner.memory
+    assert len(memory) == 2 and len(memory.outcomes["omega1"]) == 1  # a miss reaches no task space
+
+
+def test_bad_period_is_refused():
+    learner = Learner(LearnerConfig(algorithm="random"), 37, TASK_SPACES)
+    with pytest.raises(ValueError, match="settle"):
+        CuriosityController(learner, period=0.4, settle=0.5)
+
+
+def test_the_learning_loop_runs_inside_the_simulator():
+    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig, build_curious_poppy
+
+    learner = Learner(LearnerConfig(algorithm="random"), 37, TASK_SPACES, seed=1)
+    diagram, controller, _ = build_curious_poppy(learner, PoppyTabletConfig(mode="dynamic", noise=None, tau_max=0.5))
+    simulator = Simulator(diagram)
+    period = 0.5 + 2 * 0.5
+    simulator.AdvanceTo(3 * period + 0.01)
+    held = controller.learner_state(controller.GetMyContextFromRoot(simulator.get_context()))
+    assert len(held.learner.memory) == 3  # three episodes ended, the fourth is under way
+    state = diagram.GetSubsystemByName("poppy_tablet").GetOutputPort("poppy.state")
+    assert np.all(np.isfinite(state.Eval(diagram.GetSubsystemByName("poppy_tablet").GetMyContextFromRoot(simulator.get_context()))))
