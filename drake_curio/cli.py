@@ -8,6 +8,7 @@
                                  [--seed S] [--out DIR] [--html]
     drake-curio run poppy-tablet --algorithm random|saggriac|imitation|sgim-actscl
                                  --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
+    drake-curio report DIR [DIR ...] [--out DIR]
 
 User mistakes (a wrong scene or camera name, a bad number) print one line to
 stderr and exit with status 2; no traceback.
@@ -77,7 +78,22 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--out", type=Path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
     run.add_argument("--html", action="store_true", help="also write a Meshcat replay of the first episodes")
     run.set_defaults(run=_run)
+
+    report = sub.add_parser("report", help="figures and one HTML page over run directories")
+    report.add_argument("dirs", nargs="+", type=Path)
+    report.add_argument("--out", type=Path, default=Path("out/report"))
+    report.set_defaults(run=_report)
     return parser
+
+
+def _report(args) -> int:
+    from drake_curio.runner.report import write_report
+
+    missing = [str(d) for d in args.dirs if not (d / "config.json").exists()]
+    if missing:
+        raise UsageError(f"not run directories (no config.json): {', '.join(missing)}")
+    print(write_report(args.dirs, args.out))
+    return 0
 
 
 EXPERIMENTS = ("poppy-tablet",)

@@ -84,3 +84,29 @@ def test_run_needs_a_positive_episode_count(capsys):
     with pytest.raises(SystemExit) as exit_:
         main(["run", "poppy-tablet", "--episodes", "0"])
     assert exit_.value.code == 2
+
+
+def test_run_algorithm_writes_config_log_and_evaluation_and_report_reads_them(tmp_path, capsys):
+    import csv
+    import json
+
+    dirs = []
+    for algorithm in ("random", "sgim-actscl"):
+        out = tmp_path / algorithm
+        assert main(["run", "poppy-tablet", "--algorithm", algorithm, "--episodes", "60", "--eval-every", "20",
+                     "--seed", "1", "--out", str(out)]) == 0
+        config = json.loads((out / "config.json").read_text())
+        assert config["learner"]["algorithm"] == algorithm and config["episodes"] == 60
+        rows = list(csv.DictReader(open(out / "evaluation.csv")))
+        assert [int(r["episode"]) for r in rows] == [0, 20, 40, 60]
+        assert float(rows[-1]["overall"]) <= float(rows[0]["overall"])  # an empty memory is the worst
+        records = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
+        assert len(records) == 60 and {"strategy", "task_space", "goal", "competence"} <= set(records[0])
+        dirs.append(str(out))
+    assert main(["run", "poppy-tablet", "--algorithm", "random", "--episodes", "5", "--out", dirs[0]]) == 2
+    assert main(["run", "poppy-tablet", "--algorithm", "greedy", "--episodes", "5", "--out", str(tmp_path / "g")]) == 2
+    assert "unknown algorithm 'greedy'" in capsys.readouterr().err
+    assert main(["report", *dirs, "--out", str(tmp_path / "report")]) == 0
+    page = (tmp_path / "report" / "report.html").read_text()
+    assert "sgim-actscl" in page and page.count("data:image/png;base64") == 5
+    assert main(["report", str(tmp_path / "nothing")]) == 2
