@@ -36,7 +36,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 from pathlib import Path
 
 import numpy as np
@@ -46,6 +45,7 @@ from pydrake.solvers import Solve
 from drake_curio.experiments.poppy_tablet import TIP_FRAME, TIP_RADIUS, PoppyTablet, PoppyTabletConfig
 from drake_curio.learning.dmp import DmpConfig, fit
 from drake_curio.learning.tablet import ActiveArea, Outcome
+from drake_curio.scenes.viewing import write_text
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 TEACHER_FILE, EVALUATION_FILE = "poppy_tablet_teacher.json", "poppy_tablet_evaluation.json"
@@ -105,7 +105,7 @@ def make_teacher(seed: int = 0) -> dict:
     demonstrator = PoppyTablet(demonstrator_cfg)
     area, space = nominal.area, nominal.space
     joint_offsets, base_offset = np.array(demonstrator_cfg.joint_offsets), np.array(demonstrator_cfg.base_offset)
-    R_AW = nominal._X_AW.rotation().matrix()
+    R_AW = nominal.world.X_WA.rotation().inverse().matrix()
     home = nominal.home
     demonstrations = []
     for target in targets():
@@ -166,13 +166,6 @@ def load(name: str) -> dict:
     return data
 
 
-def _write_json(path: Path, data: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=1) + "\n")
-    os.replace(tmp, path)
-
-
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=0, help="seed of the demonstrator robot's offsets")
@@ -180,8 +173,8 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
     teacher, evaluation = make_teacher(args.seed), make_evaluation()
     check_disjoint(evaluation, teacher)
-    _write_json(args.out / TEACHER_FILE, teacher)
-    _write_json(args.out / EVALUATION_FILE, evaluation)
+    write_text(args.out / TEACHER_FILE, json.dumps(teacher, indent=1) + "\n")
+    write_text(args.out / EVALUATION_FILE, json.dumps(evaluation, indent=1) + "\n")
     print(f"wrote {args.out / TEACHER_FILE} and {args.out / EVALUATION_FILE}")
 
 

@@ -106,12 +106,7 @@ def derivatives(config: DmpConfig, p: DmpParameters, x0, x, v, s):
 def step(config: DmpConfig, p: DmpParameters, x0, x, v, s, dt: float):
     """One step of length ``dt``: semi-implicit Euler on eqs. 1-2 and the exact
     phase decay of eq. 4.  Returns (x, v, s)."""
-    return step_arrays(config, p.tau, p.goal, p.weights, x0, x, v, s, dt)
-
-
-def step_arrays(config: DmpConfig, tau: float, goal, weights, x0, x, v, s: float, dt: float):
-    """:func:`step` on bare arrays (no :class:`DmpParameters` built), for
-    callers that step at 1 kHz."""
+    tau, goal, weights = p.tau, p.goal, p.weights
     psi = np.exp(-config.widths * (s - config.centres) ** 2)
     f = weights @ psi * (s / psi.sum())  # eq. 3
     K = config.stiffness

@@ -27,7 +27,7 @@ from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig
 from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
 from drake_curio.learning.tablet import TASK_SPACES, Outcome
 from drake_curio.runner.figures import save, touches_figure
-from drake_curio.runner.files import EpisodeLog, read_episodes, write_atomic
+from drake_curio.runner.files import EpisodeLog, write_atomic
 from drake_curio.runner.random_run import EPISODES_FILE, RunDirectoryInUse
 
 EVALUATION_FILE = "evaluation.csv"
@@ -95,7 +95,7 @@ def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, 
 
     evaluate(0)
     start = time.perf_counter()
-    touched = 0
+    touched, outcomes = 0, []
     with EpisodeLog(out / EPISODES_FILE) as log:
         for episode in range(episodes):
             began = time.perf_counter()
@@ -104,6 +104,7 @@ def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, 
             vectors = {space: outcome.task(space) for space in TASK_SPACES}
             value = learner.absorb(decision, vectors)
             touched += outcome.touched
+            outcomes.append(outcome.to_json())
             log.append({
                 "episode": episode,
                 "goal_episode": decision.goal_episode,
@@ -113,7 +114,7 @@ def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, 
                 "goal": None if decision.goal is None else np.round(decision.goal, 6).tolist(),
                 "demonstration": decision.demonstration,
                 "theta": np.round(decision.theta, 9).tolist(),
-                "outcome": outcome.to_json(),
+                "outcome": outcomes[-1],
                 "competence": None if value is None else round(value, 6),
                 "wall_seconds": round(time.perf_counter() - began, 6),
             })
@@ -122,7 +123,6 @@ def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, 
             if progress:
                 progress(episode + 1, episodes)
     seconds = time.perf_counter() - start
-    outcomes = [r["outcome"] for r in read_episodes(out / EPISODES_FILE)]
     figure = touches_figure(outcomes, world.area, f"{learner_config.algorithm} ({world_config.mode}): "
                                                   f"{touched} of {episodes} touched")
     files = [out / "config.json", out / EPISODES_FILE, out / EVALUATION_FILE, save(figure, out / "touches.png")]

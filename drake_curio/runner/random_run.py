@@ -12,7 +12,7 @@ import numpy as np
 
 from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig, write_replay
 from drake_curio.runner.figures import save, touches_figure
-from drake_curio.runner.files import EpisodeLog, read_episodes
+from drake_curio.runner.files import EpisodeLog
 
 EPISODES_FILE = "episodes.jsonl"
 REPLAY_EPISODES = 5
@@ -43,21 +43,21 @@ def run_random(config: PoppyTabletConfig, episodes: int, out: Path, html: bool =
     world = PoppyTablet(config)
     policies = np.random.default_rng([config.seed, 2])
     start = time.perf_counter()
-    thetas = []
+    thetas, outcomes = [], []
     with EpisodeLog(log_path) as log:
         for episode in range(episodes):
             theta = policies.uniform(size=world.space.dim)
             began = time.perf_counter()
-            outcome = world.execute(theta)
+            outcome = world.execute(theta).to_json()
+            outcomes.append(outcome)
             log.append({
                 "episode": episode,
                 "theta": np.round(theta, 9).tolist(),
-                "outcome": outcome.to_json(),
+                "outcome": outcome,
                 "wall_seconds": round(time.perf_counter() - began, 6),
             })
             thetas.append(theta)
     seconds = time.perf_counter() - start
-    outcomes = [record["outcome"] for record in read_episodes(log_path)]
     touched = sum(o["touched"] for o in outcomes)
     files = [log_path, save(touches_figure(outcomes, world.area, f"random policies ({config.mode}): "
                                            f"{touched} of {episodes} touched the tablet"), out / "touches.png")]
