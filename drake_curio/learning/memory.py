@@ -23,7 +23,7 @@ class IncrementalIndex:
     the cost per added point is O(log n) amortised and a query is a tree
     query plus at most a bounded fraction of brute force."""
 
-    def __init__(self, dim: int, min_tail: int = 64, rebuild_fraction: float = 0.25):
+    def __init__(self, dim: int, min_tail: int = 64, rebuild_fraction: float = 0.05):
         self.dim = dim
         self._points = np.empty((64, dim))
         self._ids = np.empty(64, dtype=np.int64)

@@ -15,6 +15,8 @@ optimisation (seed 003 Sec. III-B.2, used by seed 001's SAGG-RIAC strategy).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.optimize import minimize
 
@@ -54,14 +56,23 @@ def optimise_towards(model: LocalLinearModel, goal, radius: float = 0.05, maxfev
     """The policy near ``model.centre`` whose predicted outcome is closest to
     ``goal``: Nelder-Mead on ||M(theta) - goal||^2 plus a penalty outside the
     trust region and outside [0, 1]^dim; the result is clipped into [0, 1]."""
-    goal = np.asarray(goal, dtype=float)
     centre = model.centre
+    slope = model.coefficients[:-1]
+    offset = model.coefficients[-1] - np.asarray(goal, dtype=float)
 
     def objective(theta):
-        error = model.predict(theta) - goal
-        outside = max(np.linalg.norm(theta - centre) - radius, 0.0)
-        beyond = np.sum(np.clip(theta - 1.0, 0, None) + np.clip(-theta, 0, None))
-        return float(error @ error + 10.0 * (outside**2 + beyond**2))
+        # Evaluated ~maxfev times per execution: kept to a few array operations.
+        step = theta - centre
+        error = step @ slope + offset
+        value = float(error @ error)
+        outside = math.sqrt(float(step @ step)) - radius
+        if outside > 0.0:
+            value += 10.0 * outside * outside
+        excess = np.abs(theta - 0.5)
+        if excess.max() > 0.5:
+            beyond = float(np.sum(excess[excess > 0.5] - 0.5))
+            value += 10.0 * beyond * beyond
+        return value
 
     simplex = np.vstack([centre, centre + np.eye(len(centre)) * radius / 2])
     result = minimize(objective, centre, method="Nelder-Mead",
