@@ -8,6 +8,7 @@
                                  [--seed S] [--out DIR] [--html]
     drake-curio run poppy-tablet --algorithm random|saggriac|imitation|sgim-actscl
                                  --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
+                                 [--resume] [--checkpoint-every K] [--config FILE.json]
     drake-curio report DIR [DIR ...] [--out DIR]
 
 User mistakes (a wrong scene or camera name, a bad number) print one line to
@@ -77,6 +78,12 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--out", type=Path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
     run.add_argument("--html", action="store_true", help="also write a Meshcat replay of the first episodes")
+    run.add_argument("--resume", action="store_true",
+                     help="continue the run in --out from its checkpoint (start it if there is none)")
+    run.add_argument("--checkpoint-every", type=_positive_int, default=100,
+                     help="write the checkpoint every K episodes (default 100)")
+    run.add_argument("--config", type=Path, default=None,
+                     help='JSON file {"learner": {...}, "world": {...}} of parameters beyond the flags')
     run.set_defaults(run=_run)
 
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
@@ -127,31 +134,34 @@ def _choice(kind: str, value: str, allowed) -> None:
 
 
 def _run(args) -> int:
-    from drake_curio.experiments.poppy_tablet import MODES, PoppyTabletConfig
-    from drake_curio.runner.random_run import RunDirectoryInUse, run_random
-
-    from drake_curio.learning.sgim import ALGORITHMS, LearnerConfig
+    from drake_curio.experiments.poppy_tablet import MODES
+    from drake_curio.learning.sgim import ALGORITHMS
+    from drake_curio.runner.checkpoint import CheckpointError
+    from drake_curio.runner.config import ConfigError
     from drake_curio.runner.learning_run import run_learner
+    from drake_curio.runner.random_run import RunDirectoryInUse, run_random
 
     _choice("experiment", args.experiment, EXPERIMENTS)
     _choice("mode", args.mode, MODES)
     if args.algorithm is not None and args.policy is not None:
         raise UsageError("give --policy or --algorithm, not both")
-    world = PoppyTabletConfig(mode=args.mode, seed=args.seed)
     try:
         if args.algorithm is not None:
             _choice("algorithm", args.algorithm, ALGORITHMS)
+            world, learner = _configs(args)
             out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
-            summary = run_learner(world, LearnerConfig(algorithm=args.algorithm), args.episodes, out,
-                                  eval_every=args.eval_every, progress=_progress)
-            errors = ", ".join(f"{k} {v:.3f}" for k, v in summary.final_errors.items())
-            print(f"final mean distance to the evaluation sets: {errors}", file=sys.stderr)
-        else:
-            policy = args.policy or "random"
-            _choice("policy", policy, POLICIES)
-            out = args.out or Path("out") / f"{args.experiment}-{policy}-{args.mode}-s{args.seed}"
-            summary = run_random(world, args.episodes, out, html=args.html)
-    except RunDirectoryInUse as error:
+            summary = run_learner(world, learner, args.episodes, out, eval_every=args.eval_every,
+                                  progress=_progress, resume=args.resume, checkpoint_every=args.checkpoint_every)
+            _print_learning_summary(summary, out)
+            return 0
+        if args.resume or args.config:
+            raise UsageError("--resume and --config go with --algorithm")
+        policy = args.policy or "random"
+        _choice("policy", policy, POLICIES)
+        world, _ = _configs(args)
+        out = args.out or Path("out") / f"{args.experiment}-{policy}-{args.mode}-s{args.seed}"
+        summary = run_random(world, args.episodes, out, html=args.html)
+    except (RunDirectoryInUse, ConfigError, CheckpointError) as error:
         raise UsageError(str(error)) from None
     rate = summary.episodes / summary.seconds
     print(f"{summary.episodes} episodes in {summary.seconds:.1f} s ({rate:.0f}/s); "
@@ -159,6 +169,40 @@ def _run(args) -> int:
     for path in summary.files:
         print(f"  {path}")
     return 0
+
+
+def _configs(args):
+    """The world and learner configurations of the flags and ``--config``."""
+    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig
+    from drake_curio.learning.sgim import LearnerConfig
+    from drake_curio.runner.config import ConfigError, from_mapping, read_json
+
+    extra = read_json(args.config, "--config file") if args.config else {}
+    unknown = sorted(set(extra) - {"learner", "world"})
+    if unknown:
+        raise ConfigError(f"--config file {args.config}: unknown section {unknown[0]!r}; valid: learner, world")
+    for section, flag in (("world", "mode"), ("world", "seed"), ("learner", "algorithm")):
+        if flag in extra.get(section, {}):
+            raise ConfigError(f"--config file {args.config}: set {section}.{flag} with --{flag}")
+    world = from_mapping(PoppyTabletConfig, {**extra.get("world", {}), "mode": args.mode, "seed": args.seed}, "world")
+    learner = from_mapping(LearnerConfig, {**extra.get("learner", {}), "algorithm": args.algorithm or "random"},
+                           "learner")
+    return world, learner
+
+
+def _print_learning_summary(summary, out: Path) -> None:
+    """The one-screen summary at the end of a learning run."""
+    n = summary.episodes
+    began = "" if summary.resumed_at is None else f" (continued from execution {summary.resumed_at})"
+    print(f"{out}: {n} executions{began}, {summary.seconds:.1f} s here")
+    print(f"  touched the tablet  {summary.touched} ({100 * summary.touched / n:.1f} %)")
+    for title, counts in (("strategies", summary.strategies), ("task spaces", summary.task_spaces)):
+        shares = ", ".join(f"{k} {100 * v / n:.0f} %" for k, v in sorted(counts.items()))
+        print(f"  {title:18s}  {shares}")
+    errors = ", ".join(f"{k} {v:.4f}" for k, v in summary.final_errors.items())
+    print(f"  final distance      {errors}  (mean distance to the evaluation sets, seed 001 Fig. 5)")
+    for path in summary.files:
+        print(f"  {path}")
 
 
 def _positive_float(text: str) -> float:

@@ -110,3 +110,39 @@ def test_run_algorithm_writes_config_log_and_evaluation_and_report_reads_them(tm
     page = (tmp_path / "report" / "report.html").read_text()
     assert "sgim-actscl" in page and page.count("data:image/png;base64") == 5
     assert main(["report", str(tmp_path / "nothing")]) == 2
+
+
+@pytest.mark.parametrize("content, message", [
+    ('{"learner": {"p_rando": 0.1}}', "learner: unknown parameter 'p_rando'; valid: algorithm, executions_per_goal"),
+    ('{"learner": {"window": 2.5}}', "learner.window must be an integer, not 2.5"),
+    ('{"learner": {"p_random": 3}}', "learner: LearnerConfig.p_random=3.0; must be in [0, 1]"),
+    ('{"world": {"noise": {"execution_std": -1}}}', "world.noise: TabletNoise.execution_std=-1.0; must be >= 0"),
+    ('{"world": {"seed": 3}}', "set world.seed with --seed"),
+    ('{"teacher": {}}', "unknown section 'teacher'; valid: learner, world"),
+    ('[1, 2]', "must hold a JSON object, not list"),
+    ('{"learner": ', "is not valid JSON"),
+])
+def test_a_bad_config_file_is_one_line_and_exit_2(content, message, tmp_path, capsys):
+    config = tmp_path / "config.json"
+    config.write_text(content)
+    out = tmp_path / "run"
+    code = main(["run", "poppy-tablet", "--algorithm", "saggriac", "--episodes", "5", "--config", str(config),
+                 "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 2 and message in err and err.count("\n") == 1 and not out.exists()
+
+
+def test_a_config_file_sets_learner_and_world_parameters_and_resume_is_for_learners(tmp_path, capsys):
+    import json
+
+    config = tmp_path / "config.json"
+    config.write_text('{"learner": {"window": 10, "costs": {"autonomous": 1, "imitation": 3}}, "world": {"noise": null}}')
+    out = tmp_path / "run"
+    assert main(["run", "poppy-tablet", "--algorithm", "sgim-actscl", "--episodes", "12", "--config", str(config),
+                 "--out", str(out)]) == 0
+    stored = json.loads((out / "config.json").read_text())
+    assert stored["learner"]["window"] == 10 and stored["learner"]["costs"] == [["autonomous", 1.0], ["imitation", 3.0]]
+    assert stored["world"]["noise"] is None
+    assert "final distance" in capsys.readouterr().out
+    assert main(["run", "poppy-tablet", "--policy", "random", "--episodes", "5", "--resume", "--out", str(out)]) == 2
+    assert "--resume and --config go with --algorithm" in capsys.readouterr().err

@@ -182,6 +182,15 @@ class PoppyTablet:
     def home(self) -> np.ndarray:
         return self._x0.copy()
 
+    @property
+    def noise_state(self) -> dict:
+        """The state of the tablet-noise generator (JSON values, for checkpoints)."""
+        return self._rng.bit_generator.state
+
+    @noise_state.setter
+    def noise_state(self, state: dict) -> None:
+        self._rng.bit_generator.state = state
+
     def episode_duration(self, theta) -> float:
         return MOVEMENT_DURATION_IN_TAU * self.space.to_parameters(theta).tau
 

@@ -118,6 +118,40 @@ class EpisodicMemory:
     def thetas(self) -> np.ndarray:
         return self._thetas[: self._n]
 
+    def to_arrays(self) -> dict[str, np.ndarray]:
+        """The stored executions as arrays (for checkpoints): ``thetas`` (n,
+        policy dim) and per task space ``reached.<space>`` (n,) bool and
+        ``outcomes.<space>`` (n, dim), zero where nothing was reached."""
+        arrays = {"thetas": self.thetas.copy()}
+        for space, dim in self.task_dims.items():
+            index = self.outcomes[space]
+            reached = np.zeros(self._n, dtype=bool)
+            reached[index.ids] = True
+            vectors = np.zeros((self._n, dim))
+            vectors[index.ids] = index.points
+            arrays[f"reached.{space}"], arrays[f"outcomes.{space}"] = reached, vectors
+        return arrays
+
+    @staticmethod
+    def from_arrays(policy_dim: int, task_dims: dict[str, int], arrays) -> "EpisodicMemory":
+        """Inverse of :meth:`to_arrays`: the executions are added again in
+        their order, so the indexes are rebuilt at the same points as the
+        original's and answer every query identically."""
+        memory = EpisodicMemory(policy_dim, task_dims)
+        thetas = np.asarray(arrays["thetas"], dtype=float)
+        if thetas.ndim != 2 or thetas.shape[1] != policy_dim:
+            raise ValueError(f"memory arrays: thetas have shape {thetas.shape}, expected (n, {policy_dim})")
+        columns = {}
+        for space, dim in task_dims.items():
+            reached, vectors = np.asarray(arrays[f"reached.{space}"]), np.asarray(arrays[f"outcomes.{space}"])
+            if reached.shape != (len(thetas),) or vectors.shape != (len(thetas), dim):
+                raise ValueError(f"memory arrays: {space} has shapes {reached.shape}, {vectors.shape}; "
+                                 f"expected ({len(thetas)},), ({len(thetas)}, {dim})")
+            columns[space] = (reached, vectors)
+        for i, theta in enumerate(thetas):
+            memory.add(theta, {s: vectors[i] if reached[i] else None for s, (reached, vectors) in columns.items()})
+        return memory
+
     def outcome(self, space: str, ident: int) -> np.ndarray:
         """The outcome vector in ``space`` of stored execution ``ident``."""
         index = self.outcomes[space]

@@ -179,7 +179,7 @@ class Learner:
 
     def _episode(self, strategy, space, goal, demonstration=None) -> dict:
         return {"strategy": strategy, "space": space, "goal": goal, "demonstration": demonstration,
-                "done": 0, "best": None, "best_competence": WORST_COMPETENCE}
+                "done": 0, "best_competence": WORST_COMPETENCE}
 
     def _imitation_episode(self, space, demo: int) -> dict:
         self.demonstration_counts[demo] += 1
@@ -239,6 +239,48 @@ class Learner:
             if c["done"] >= self.config.executions_per_goal:
                 self.trees[decision.space].add(decision.goal, decision.strategy, c["best_competence"])
         return value
+
+    # -- state -------------------------------------------------------------------
+    def state(self) -> tuple[dict, dict[str, np.ndarray]]:
+        """Everything that changes while learning, as JSON values and numpy
+        arrays (a checkpoint writes both; no pickle): the random generator,
+        the goal episode under way, the demonstration counts, the region
+        trees, and the episodic memory's arrays."""
+        current = None
+        if self._current is not None:
+            c = self._current
+            current = {**c, "goal": None if c["goal"] is None else c["goal"].tolist()}
+        values = {
+            "algorithm": self.config.algorithm,
+            "policy_dim": self.policy_dim,
+            "task_dims": self.task_dims,
+            "rng": self.rng.bit_generator.state,
+            "goal_episodes": self.goal_episodes,
+            "demonstration_counts": self.demonstration_counts.tolist(),
+            "current": current,
+            "trees": {space: tree.to_json() for space, tree in self.trees.items()},
+        }
+        return values, self.memory.to_arrays()
+
+    def restore(self, values: dict, arrays) -> None:
+        """Continue from :meth:`state` (of a learner built with the same
+        config, dimensions and teacher); a ValueError names what does not match."""
+        mine = {"algorithm": self.config.algorithm, "policy_dim": self.policy_dim, "task_dims": self.task_dims}
+        for key, expected in mine.items():
+            if values[key] != expected:
+                raise ValueError(f"learner state: {key} is {values[key]!r}, this learner has {expected!r}")
+        if len(values["demonstration_counts"]) != len(self.demonstration_counts):
+            raise ValueError(f"learner state: {len(values['demonstration_counts'])} demonstration counts, "
+                             f"the teacher has {len(self.demonstration_counts)} demonstrations")
+        self.rng.bit_generator.state = values["rng"]
+        self.goal_episodes = int(values["goal_episodes"])
+        self.demonstration_counts = np.asarray(values["demonstration_counts"], dtype=int)
+        current = values["current"]
+        if current is not None:
+            current = {**current, "goal": None if current["goal"] is None else np.asarray(current["goal"], dtype=float)}
+        self._current = current
+        self.trees = {space: RegionTree.from_json(values["trees"][space]) for space in self.task_dims}
+        self.memory = EpisodicMemory.from_arrays(self.policy_dim, self.task_dims, arrays)
 
     # -- report ------------------------------------------------------------------
     def interest_map(self) -> dict:

@@ -45,6 +45,31 @@ def read_episodes(path: Path) -> list[dict]:
     return records
 
 
+def repair_log(path: Path) -> list[dict]:
+    """The records of an episode log about to be continued, with a torn last
+    line (the episode in flight when a run was killed) cut off the file, so
+    appending goes on at a line boundary.  A bad line before the last is not
+    a kill but damage: a ValueError names it and the file is left as it is."""
+    path = Path(path)
+    records, good_bytes = [], 0
+    with open(path, "rb") as file:
+        lines = file.readlines()
+    for number, line in enumerate(lines, start=1):
+        try:
+            if not line.endswith(b"\n"):
+                raise ValueError("no line end")
+            records.append(json.loads(line))
+        except ValueError:
+            if number < len(lines):
+                raise ValueError(f"{path} line {number} is damaged (not a JSON record)") from None
+            break
+        good_bytes += len(line)
+    if good_bytes < path.stat().st_size:
+        with open(path, "r+b") as file:
+            file.truncate(good_bytes)
+    return records
+
+
 def write_atomic(path: Path, data: bytes | str) -> None:
     """Write ``path`` through a temporary file and a rename: readers see the
     old or the new file, never half of one."""

@@ -1,14 +1,27 @@
 """``drake-curio run poppy-tablet --algorithm A``: one learner on the
 poppy-tablet world, into a run directory (seed 001 Sec. III-E).
 
-DIR/config.json     every parameter, the package version and git commit
+DIR/config.json     the run's parameters (experiment, episodes, eval_every,
+                    world, learner) and its provenance (package version, git
+                    commit)
 DIR/episodes.jsonl  one line per execution, appended and flushed as it ends:
                     goal episode, strategy, task space, goal, theta, outcome,
                     competence, wall seconds
 DIR/evaluation.csv  every ``eval_every`` executions the frozen learner's mean
                     distance to the 441/625/625 evaluation sets per task space
                     and overall (seed 001 Fig. 5); evaluating never changes it
+DIR/checkpoint.npz  every ``checkpoint_every`` executions and at the end, the
+                    learner, the world's noise generator and the run's
+                    counters (:mod:`.checkpoint`), written atomically
 DIR/touches.png     M_start and drawings of the whole run
+
+Resuming (``resume=True``) continues the run in DIR from its checkpoint (or
+from the start when it has none yet): the executions logged after the
+checkpoint are executed again, checked equal to their lines in the log and
+not written twice, so a run killed at any point loses at most the execution
+in flight and ends with the same files as a run never stopped.  ``resume``
+on a directory without a run starts one, so a job's command can always
+carry it.
 """
 
 from __future__ import annotations
@@ -17,6 +30,7 @@ import dataclasses as dc
 import json
 import subprocess
 import time
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -26,11 +40,16 @@ from drake_curio.experiments import poppy_tablet_data as data
 from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig
 from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
 from drake_curio.learning.tablet import TASK_SPACES, Outcome
+from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
+from drake_curio.runner.config import ConfigError, read_json
 from drake_curio.runner.figures import save, touches_figure
-from drake_curio.runner.files import EpisodeLog, write_atomic
+from drake_curio.runner.files import EpisodeLog, repair_log, write_atomic
 from drake_curio.runner.random_run import EPISODES_FILE, RunDirectoryInUse
 
+CONFIG_FILE = "config.json"
 EVALUATION_FILE = "evaluation.csv"
+RUN_KEYS = ("experiment", "episodes", "eval_every", "world", "learner")
+"""The keys of config.json that define a run (the others record provenance)."""
 
 
 def load_teacher() -> Teacher:
@@ -56,6 +75,37 @@ def _git_commit() -> str | None:
         return None
 
 
+def run_config(world: PoppyTabletConfig, learner: LearnerConfig, episodes: int, eval_every: int) -> dict:
+    """The run-defining part of config.json, as its JSON reads back."""
+    config = {"experiment": "poppy-tablet", "episodes": episodes, "eval_every": eval_every,
+              "world": dc.asdict(world), "learner": dc.asdict(learner)}
+    return json.loads(json.dumps(config))
+
+
+def read_run_config(out: Path) -> dict | None:
+    """The run-defining part of ``out``/config.json, None when there is none;
+    a ConfigError when the file is not a run configuration."""
+    path = Path(out) / CONFIG_FILE
+    if not path.exists():
+        return None
+    stored = read_json(path, "run configuration")
+    missing = [key for key in RUN_KEYS if key not in stored]
+    if missing:
+        raise ConfigError(f"run configuration {path} is malformed: no {', '.join(repr(k) for k in missing)}")
+    return {key: stored[key] for key in RUN_KEYS}
+
+
+def difference(stored, wanted, where: str = "") -> str | None:
+    """The first difference between two JSON values, as 'key: A there, B here'."""
+    if isinstance(stored, dict) and isinstance(wanted, dict):
+        for key in sorted(set(stored) | set(wanted)):
+            found = difference(stored.get(key), wanted.get(key), f"{where}.{key}" if where else key)
+            if found:
+                return found
+        return None
+    return None if stored == wanted else f"{where}: {stored!r} there, {wanted!r} asked"
+
+
 @dc.dataclass
 class LearningRunSummary:
     episodes: int
@@ -63,67 +113,123 @@ class LearningRunSummary:
     seconds: float
     final_errors: dict[str, float]
     files: list[Path]
+    strategies: dict[str, int]
+    task_spaces: dict[str, int]
+    resumed_at: int | None = None
+    """The execution the run continued from, None for a run started here."""
 
 
 def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, episodes: int, out: Path,
-                eval_every: int = 100, progress=None) -> LearningRunSummary:
+                eval_every: int = 100, progress=None, resume: bool = False,
+                checkpoint_every: int = 100) -> LearningRunSummary:
+    """Run (or with ``resume`` continue) one learner into ``out`` (module
+    docstring).  Refused before anything is written, with
+    :class:`RunDirectoryInUse`, :class:`ConfigError` or
+    :class:`CheckpointError`: a directory holding another experiment, a
+    run without ``resume``, a malformed config.json, a checkpoint that is
+    unreadable or of another run, a log that does not replay."""
     out = Path(out)
-    if (out / EPISODES_FILE).exists() or (out / "config.json").exists():
-        raise RunDirectoryInUse(f"{out} already holds a run; choose another --out")
-    config = {
-        "experiment": "poppy-tablet",
-        "episodes": episodes,
-        "eval_every": eval_every,
-        "world": dc.asdict(world_config),
-        "learner": dc.asdict(learner_config),
-        "version": drake_curio.__version__ if hasattr(drake_curio, "__version__") else None,
-        "commit": _git_commit(),
-    }
-    write_atomic(out / "config.json", json.dumps(config, indent=1, default=float) + "\n")
+    config = run_config(world_config, learner_config, episodes, eval_every)
+    stored = read_run_config(out)
+    log_path, checkpoint_path = out / EPISODES_FILE, out / CHECKPOINT_FILE
+    if stored is None:
+        if log_path.exists() or checkpoint_path.exists():
+            raise RunDirectoryInUse(f"{out} holds run files but no {CONFIG_FILE}; choose another --out")
+    elif found := difference(stored, config):
+        raise RunDirectoryInUse(f"{out} holds a different experiment ({found}); choose another --out")
+    elif not resume:
+        raise RunDirectoryInUse(f"{out} already holds this run; add --resume to continue it, or choose another --out")
+
     world = PoppyTablet(world_config)
-    teacher = load_teacher()
-    learner = Learner(learner_config, world.space.dim, TASK_SPACES, teacher, seed=world_config.seed)
+    learner = Learner(learner_config, world.space.dim, TASK_SPACES, load_teacher(), seed=world_config.seed)
+    key = fingerprint(config)
+    done, touched, rows = 0, 0, []
+    if stored is not None and checkpoint_path.exists():
+        meta, arrays = read_checkpoint(checkpoint_path, key)
+        try:
+            learner.restore(meta["learner"], arrays)
+            world.noise_state = meta["world_noise"]
+            done, touched, rows = int(meta["episodes_done"]), int(meta["touched"]), list(meta["evaluation"])
+        except (KeyError, TypeError, ValueError) as error:
+            raise CheckpointError(f"{checkpoint_path} does not fit this run ({type(error).__name__}: {error})") from None
+    logged = repair_log(log_path) if stored is not None and log_path.exists() else []
+    if len(logged) < done:
+        raise CheckpointError(f"{checkpoint_path} is at execution {done} but {log_path} holds {len(logged)}")
+    if stored is None:
+        provenance = {"version": getattr(drake_curio, "__version__", None), "commit": _git_commit()}
+        write_atomic(out / CONFIG_FILE, json.dumps({**config, **provenance}, indent=1) + "\n")
+
     sets = evaluation_sets()
     columns = ["episode", *TASK_SPACES, "overall"]
-    rows = [",".join(columns)]
 
     def evaluate(n):
         errors = learner.evaluate(sets)
-        rows.append(",".join([str(n)] + [f"{errors[c]:.6f}" for c in columns[1:]]))
-        write_atomic(out / EVALUATION_FILE, "\n".join(rows) + "\n")
-        return errors
+        rows.append([n] + [errors[c] for c in columns[1:]])
+        lines = [",".join(columns)] + [",".join([str(r[0])] + [f"{v:.6f}" for v in r[1:]]) for r in rows]
+        write_atomic(out / EVALUATION_FILE, "\n".join(lines) + "\n")
 
-    evaluate(0)
+    def checkpoint(n):
+        values, arrays = learner.state()
+        meta = {"fingerprint": key, "episodes_done": n, "touched": touched, "evaluation": rows,
+                "world_noise": world.noise_state, "learner": values}
+        write_checkpoint(checkpoint_path, meta, arrays)
+
+    if done == 0:
+        rows = []
+        evaluate(0)
+    choices = [(r["strategy"], r["task_space"]) for r in logged[:done]]
+    outcomes = [r["outcome"] for r in logged[:done]]
     start = time.perf_counter()
-    touched, outcomes = 0, []
-    with EpisodeLog(out / EPISODES_FILE) as log:
-        for episode in range(episodes):
-            began = time.perf_counter()
-            decision = learner.choose()
-            outcome = world.execute(decision.theta)
-            vectors = {space: outcome.task(space) for space in TASK_SPACES}
-            value = learner.absorb(decision, vectors)
-            touched += outcome.touched
-            outcomes.append(outcome.to_json())
-            log.append({
-                "episode": episode,
-                "goal_episode": decision.goal_episode,
-                "execution": decision.execution,
-                "strategy": decision.strategy,
-                "task_space": decision.space,
-                "goal": None if decision.goal is None else np.round(decision.goal, 6).tolist(),
-                "demonstration": decision.demonstration,
-                "theta": np.round(decision.theta, 9).tolist(),
-                "outcome": outcomes[-1],
-                "competence": None if value is None else round(value, 6),
-                "wall_seconds": round(time.perf_counter() - began, 6),
-            })
+    with EpisodeLog(log_path) as log:
+        for episode in range(done, episodes):
+            record = _execute(learner, world, episode)
+            touched += record["outcome"]["touched"]
+            outcomes.append(record["outcome"])
+            choices.append((record["strategy"], record["task_space"]))
+            if episode < len(logged):
+                _check_replay(logged[episode], record, log_path, episode)
+            else:
+                log.append(record)
             if (episode + 1) % eval_every == 0 or episode + 1 == episodes:
-                errors = evaluate(episode + 1)
+                evaluate(episode + 1)
+            if (episode + 1) % checkpoint_every == 0 or episode + 1 == episodes:
+                checkpoint(episode + 1)
             if progress:
                 progress(episode + 1, episodes)
     seconds = time.perf_counter() - start
     figure = touches_figure(outcomes, world.area, f"{learner_config.algorithm} ({world_config.mode}): "
                                                   f"{touched} of {episodes} touched")
-    files = [out / "config.json", out / EPISODES_FILE, out / EVALUATION_FILE, save(figure, out / "touches.png")]
-    return LearningRunSummary(episodes, touched, seconds, errors, files)
+    files = [out / CONFIG_FILE, log_path, out / EVALUATION_FILE, checkpoint_path, save(figure, out / "touches.png")]
+    final = dict(zip(columns[1:], rows[-1][1:]))
+    return LearningRunSummary(episodes, touched, seconds, final, files,
+                              dict(Counter(s for s, _ in choices)), dict(Counter(str(t) for _, t in choices)),
+                              resumed_at=done if stored is not None else None)
+
+
+def _execute(learner: Learner, world: PoppyTablet, episode: int) -> dict:
+    """One execution: choose, execute, absorb; its episodes.jsonl record."""
+    began = time.perf_counter()
+    decision = learner.choose()
+    outcome = world.execute(decision.theta)
+    value = learner.absorb(decision, {space: outcome.task(space) for space in TASK_SPACES})
+    return {
+        "episode": episode,
+        "goal_episode": decision.goal_episode,
+        "execution": decision.execution,
+        "strategy": decision.strategy,
+        "task_space": decision.space,
+        "goal": None if decision.goal is None else np.round(decision.goal, 6).tolist(),
+        "demonstration": decision.demonstration,
+        "theta": np.round(decision.theta, 9).tolist(),
+        "outcome": outcome.to_json(),
+        "competence": None if value is None else round(value, 6),
+        "wall_seconds": round(time.perf_counter() - began, 6),
+    }
+
+
+def _check_replay(logged: dict, record: dict, log_path: Path, episode: int) -> None:
+    replayed = json.loads(json.dumps(record))
+    for field, value in replayed.items():
+        if field != "wall_seconds" and logged.get(field) != value:
+            raise CheckpointError(f"{log_path} line {episode + 1} ({field}) differs from its execution again "
+                                  f"from the checkpoint; the run does not replay here, so it is not continued")

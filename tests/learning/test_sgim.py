@@ -82,3 +82,34 @@ def test_bad_configurations_are_refused():
         LearnerConfig(p_random=1.5)
     with pytest.raises(ValueError, match="needs a teacher"):
         Learner(LearnerConfig(algorithm="imitation"), 4, SPACES, None)
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_a_learner_restored_from_its_state_continues_exactly(algorithm):
+    """Stopped after 137 executions (inside a goal episode), serialised
+    through JSON and arrays, restored into a new learner: the next 80
+    decisions equal those of the learner that never stopped."""
+    import json
+
+    original, _ = run(algorithm, 137, seed=5)
+    values, arrays = original.state()
+    values = json.loads(json.dumps(values))
+    restored = Learner(LearnerConfig(algorithm=algorithm), 4, SPACES, teacher(), seed=999)
+    restored.restore(values, {k: v.copy() for k, v in arrays.items()})
+    for _ in range(80):
+        a, b = original.choose(), restored.choose()
+        np.testing.assert_array_equal(a.theta, b.theta)
+        assert (a.strategy, a.space, a.goal_episode, a.execution) == (b.strategy, b.space, b.goal_episode, b.execution)
+        original.absorb(a, toy(a.theta))
+        restored.absorb(b, toy(b.theta))
+    assert original.evaluate(EVAL) == restored.evaluate(EVAL)
+    assert original.interest_map() == restored.interest_map()
+
+
+def test_a_state_of_another_learner_is_refused():
+    values, arrays = run("saggriac", 20)[0].state()
+    with pytest.raises(ValueError, match="algorithm is 'saggriac'"):
+        Learner(LearnerConfig(algorithm="sgim-actscl"), 4, SPACES, teacher()).restore(values, arrays)
+    arrays["thetas"] = arrays["thetas"][:, :3]
+    with pytest.raises(ValueError, match="thetas have shape"):
+        Learner(LearnerConfig(algorithm="saggriac"), 4, SPACES, teacher()).restore(values, arrays)

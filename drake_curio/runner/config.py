@@ -1,0 +1,87 @@
+"""Run configurations: frozen dataclasses built from JSON mappings (a
+``--config`` file, a run directory's config.json), checked at the boundary.
+
+Every key must be a field of the dataclass and every value of the field's
+type (as its default has it); the dataclass's own ``__post_init__`` checks
+ranges.  Any mistake is a :class:`ConfigError` with one line naming the key.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import json
+from pathlib import Path
+
+
+class ConfigError(ValueError):
+    """A malformed configuration (one line naming the key and what is wrong)."""
+
+
+def from_mapping(cls, mapping, where: str):
+    """``cls(**mapping)`` with every key and value checked against ``cls``'s
+    fields and defaults; ``where`` names the mapping in messages."""
+    if not isinstance(mapping, dict):
+        raise ConfigError(f"{where} must be a mapping of parameters, not {type(mapping).__name__}")
+    defaults = cls()
+    names = [f.name for f in dc.fields(cls)]
+    for key in mapping:
+        if key not in names:
+            raise ConfigError(f"{where}: unknown parameter {key!r}; valid: {', '.join(names)}")
+    values = {key: _like(getattr(defaults, key), value, f"{where}.{key}") for key, value in mapping.items()}
+    try:
+        return cls(**values)
+    except (TypeError, ValueError) as error:
+        raise ConfigError(f"{where}: {error}") from None
+
+
+def _like(default, value, where: str):
+    """``value`` converted to the type of ``default``."""
+    if dc.is_dataclass(default) or (default is None and isinstance(value, dict)):
+        if value is None:
+            return None
+        return from_mapping(type(default), value, where)
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise ConfigError(f"{where} must be true or false, not {value!r}")
+        return value
+    if isinstance(default, int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{where} must be an integer, not {value!r}")
+        return value
+    if isinstance(default, float):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{where} must be a number, not {value!r}")
+        return float(value)
+    if isinstance(default, str):
+        if not isinstance(value, str):
+            raise ConfigError(f"{where} must be a string, not {value!r}")
+        return value
+    if isinstance(default, tuple):
+        if isinstance(value, dict) and default and isinstance(default[0], tuple):
+            value = list(value.items())  # {"name": x} for a tuple of (name, x) pairs
+        if not isinstance(value, (list, tuple)):
+            raise ConfigError(f"{where} must be a list, not {value!r}")
+        if default and isinstance(default[0], tuple):
+            return tuple(tuple(_like(d, v, where) for d, v in zip(default[0], _pair(item, where))) for item in value)
+        return tuple(_like(default[0] if default else value_item, value_item, where) for value_item in value)
+    return value
+
+
+def _pair(item, where):
+    if not isinstance(item, (list, tuple)) or len(item) != 2:
+        raise ConfigError(f"{where}: every entry must be a [name, value] pair, not {item!r}")
+    return item
+
+
+def read_json(path: Path, what: str) -> dict:
+    """A JSON object from ``path``; a ConfigError if it is not one."""
+    path = Path(path)
+    try:
+        value = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as error:
+        raise ConfigError(f"cannot read {what} {path}: {error.strerror}") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        raise ConfigError(f"{what} {path} is not valid JSON ({error})") from None
+    if not isinstance(value, dict):
+        raise ConfigError(f"{what} {path} must hold a JSON object, not {type(value).__name__}")
+    return value
