@@ -9,6 +9,8 @@
     drake-curio run poppy-tablet --algorithm random|saggriac|imitation|sgim-actscl
                                  --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
                                  [--resume] [--checkpoint-every K] [--config FILE.json]
+    drake-curio compare poppy-tablet [--algorithms all|A,B] [--seeds K] --episodes N [--jobs J]
+                                     [--mode M] [--eval-every K] [--config FILE] [--out DIR] [--plan]
     drake-curio report DIR [DIR ...] [--out DIR]
 
 User mistakes (a wrong scene or camera name, a bad number) print one line to
@@ -86,6 +88,19 @@ def _parser() -> argparse.ArgumentParser:
                      help='JSON file {"learner": {...}, "world": {...}} of parameters beyond the flags')
     run.set_defaults(run=_run)
 
+    compare = sub.add_parser("compare", help="run algorithms x seeds in parallel processes, then one report")
+    compare.add_argument("experiment", help="poppy-tablet")
+    compare.add_argument("--algorithms", default="all", help="comma-separated, or all (default)")
+    compare.add_argument("--seeds", type=_positive_int, default=2, help="seeds 0 .. K-1 (default 2)")
+    compare.add_argument("--episodes", type=_positive_int, required=True)
+    compare.add_argument("--jobs", type=_positive_int, default=1, help="parallel processes (default 1)")
+    compare.add_argument("--mode", default="kinematic", help="kinematic or dynamic")
+    compare.add_argument("--eval-every", type=_positive_int, default=100)
+    compare.add_argument("--config", type=Path, default=None, help="JSON parameters for every run (see run --config)")
+    compare.add_argument("--out", type=Path, default=None, help="default out/compare-<experiment>-<mode>")
+    compare.add_argument("--plan", action="store_true", help="only write OUT/jobs.json (for another executor)")
+    compare.set_defaults(run=_compare)
+
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
     report.add_argument("dirs", nargs="+", type=Path)
     report.add_argument("--out", type=Path, default=Path("out/report"))
@@ -101,6 +116,59 @@ def _report(args) -> int:
         raise UsageError(f"not run directories (no config.json): {', '.join(missing)}")
     print(write_report(args.dirs, args.out))
     return 0
+
+
+def _compare(args) -> int:
+    from drake_curio.experiments.poppy_tablet import MODES
+    from drake_curio.learning.sgim import ALGORITHMS
+    from drake_curio.runner import compare
+    from drake_curio.runner.config import ConfigError, read_json
+
+    _choice("experiment", args.experiment, EXPERIMENTS)
+    _choice("mode", args.mode, MODES)
+    algorithms = list(ALGORITHMS) if args.algorithms == "all" else args.algorithms.split(",")
+    for algorithm in algorithms:
+        _choice("algorithm", algorithm, ALGORITHMS)
+    if args.config is not None:
+        try:
+            read_json(args.config, "--config file")
+        except ConfigError as error:
+            raise UsageError(str(error)) from None
+    out = args.out or Path("out") / f"compare-{args.experiment}-{args.mode}"
+    jobs = compare.job_list(args.experiment, algorithms, range(args.seeds), args.episodes, out, args.mode,
+                            args.eval_every, args.config)
+    try:
+        plan = compare.write_jobs(out, jobs)
+    except compare.ComparisonInUse as error:
+        raise UsageError(str(error)) from None
+    print(f"{len(jobs)} jobs in {plan}")
+    if args.plan:
+        return 0
+    began = time.perf_counter()
+
+    def done(result, finished, total):
+        state = "done" if result.code == 0 else f"FAILED (exit {result.code}): {result.last_line}"
+        print(f"[{finished}/{total}] {result.job.name} {state} in {result.seconds:.0f} s", flush=True)
+
+    results = compare.run_jobs(jobs, args.jobs, out / "logs", done)
+    finished = [Path(r.job.out) for r in results if r.code == 0]
+    print(f"{len(finished)} of {len(jobs)} jobs finished in {time.perf_counter() - began:.0f} s with {args.jobs} processes")
+    if finished:
+        from drake_curio.runner.report import load_run, summary_table, write_report
+
+        page = write_report(finished, out / "report")
+        print(_table(summary_table([load_run(d) for d in finished])))
+        print(f"report: {page}")
+    return 0 if len(finished) == len(jobs) else 1
+
+
+def _table(rows: list[dict]) -> str:
+    """Rows of equal keys as an aligned text table."""
+    keys = list(rows[0])
+    widths = [max(len(k), *(len(str(r[k])) for r in rows)) for k in keys]
+    lines = ["  ".join(k.ljust(w) for k, w in zip(keys, widths))]
+    lines += ["  ".join(str(r[k]).ljust(w) for k, w in zip(keys, widths)) for r in rows]
+    return "\n".join(lines)
 
 
 EXPERIMENTS = ("poppy-tablet",)

@@ -1,0 +1,122 @@
+"""``drake-curio compare poppy-tablet``: a grid of learning runs (algorithms
+x seeds), run in parallel processes here, then one report.
+
+The grid is a list of :class:`Job`, each one ``drake-curio run`` command line
+writing its own run directory, and carrying ``--resume``: running a job
+again continues or leaves its run, whatever stopped it.  The list is written
+to ``OUT/jobs.json`` before anything runs, so another executor (a cluster
+engine's array job) can take the same commands unchanged; here
+:func:`run_jobs` gives them to a :class:`concurrent.futures.ProcessPoolExecutor`.
+
+OUT/jobs.json          the job list (schema ``drake-curio-jobs/1``)
+OUT/<job>/             each job's run directory (:mod:`.learning_run`)
+OUT/logs/<job>.txt     each job's terminal output, appended
+OUT/report/            the report over every finished job (:mod:`.report`)
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as futures
+import contextlib
+import dataclasses as dc
+import json
+import multiprocessing
+import time
+from pathlib import Path
+
+from drake_curio.runner.files import write_atomic
+
+JOBS_SCHEMA = "drake-curio-jobs/1"
+JOBS_FILE = "jobs.json"
+
+
+@dc.dataclass(frozen=True)
+class Job:
+    name: str
+    argv: tuple[str, ...]
+    """The whole command, program name first."""
+    out: str
+    """The job's run directory."""
+
+
+class ComparisonInUse(ValueError):
+    """OUT holds the job list of another comparison."""
+
+
+def job_list(experiment: str, algorithms, seeds, episodes: int, out: Path, mode: str = "kinematic",
+             eval_every: int = 100, config: Path | None = None) -> list[Job]:
+    out = Path(out).resolve()
+    jobs = []
+    for algorithm in algorithms:
+        for seed in seeds:
+            name = f"{algorithm}-s{seed}"
+            argv = ["drake-curio", "run", experiment, "--algorithm", algorithm, "--episodes", str(episodes),
+                    "--mode", mode, "--seed", str(seed), "--eval-every", str(eval_every), "--out", str(out / name)]
+            if config is not None:
+                argv += ["--config", str(Path(config).resolve())]
+            jobs.append(Job(name, tuple(argv + ["--resume"]), str(out / name)))
+    return jobs
+
+
+def write_jobs(out: Path, jobs: list[Job]) -> Path:
+    """``OUT/jobs.json``; a directory holding another job list is refused."""
+    path = Path(out) / JOBS_FILE
+    document = {"schema": JOBS_SCHEMA, "jobs": [dc.asdict(job) | {"argv": list(job.argv)} for job in jobs]}
+    if path.exists():
+        try:
+            stored = json.loads(path.read_text())
+        except (OSError, ValueError):
+            stored = None
+        if stored != document:
+            raise ComparisonInUse(f"{out} holds another comparison ({path}); choose another --out")
+        return path
+    write_atomic(path, json.dumps(document, indent=1) + "\n")
+    return path
+
+
+def read_jobs(path: Path) -> list[Job]:
+    document = json.loads(Path(path).read_text())
+    if document.get("schema") != JOBS_SCHEMA:
+        raise ValueError(f"{path} has schema {document.get('schema')!r}; this version reads {JOBS_SCHEMA!r}")
+    return [Job(j["name"], tuple(j["argv"]), j["out"]) for j in document["jobs"]]
+
+
+@dc.dataclass
+class JobResult:
+    job: Job
+    code: int
+    seconds: float
+    last_line: str
+
+
+def run_job(job: Job, log_dir: Path) -> JobResult:
+    """Run one job's command in this process, its output appended to
+    ``log_dir/<name>.txt``."""
+    from drake_curio.cli import main
+
+    log_dir.mkdir(parents=True, exist_ok=True)
+    log = log_dir / f"{job.name}.txt"
+    began = time.perf_counter()
+    with open(log, "a", encoding="utf-8") as file, contextlib.redirect_stdout(file), contextlib.redirect_stderr(file):
+        try:
+            code = main(list(job.argv[1:]))
+        except Exception as error:  # a failed job is reported, the others go on
+            print(f"{type(error).__name__}: {error}")
+            code = 1
+    lines = log.read_text(encoding="utf-8").strip().splitlines()
+    return JobResult(job, code, time.perf_counter() - began, lines[-1] if lines else "")
+
+
+def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None) -> list[JobResult]:
+    """Every job in ``workers`` processes (spawned, each imports Drake once);
+    ``done(result, finished, total)`` is called as each ends."""
+    results = []
+    context = multiprocessing.get_context("spawn")
+    with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
+        pending = [pool.submit(run_job, job, Path(log_dir)) for job in jobs]
+        for future in futures.as_completed(pending):
+            results.append(future.result())
+            if done:
+                done(results[-1], len(results), len(jobs))
+    order = {job.name: i for i, job in enumerate(jobs)}
+    return sorted(results, key=lambda r: order[r.job.name])
