@@ -1,6 +1,6 @@
 """``drake-curio report DIR [DIR ...]``: figures and one self-contained HTML
 page over run directories of ``drake-curio run --algorithm`` (seed 001
-Figs. 5, 7 and 8; runs of one algorithm with different seeds are pooled)."""
+Figs. 5-9; runs of one algorithm with different seeds are pooled)."""
 
 from __future__ import annotations
 
@@ -77,6 +77,63 @@ def share_figure(runs, field, algorithm="sgim-actscl", bins=10):
     return figure
 
 
+def reached_figure(runs, demonstrations=None):
+    """Seed 001 Fig. 6: per algorithm, the points M_start reached (Omega_1,
+    tablet coordinates in [0, 1]^2, every run pooled; the teacher's
+    demonstrated M_start as crosses) and the histogram of the lengths l
+    (Omega_3's last coordinate) of the drawings."""
+    groups = _by_algorithm(runs)
+    figure, axes = plt.subplots(len(groups), 2, figsize=(8, 2.6 * len(groups)), squeeze=False)
+    bins = np.linspace(0, 1, 21)
+    for row, (algorithm, group) in enumerate(groups.items()):
+        starts = np.array([e["outcome"]["omega1"] for run in group for e in run["episodes"] if e["outcome"]["touched"]])
+        lengths = [e["outcome"]["length"] for run in group for e in run["episodes"] if e["outcome"]["touched"]]
+        points, histogram = axes[row]
+        if len(starts):
+            points.plot(starts[:, 0], starts[:, 1], ".", ms=1.5, alpha=0.4, color="tab:blue")
+        if demonstrations is not None:
+            points.plot(demonstrations[:, 0], demonstrations[:, 1], "x", ms=5, color="tab:red", label="demonstrations")
+            points.legend(fontsize=7, loc="upper right")
+        points.set_xlim(0, 1)
+        points.set_ylim(0, 1)
+        points.set_title(f"{algorithm}: M_start reached ({len(starts)} touches, {len(group)} runs)", fontsize=9)
+        histogram.hist(lengths, bins=bins, color="tab:green")
+        histogram.set_yscale("log")
+        histogram.set_title(f"{algorithm}: length l of the drawings", fontsize=9)
+    axes[-1, 0].set_xlabel("tablet x (normalised)")
+    axes[-1, 1].set_xlabel("l (normalised by the tablet diagonal)")
+    figure.tight_layout()
+    return figure
+
+
+def pair_shares(run) -> dict[tuple[str, str], float]:
+    """Share of a run's executions per (strategy, task space) pair."""
+    pairs = [(e["strategy"], str(e["task_space"])) for e in run["episodes"]]
+    return {pair: pairs.count(pair) / len(pairs) for pair in set(pairs)}
+
+
+def synergy_figure(runs, algorithm="sgim-actscl"):
+    """Seed 001 Fig. 9: the share of executions of each strategy with each
+    task space over the whole run, mean and spread over the runs."""
+    group = _by_algorithm(runs).get(algorithm, [])
+    figure, axes = plt.subplots(figsize=(6.4, 3.5))
+    if not group:
+        return figure
+    shares = [pair_shares(run) for run in group]
+    strategies = sorted({s for share in shares for s, _ in share})
+    spaces = sorted({t for share in shares for _, t in share})
+    width = 0.8 / len(strategies)
+    for k, strategy in enumerate(strategies):
+        values = np.array([[share.get((strategy, space), 0.0) for space in spaces] for share in shares])
+        x = np.arange(len(spaces)) + (k - (len(strategies) - 1) / 2) * width
+        axes.bar(x, 100 * values.mean(axis=0), width, yerr=100 * values.std(axis=0), capsize=3, label=strategy)
+    axes.set_xticks(np.arange(len(spaces)), spaces)
+    axes.set_ylabel("% of executions")
+    axes.set_title(f"{algorithm}: strategy x task space over the whole run ({len(group)} runs)")
+    axes.legend(fontsize=8)
+    return figure
+
+
 def summary_table(runs) -> list[dict]:
     rows = []
     for algorithm, group in _by_algorithm(runs).items():
@@ -88,6 +145,12 @@ def summary_table(runs) -> list[dict]:
     return rows
 
 
+def _demonstrated_starts() -> np.ndarray:
+    from drake_curio.runner.learning_run import load_teacher
+
+    return np.array([d.outcome["omega1"] for d in load_teacher().demonstrations if d.outcome["omega1"] is not None])
+
+
 def write_report(directories, out: Path) -> Path:
     runs = [load_run(d) for d in directories]
     out = Path(out)
@@ -97,6 +160,8 @@ def write_report(directories, out: Path) -> Path:
         "error_omega3.png": error_figure(runs, "omega3"),
         "strategy_over_time.png": share_figure(runs, "strategy"),
         "task_space_over_time.png": share_figure(runs, "task_space"),
+        "reached_and_lengths.png": reached_figure(runs, _demonstrated_starts()),
+        "strategy_x_task_space.png": synergy_figure(runs),
     }
     paths = [save(figure, out / name) for name, figure in figures.items()]
     table = summary_table(runs)
