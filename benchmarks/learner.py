@@ -33,7 +33,7 @@ def filled(algorithm: str, n: int, rng) -> Learner:
 
 def main() -> None:
     rng = np.random.default_rng(0)
-    print(f"{'algorithm':12s} {'memory':>8s} {'ms per execution':>17s} {'copy ms':>8s}")
+    print(f"{'algorithm':12s} {'memory':>8s} {'ms per execution':>17s} {'copy ms (x2 per controller event)':>34s}")
     for algorithm in ("sgim-actscl", "saggriac"):
         for n in (1_000, 10_000, 100_000):
             learner = filled(algorithm, n, rng)
@@ -47,7 +47,7 @@ def main() -> None:
             start = time.perf_counter()
             copy.deepcopy(learner)
             copied = 1000 * (time.perf_counter() - start)
-            print(f"{algorithm:12s} {n:8d} {per:17.2f} {copied:8.1f}")
+            print(f"{algorithm:12s} {n:8d} {per:17.2f} {copied:34.1f}")
 
 
 if __name__ == "__main__":

@@ -6,6 +6,9 @@ Ports
                             :class:`~drake_curio.learning.tablet.Outcome`)
   output ``theta``          the policy of the current episode
   output ``episode_start``  when the current episode's movement begins
+  output ``decision``       the current episode's
+                            :class:`~drake_curio.learning.sgim.Decision`
+                            (strategy, task space, goal, theta), for loggers
 
 Every ``period`` seconds a periodic unrestricted update event ends one episode
 and begins the next (seed 000 Alg. IV.1, one loop iteration per event): it
@@ -21,9 +24,10 @@ trajectory source holds the home pose, so the PD-controlled arm returns home
 mechanism of the in-simulator loop.  The episode period must cover settle +
 the longest movement.
 
-The learner is abstract state, so Drake copies it before every event (the
-cost is measured in benchmarks/learner.py); everything that changes lives in
-the Context.
+The learner is abstract state, so Drake copies it (twice: into the update's
+scratch state and back) at every event; benchmarks/learner.py measures one
+copy.  Everything that changes lives in the Context, so a cloned Context is
+an independent learner.
 """
 
 from __future__ import annotations
@@ -57,6 +61,8 @@ class CuriosityController(LeafSystem):
         state_only = {self.xd_ticket()}
         self.DeclareVectorOutputPort("theta", self._dim, self._calc_theta, prerequisites_of_calc=state_only)
         self.DeclareVectorOutputPort("episode_start", 1, self._calc_start, prerequisites_of_calc=state_only)
+        self.DeclareAbstractOutputPort("decision", lambda: AbstractValue.Make(None), self._calc_decision,
+                                       prerequisites_of_calc={self.abstract_state_ticket(self._learner)})
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
 
     def learner_state(self, context) -> LearnerState:
@@ -76,3 +82,6 @@ class CuriosityController(LeafSystem):
 
     def _calc_start(self, context, output) -> None:
         output.SetFromVector([context.get_discrete_state(self._command).value()[-1]])
+
+    def _calc_decision(self, context, output) -> None:
+        output.set_value(self.learner_state(context).pending)

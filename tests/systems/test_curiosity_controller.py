@@ -27,6 +27,8 @@ def test_each_event_absorbs_the_outcome_and_outputs_the_next_policy():
     held = controller.learner_state(context)
     assert len(held.learner.memory) == 0 and held.pending is not None
     theta0 = controller.GetOutputPort("theta").Eval(context).copy()
+    decision = controller.GetOutputPort("decision").Eval(context)
+    assert decision.strategy == "random" and decision.goal_episode == 1 and decision.execution == 0
     np.testing.assert_array_equal(theta0, held.pending.theta)
     assert controller.GetOutputPort("episode_start").Eval(context)[0] == pytest.approx(SETTLE)
     simulator.AdvanceTo(PERIOD + 0.1)  # second event: the first episode's outcome is absorbed
@@ -35,6 +37,9 @@ def test_each_event_absorbs_the_outcome_and_outputs_the_next_policy():
     np.testing.assert_allclose(held.learner.memory.thetas[0], theta0)
     assert controller.GetOutputPort("episode_start").Eval(context)[0] == pytest.approx(PERIOD + SETTLE)
     assert not np.array_equal(controller.GetOutputPort("theta").Eval(context), theta0)
+    decision = controller.GetOutputPort("decision").Eval(context)
+    assert (decision.goal_episode, decision.execution) == (1, 1)  # executions_per_goal = 2
+    np.testing.assert_array_equal(decision.theta, controller.GetOutputPort("theta").Eval(context))
     controller.GetInputPort("outcome").FixValue(context, NO_TOUCH)
     simulator.AdvanceTo(2 * PERIOD + 0.1)
     memory = controller.learner_state(context).learner.memory
