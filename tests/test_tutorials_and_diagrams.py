@@ -9,12 +9,18 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
+WRITES = {
+    "01_load_look_picture.py": ("poppy-tablet.html", "poppy-tablet_tablet_camera.png"),
+    "02_curious_poppy.py": ("curious_poppy.html",),
+}
+
+
 @pytest.mark.parametrize("path", sorted((ROOT / "tutorials").glob("*.py")), ids=lambda p: p.name)
 def test_tutorial_runs(path, tmp_path, monkeypatch):
     monkeypatch.setenv("DRAKE_CURIO_OUT", str(tmp_path))
     runpy.run_path(str(path), run_name="__main__")
-    assert (tmp_path / "poppy-tablet.html").stat().st_size > 10_000
-    assert (tmp_path / "poppy-tablet_tablet_camera.png").exists()
+    for name in WRITES[path.name]:
+        assert (tmp_path / name).stat().st_size > 10_000
 
 
 @pytest.mark.parametrize(
@@ -28,3 +34,5 @@ def test_diagram_script_writes_graphviz(path, tmp_path, monkeypatch):
     assert len(written) == 1
     text = written[0].read_text()
     assert text.startswith("digraph") and "plant" in text and "scene_graph" in text
+    if path.name == "curious_poppy.py":
+        assert "curiosity" in text and "dmp" in text and "tablet" in text

@@ -31,6 +31,7 @@ import dataclasses as dc
 from pathlib import Path
 
 import numpy as np
+from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
 from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
@@ -150,6 +151,7 @@ def build_poppy_tablet_diagram(config: PoppyTabletConfig = PoppyTabletConfig(), 
     builder.ExportOutput(sensor.GetOutputPort("observables"), "observables")
     builder.ExportOutput(sensor.GetOutputPort("outcome"), "outcome")
     builder.ExportOutput(plant_station.GetOutputPort(f"{station.robot_name}.state"), f"{station.robot_name}.state")
+    builder.ExportOutput(plant_station.GetOutputPort("query_object"), "query_object")
     diagram = builder.Build()
     diagram.set_name("poppy_tablet")
     return PoppyTabletDiagram(diagram, station, source, sensor, space, X_WA)
@@ -246,7 +248,6 @@ def write_replay(world: PoppyTablet, thetas, html, meshcat=None) -> None:
     """A self-contained Meshcat page replaying the movements of ``thetas``
     one after the other (the kinematic mode's joint samples, so a dynamic
     run's replay shows the commanded movement)."""
-    from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
 
     from drake_curio.scenes.viewing import write_text
 
@@ -284,11 +285,12 @@ SETTLE = 0.5
 in-simulator learning loop."""
 
 
-def build_curious_poppy(learner, config: PoppyTabletConfig = PoppyTabletConfig(mode="dynamic")):
+def build_curious_poppy(learner, config: PoppyTabletConfig = PoppyTabletConfig(mode="dynamic"), meshcat=None):
     """The learning loop inside the Simulator: a
     :class:`~drake_curio.systems.curiosity_controller.CuriosityController`
     driving the poppy-tablet Diagram, one episode per period of SETTLE + the
-    longest movement (2 tau_max).  Returns (diagram, controller, world)."""
+    longest movement (2 tau_max); with ``meshcat``, a MeshcatVisualizer of
+    the illustration geometry.  Returns (diagram, controller, world)."""
     from drake_curio.systems.curiosity_controller import CuriosityController
 
     world = build_poppy_tablet_diagram(config)
@@ -299,6 +301,9 @@ def build_curious_poppy(learner, config: PoppyTabletConfig = PoppyTabletConfig(m
     builder.Connect(controller.GetOutputPort("theta"), poppy.GetInputPort("theta"))
     builder.Connect(controller.GetOutputPort("episode_start"), poppy.GetInputPort("episode_start"))
     builder.Connect(poppy.GetOutputPort("outcome"), controller.GetInputPort("outcome"))
+    if meshcat is not None:
+        MeshcatVisualizer.AddToBuilder(builder, poppy.GetOutputPort("query_object"), meshcat,
+                                       MeshcatVisualizerParams(role=Role.kIllustration))
     diagram = builder.Build()
     diagram.set_name("curious_poppy")
     return diagram, controller, world

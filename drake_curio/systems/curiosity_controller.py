@@ -53,7 +53,7 @@ class CuriosityController(LeafSystem):
         super().__init__()
         if not 0 <= settle < period:
             raise ValueError(f"CuriosityController: need 0 <= settle < period, got settle={settle}, period={period}")
-        self._settle, self._dim = settle, learner.policy_dim
+        self.period, self._settle, self._dim = period, settle, learner.policy_dim
         self._spaces = tuple(learner.task_dims)
         self._outcome_in = self.DeclareAbstractInputPort("outcome", AbstractValue.Make(NO_TOUCH))
         self._learner = self.DeclareAbstractState(Value[object](LearnerState(learner)))
