@@ -4,7 +4,8 @@ x seeds), run in parallel processes here, then one report.
 The grid is a list of :class:`Job`, each one ``drake-curio run`` command line
 writing its own run directory, and carrying ``--resume``: running a job
 again continues or leaves its run, whatever stopped it.  The list is written
-to ``OUT/jobs.json`` before anything runs, so another executor (a cluster
+to ``OUT/jobs.json`` before anything runs (a grid with more seeds or
+algorithms may later extend it in place), so another executor (a cluster
 engine's array job) can take the same commands unchanged; here
 :func:`run_jobs` gives them to a :class:`concurrent.futures.ProcessPoolExecutor`.
 
@@ -59,17 +60,21 @@ def job_list(experiment: str, algorithms, seeds, episodes: int, out: Path, mode:
 
 
 def write_jobs(out: Path, jobs: list[Job]) -> Path:
-    """``OUT/jobs.json``; a directory holding another job list is refused."""
+    """``OUT/jobs.json``.  A list that extends the stored one (more seeds or
+    algorithms, every stored job unchanged) replaces it; a directory holding
+    any other list is refused."""
     path = Path(out) / JOBS_FILE
     document = {"schema": JOBS_SCHEMA, "jobs": [dc.asdict(job) | {"argv": list(job.argv)} for job in jobs]}
     if path.exists():
         try:
             stored = json.loads(path.read_text())
-        except (OSError, ValueError):
-            stored = None
-        if stored != document:
+            kept = stored["schema"] == JOBS_SCHEMA and all(job in document["jobs"] for job in stored["jobs"])
+        except (OSError, ValueError, KeyError, TypeError):
+            kept = False
+        if not kept:
             raise ComparisonInUse(f"{out} holds another comparison ({path}); choose another --out")
-        return path
+        if stored == document:
+            return path
     write_atomic(path, json.dumps(document, indent=1) + "\n")
     return path
 

@@ -44,7 +44,8 @@ def error_figure(runs, column="overall"):
     for algorithm, group in _by_algorithm(runs).items():
         x = group[0]["evaluation"]["episode"]
         ys = np.array([run["evaluation"][column] for run in group if len(run["evaluation"][column]) == len(x)])
-        mean, std = ys.mean(axis=0), ys.std(axis=0)
+        mean = ys.mean(axis=0)
+        std = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(mean)
         axes.plot(x, mean, label=f"{algorithm} (n={len(ys)})")
         axes.fill_between(x, mean - std, mean + std, alpha=0.2)
     axes.set_yscale("log")
@@ -126,23 +127,70 @@ def synergy_figure(runs, algorithm="sgim-actscl"):
     for k, strategy in enumerate(strategies):
         values = np.array([[share.get((strategy, space), 0.0) for space in spaces] for share in shares])
         x = np.arange(len(spaces)) + (k - (len(strategies) - 1) / 2) * width
-        axes.bar(x, 100 * values.mean(axis=0), width, yerr=100 * values.std(axis=0), capsize=3, label=strategy)
+        mean, spread = values.mean(axis=0), values.std(axis=0, ddof=1) if len(values) > 1 else 0 * values[0]
+        axes.bar(x, 100 * mean, width, yerr=100 * np.array([np.minimum(spread, mean), spread]), capsize=3,
+                 label=strategy)
     axes.set_xticks(np.arange(len(spaces)), spaces)
-    axes.set_ylabel("% of executions")
+    axes.set_ylabel("% of executions (bars: std over runs)")
     axes.set_title(f"{algorithm}: strategy x task space over the whole run ({len(group)} runs)")
     axes.legend(fontsize=8)
     return figure
 
 
 def summary_table(runs) -> list[dict]:
+    """Per algorithm: final distances and the share of executions touching,
+    mean ± standard deviation over runs (ddof 1), and Welch's t-test p-value
+    of the final overall distance against the algorithm lowest on it."""
+    from scipy.stats import ttest_ind
+
+    groups = _by_algorithm(runs)
+    finals = {a: {k: np.array([run["evaluation"][k][-1] for run in group]) for k in ("omega1", "omega2", "omega3", "overall")}
+              for a, group in groups.items()}
+    lowest = min(finals, key=lambda a: finals[a]["overall"].mean())
     rows = []
-    for algorithm, group in _by_algorithm(runs).items():
-        final = {k: np.array([run["evaluation"][k][-1] for run in group]) for k in ("omega1", "omega2", "omega3", "overall")}
+    for algorithm, group in groups.items():
+        final = finals[algorithm]
         touched = np.array([np.mean([e["outcome"]["touched"] for e in run["episodes"]]) for run in group])
+        if algorithm == lowest:
+            p = "lowest"
+        elif min(len(final["overall"]), len(finals[lowest]["overall"])) < 2:
+            p = "-"
+        else:
+            p = f"{ttest_ind(final['overall'], finals[lowest]['overall'], equal_var=False).pvalue:.3f}"
         rows.append({"algorithm": algorithm, "runs": len(group),
-                     **{k: f"{v.mean():.4f} ± {v.std():.4f}" for k, v in final.items()},
-                     "touched": f"{100 * touched.mean():.1f} % ± {100 * touched.std():.1f}"})
+                     **{k: f"{v.mean():.4f} ± {_std(v):.4f}" for k, v in final.items()},
+                     "touched": f"{100 * touched.mean():.1f} % ± {100 * _std(touched):.1f}",
+                     "overall vs lowest (Welch p)": p})
     return rows
+
+
+def _std(values) -> float:
+    return float(np.std(values, ddof=1)) if len(values) > 1 else 0.0
+
+
+def share_table(runs, field: str, algorithm: str = "sgim-actscl", window: int = 500) -> list[dict]:
+    """Share of executions per value of ``field`` in consecutive windows of
+    ``window`` executions, pooled over the algorithm's runs (the numbers
+    behind Figs. 7 and 8)."""
+    group = _by_algorithm(runs).get(algorithm, [])
+    if not group:
+        return []
+    episodes = min(len(run["episodes"]) for run in group)
+    values = sorted({str(e[field]) for run in group for e in run["episodes"]})
+    rows = []
+    for a in range(0, episodes, window):
+        chosen = [str(e[field]) for run in group for e in run["episodes"][a : a + window]]
+        rows.append({"executions": f"{a}-{min(a + window, episodes)}",
+                     **{v: f"{100 * chosen.count(v) / len(chosen):.0f} %" for v in values}})
+    return rows
+
+
+def _html_table(rows: list[dict]) -> str:
+    if not rows:
+        return ""
+    head = "".join(f"<th>{html.escape(k)}</th>" for k in rows[0])
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in row.values()) + "</tr>" for row in rows)
+    return f"<table border=1><tr>{head}</tr>{body}</table>"
 
 
 def _demonstrated_starts() -> np.ndarray:
@@ -164,14 +212,13 @@ def write_report(directories, out: Path) -> Path:
         "strategy_x_task_space.png": synergy_figure(runs),
     }
     paths = [save(figure, out / name) for name, figure in figures.items()]
-    table = summary_table(runs)
-    head = "".join(f"<th>{html.escape(k)}</th>" for k in table[0])
-    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in row.values()) + "</tr>" for row in table)
     images = "".join(
         f'<h2>{html.escape(p.stem)}</h2><img src="data:image/png;base64,{base64.b64encode(p.read_bytes()).decode()}">'
         for p in paths
     )
+    choices = "".join(f"<h2>sgim-actscl: {field} per {500} executions</h2>{_html_table(share_table(runs, field))}"
+                      for field in ("strategy", "task_space") if share_table(runs, field))
     page = (f"<!doctype html><meta charset='utf-8'><title>drake-curio report</title>"
-            f"<h1>poppy-tablet: {len(runs)} runs</h1><table border=1><tr>{head}</tr>{body}</table>{images}")
+            f"<h1>poppy-tablet: {len(runs)} runs</h1>{_html_table(summary_table(runs))}{choices}{images}")
     write_atomic(out / "report.html", page)
     return out / "report.html"

@@ -14,6 +14,9 @@ def test_the_job_list_is_commands_with_resume_and_round_trips(tmp_path):
     path = write_jobs(tmp_path, jobs)
     assert read_jobs(path) == jobs
     assert write_jobs(tmp_path, jobs) == path  # the same list again is accepted
+    more = job_list("poppy-tablet", ["saggriac", "imitation"], range(5), 50, tmp_path, "dynamic", 10)
+    write_jobs(tmp_path, more)  # more seeds extend the grid
+    assert read_jobs(path) == more
 
 
 def test_a_job_run_twice_continues_rather_than_repeats(tmp_path):
