@@ -207,7 +207,8 @@ def _run(args) -> int:
     from drake_curio.runner.checkpoint import CheckpointError
     from drake_curio.runner.config import ConfigError
     from drake_curio.runner.learning_run import run_learner
-    from drake_curio.runner.random_run import RunDirectoryInUse, run_random
+    from drake_curio.runner.files import RunDirectoryInUse
+    from drake_curio.runner.random_run import run_random
 
     _choice("experiment", args.experiment, EXPERIMENTS)
     _choice("mode", args.mode, MODES)

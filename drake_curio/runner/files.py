@@ -2,9 +2,36 @@
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import json
 import os
 from pathlib import Path
+
+LOCK_FILE = ".lock"
+
+
+class RunDirectoryInUse(ValueError):
+    """A run directory that may not be written: it holds another run, or
+    another process is writing it."""
+
+
+@contextlib.contextmanager
+def locked(directory: Path):
+    """Hold an exclusive advisory lock (flock) on ``directory``/.lock while
+    writing a run, so two processes never write one directory; the second
+    gets :class:`RunDirectoryInUse` at once.  The lock goes with the process."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    with open(directory / LOCK_FILE, "a") as handle:
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise RunDirectoryInUse(f"{directory} is being written by another process") from None
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
 
 
 class EpisodeLog:

@@ -43,8 +43,8 @@ from drake_curio.learning.tablet import TASK_SPACES, Outcome
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
 from drake_curio.runner.config import ConfigError, read_json
 from drake_curio.runner.figures import save, touches_figure
-from drake_curio.runner.files import EpisodeLog, repair_log, write_atomic
-from drake_curio.runner.random_run import EPISODES_FILE, RunDirectoryInUse
+from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked, repair_log, write_atomic
+from drake_curio.runner.random_run import EPISODES_FILE
 
 CONFIG_FILE = "config.json"
 EVALUATION_FILE = "evaluation.csv"
@@ -127,8 +127,14 @@ def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, 
     :class:`RunDirectoryInUse`, :class:`ConfigError` or
     :class:`CheckpointError`: a directory holding another experiment, a
     run without ``resume``, a malformed config.json, a checkpoint that is
-    unreadable or of another run, a log that does not replay."""
-    out = Path(out)
+    unreadable or of another run, a log that does not replay, a directory
+    another process is writing."""
+    with locked(out):
+        return _run_learner(world_config, learner_config, episodes, Path(out), eval_every, progress, resume,
+                            checkpoint_every)
+
+
+def _run_learner(world_config, learner_config, episodes, out, eval_every, progress, resume, checkpoint_every):
     config = run_config(world_config, learner_config, episodes, eval_every)
     stored = read_run_config(out)
     log_path, checkpoint_path = out / EPISODES_FILE, out / CHECKPOINT_FILE

@@ -12,14 +12,10 @@ import numpy as np
 
 from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig, write_replay
 from drake_curio.runner.figures import save, touches_figure
-from drake_curio.runner.files import EpisodeLog
+from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse
 
 EPISODES_FILE = "episodes.jsonl"
 REPLAY_EPISODES = 5
-
-
-class RunDirectoryInUse(ValueError):
-    pass
 
 
 @dc.dataclass

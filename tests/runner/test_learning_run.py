@@ -15,7 +15,7 @@ from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner.checkpoint import SCHEMA, CheckpointError, write_checkpoint
 from drake_curio.runner.config import ConfigError
 from drake_curio.runner.learning_run import run_learner
-from drake_curio.runner.random_run import RunDirectoryInUse
+from drake_curio.runner.files import RunDirectoryInUse, locked
 
 EPISODES = 150
 WORLD, LEARNER = PoppyTabletConfig(seed=4), LearnerConfig(algorithm="sgim-actscl")
@@ -130,3 +130,11 @@ def test_a_malformed_config_json_is_refused(whole, tmp_path):
     (out / "config.json").write_text(json.dumps({"experiment": "poppy-tablet"}))
     with pytest.raises(ConfigError, match="malformed: no 'episodes', 'eval_every', 'world', 'learner'"):
         run(out, resume=True)
+
+
+def test_a_directory_another_process_is_writing_is_refused(tmp_path):
+    out = tmp_path / "run"
+    with locked(out):  # as a second process would hold it
+        with pytest.raises(RunDirectoryInUse, match="being written by another process"):
+            run(out, resume=True)
+    assert [p.name for p in out.iterdir()] == [".lock"]
