@@ -78,6 +78,9 @@ def share_figure(runs, field, algorithm="sgim-actscl", bins=10):
     return figure
 
 
+SCATTER_POINTS = 4000
+
+
 def reached_figure(runs, demonstrations=None):
     """Seed 001 Fig. 6: per algorithm, the points M_start reached (Omega_1,
     tablet coordinates in [0, 1]^2, every run pooled; the teacher's
@@ -90,14 +93,17 @@ def reached_figure(runs, demonstrations=None):
         starts = np.array([e["outcome"]["omega1"] for run in group for e in run["episodes"] if e["outcome"]["touched"]])
         lengths = [e["outcome"]["length"] for run in group for e in run["episodes"] if e["outcome"]["touched"]]
         points, histogram = axes[row]
-        if len(starts):
-            points.plot(starts[:, 0], starts[:, 1], ".", ms=1.5, alpha=0.4, color="tab:blue")
+        shown = starts
+        if len(starts) > SCATTER_POINTS:  # a fixed subset keeps the PNG small; the histogram uses them all
+            shown = starts[np.random.default_rng(0).choice(len(starts), SCATTER_POINTS, replace=False)]
+        if len(shown):
+            points.plot(shown[:, 0], shown[:, 1], ".", ms=1.5, alpha=0.4, color="tab:blue")
         if demonstrations is not None:
             points.plot(demonstrations[:, 0], demonstrations[:, 1], "x", ms=5, color="tab:red", label="demonstrations")
             points.legend(fontsize=7, loc="upper right")
         points.set_xlim(0, 1)
         points.set_ylim(0, 1)
-        points.set_title(f"{algorithm}: M_start reached ({len(starts)} touches, {len(group)} runs)", fontsize=9)
+        points.set_title(f"{algorithm}: M_start of {len(shown)} of {len(starts)} touches ({len(group)} runs)", fontsize=9)
         histogram.hist(lengths, bins=bins, color="tab:green")
         histogram.set_yscale("log")
         histogram.set_title(f"{algorithm}: length l of the drawings", fontsize=9)
