@@ -37,10 +37,18 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is None:
         parser.print_help()
         return EXIT_USAGE
+    from drake_curio.runner.config import ConfigError
+    from drake_curio.runner.files import RunFileError
+
     try:
         return args.run(args)
-    except UsageError as error:
+    except (UsageError, ConfigError, RunFileError) as error:
         print(f"drake-curio: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except OSError as error:  # a path that cannot be read or written: the user's to fix
+        if error.filename is None:
+            raise
+        print(f"drake-curio: cannot use {error.filename}: {error.strerror}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
@@ -77,7 +85,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--eval-every", type=_positive_int, default=100, help="evaluate every K episodes (default 100)")
     run.add_argument("--episodes", type=_positive_int, required=True)
     run.add_argument("--mode", default="kinematic", help="kinematic (forward kinematics) or dynamic (full simulation)")
-    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--seed", type=_nonnegative_int, default=0)
     run.add_argument("--out", type=Path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
     run.add_argument("--html", action="store_true", help="also write a Meshcat replay of the first episodes")
     run.add_argument("--resume", action="store_true",
@@ -111,9 +119,6 @@ def _parser() -> argparse.ArgumentParser:
 def _report(args) -> int:
     from drake_curio.runner.report import write_report
 
-    missing = [str(d) for d in args.dirs if not (d / "config.json").exists()]
-    if missing:
-        raise UsageError(f"not run directories (no config.json): {', '.join(missing)}")
     print(write_report(args.dirs, args.out))
     return 0
 
@@ -122,25 +127,20 @@ def _compare(args) -> int:
     from drake_curio.experiments.poppy_tablet import MODES
     from drake_curio.learning.sgim import ALGORITHMS
     from drake_curio.runner import compare
-    from drake_curio.runner.config import ConfigError, read_json
 
     _choice("experiment", args.experiment, EXPERIMENTS)
     _choice("mode", args.mode, MODES)
     algorithms = list(ALGORITHMS) if args.algorithms == "all" else args.algorithms.split(",")
     for algorithm in algorithms:
         _choice("algorithm", algorithm, ALGORITHMS)
-    if args.config is not None:
-        try:
-            read_json(args.config, "--config file")
-        except ConfigError as error:
-            raise UsageError(str(error)) from None
+    if len(set(algorithms)) < len(algorithms):
+        raise UsageError(f"--algorithms lists an algorithm twice: {args.algorithms}")
+    for algorithm in algorithms:  # every run's parameters are checked before the plan is written
+        _configs(argparse.Namespace(config=args.config, mode=args.mode, seed=0, algorithm=algorithm))
     out = args.out or Path("out") / f"compare-{args.experiment}-{args.mode}"
     jobs = compare.job_list(args.experiment, algorithms, range(args.seeds), args.episodes, out, args.mode,
                             args.eval_every, args.config)
-    try:
-        plan = compare.write_jobs(out, jobs)
-    except compare.ComparisonInUse as error:
-        raise UsageError(str(error)) from None
+    plan = compare.write_jobs(out, jobs)
     print(f"{len(jobs)} jobs in {plan}")
     if args.plan:
         return 0
@@ -175,14 +175,22 @@ EXPERIMENTS = ("poppy-tablet",)
 POLICIES = ("random",)
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
-    return value
+def _integer(minimum: int):
+    """An argparse type: an integer >= ``minimum``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {text}")
+        return value
+
+    return parse
+
+
+_positive_int, _nonnegative_int = _integer(1), _integer(0)
 
 
 def _progress(done: int, total: int) -> None:
@@ -204,34 +212,28 @@ def _choice(kind: str, value: str, allowed) -> None:
 def _run(args) -> int:
     from drake_curio.experiments.poppy_tablet import MODES
     from drake_curio.learning.sgim import ALGORITHMS
-    from drake_curio.runner.checkpoint import CheckpointError
-    from drake_curio.runner.config import ConfigError
     from drake_curio.runner.learning_run import run_learner
-    from drake_curio.runner.files import RunDirectoryInUse
     from drake_curio.runner.random_run import run_random
 
     _choice("experiment", args.experiment, EXPERIMENTS)
     _choice("mode", args.mode, MODES)
     if args.algorithm is not None and args.policy is not None:
         raise UsageError("give --policy or --algorithm, not both")
-    try:
-        if args.algorithm is not None:
-            _choice("algorithm", args.algorithm, ALGORITHMS)
-            world, learner = _configs(args)
-            out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
-            summary = run_learner(world, learner, args.episodes, out, eval_every=args.eval_every,
-                                  progress=_progress, resume=args.resume, checkpoint_every=args.checkpoint_every)
-            _print_learning_summary(summary, out)
-            return 0
-        if args.resume or args.config:
-            raise UsageError("--resume and --config go with --algorithm")
-        policy = args.policy or "random"
-        _choice("policy", policy, POLICIES)
-        world, _ = _configs(args)
-        out = args.out or Path("out") / f"{args.experiment}-{policy}-{args.mode}-s{args.seed}"
-        summary = run_random(world, args.episodes, out, html=args.html)
-    except (RunDirectoryInUse, ConfigError, CheckpointError) as error:
-        raise UsageError(str(error)) from None
+    if args.algorithm is not None:
+        _choice("algorithm", args.algorithm, ALGORITHMS)
+        world, learner = _configs(args)
+        out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
+        summary = run_learner(world, learner, args.episodes, out, eval_every=args.eval_every,
+                              progress=_progress, resume=args.resume, checkpoint_every=args.checkpoint_every)
+        _print_learning_summary(summary, out)
+        return 0
+    if args.resume or args.config:
+        raise UsageError("--resume and --config go with --algorithm")
+    policy = args.policy or "random"
+    _choice("policy", policy, POLICIES)
+    world, _ = _configs(args)
+    out = args.out or Path("out") / f"{args.experiment}-{policy}-{args.mode}-s{args.seed}"
+    summary = run_random(world, args.episodes, out, html=args.html)
     rate = summary.episodes / summary.seconds
     print(f"{summary.episodes} episodes in {summary.seconds:.1f} s ({rate:.0f}/s); "
           f"{summary.touched} touched the tablet ({100 * summary.touched / summary.episodes:.1f}%)")
@@ -250,8 +252,12 @@ def _configs(args):
     unknown = sorted(set(extra) - {"learner", "world"})
     if unknown:
         raise ConfigError(f"--config file {args.config}: unknown section {unknown[0]!r}; valid: learner, world")
+    for section in ("learner", "world"):
+        if not isinstance(extra.setdefault(section, {}), dict):
+            raise ConfigError(f"--config file {args.config}: {section} must be a mapping of parameters, "
+                              f"not {type(extra[section]).__name__}")
     for section, flag in (("world", "mode"), ("world", "seed"), ("learner", "algorithm")):
-        if flag in extra.get(section, {}):
+        if flag in extra[section]:
             raise ConfigError(f"--config file {args.config}: set {section}.{flag} with --{flag}")
     world = from_mapping(PoppyTabletConfig, {**extra.get("world", {}), "mode": args.mode, "seed": args.seed}, "world")
     learner = from_mapping(LearnerConfig, {**extra.get("learner", {}), "algorithm": args.algorithm or "random"},

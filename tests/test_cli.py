@@ -121,6 +121,11 @@ def test_run_algorithm_writes_config_log_and_evaluation_and_report_reads_them(tm
     ('{"teacher": {}}', "unknown section 'teacher'; valid: learner, world"),
     ('[1, 2]', "must hold a JSON object, not list"),
     ('{"learner": ', "is not valid JSON"),
+    ('{"world": 5}', "world must be a mapping of parameters, not int"),
+    ('{"learner": {"window": 1}}', "window=1 must be >= 2"),
+    ('{"learner": {"imitation_std": -0.1}}', "need imitation_std >= 0 (got -0.1)"),
+    ('{"learner": {"costs": {"autonomus": 2}}}', "costs names 'autonomus', not a strategy"),
+    ('{"world": {"tau_min": 2.0}}', "need 0 < tau_min <= tau_max"),
 ])
 def test_a_bad_config_file_is_one_line_and_exit_2(content, message, tmp_path, capsys):
     config = tmp_path / "config.json"
@@ -146,3 +151,39 @@ def test_a_config_file_sets_learner_and_world_parameters_and_resume_is_for_learn
     assert "final distance" in capsys.readouterr().out
     assert main(["run", "poppy-tablet", "--policy", "random", "--episodes", "5", "--resume", "--out", str(out)]) == 2
     assert "--resume and --config go with --algorithm" in capsys.readouterr().err
+
+
+def test_paths_and_seeds_the_user_gave_wrong_are_one_line(tmp_path, capsys):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a directory")
+    assert main(["run", "poppy-tablet", "--algorithm", "random", "--episodes", "3", "--out", str(blocker)]) == 2
+    err = capsys.readouterr().err
+    assert f"cannot use {blocker}" in err and err.count("\n") == 1
+    with pytest.raises(SystemExit) as exit_:
+        main(["run", "poppy-tablet", "--algorithm", "random", "--episodes", "3", "--seed", "-1"])
+    assert exit_.value.code == 2 and "must be >= 0" in capsys.readouterr().err
+
+
+def test_compare_checks_everything_before_writing_its_plan(tmp_path, capsys):
+    out = tmp_path / "grid"
+    assert main(["compare", "poppy-tablet", "--algorithms", "random,random", "--episodes", "5", "--out", str(out)]) == 2
+    assert "lists an algorithm twice" in capsys.readouterr().err
+    config = tmp_path / "bad.json"
+    config.write_text('{"learner": {"p_rando": 1}}')
+    assert main(["compare", "poppy-tablet", "--episodes", "5", "--config", str(config), "--out", str(out)]) == 2
+    assert "unknown parameter 'p_rando'" in capsys.readouterr().err and not out.exists()
+
+
+def test_report_refuses_an_unfinished_run(tmp_path, capsys):
+    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig
+    from drake_curio.learning.sgim import LearnerConfig
+    from drake_curio.runner.learning_run import run_learner
+
+    def stop(done, total):
+        if done == 7:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_learner(PoppyTabletConfig(), LearnerConfig(algorithm="random"), 20, tmp_path / "run", progress=stop)
+    assert main(["report", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 2
+    assert "is not a finished run (7 of 20 executions logged" in capsys.readouterr().err

@@ -86,6 +86,11 @@ class PoppyTabletConfig:
                 raise ValueError(f"PoppyTabletConfig.{name}={getattr(self, name)}; must be > 0")
         if not self.sample_period >= self.dmp_dt:
             raise ValueError(f"PoppyTabletConfig.sample_period={self.sample_period} must be >= dmp_dt={self.dmp_dt}")
+        if not 0 < self.tau_min <= self.tau_max or not self.weight_max > 0:
+            raise ValueError(f"PoppyTabletConfig: need 0 < tau_min <= tau_max and weight_max > 0, got tau_min="
+                             f"{self.tau_min}, tau_max={self.tau_max}, weight_max={self.weight_max}")
+        if self.seed < 0:
+            raise ValueError(f"PoppyTabletConfig.seed={self.seed}; must be >= 0")
 
 
 @dc.dataclass

@@ -83,8 +83,17 @@ class LearnerConfig:
         for name in ("p_random", "p_lowest", "p_global"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ValueError(f"LearnerConfig.{name}={getattr(self, name)}; must be in [0, 1]")
-        if any(cost <= 0 for _, cost in self.costs):
-            raise ValueError(f"LearnerConfig.costs={self.costs}; every cost must be > 0")
+        if self.window < 2 or self.max_goals < 4:
+            raise ValueError(f"LearnerConfig: window={self.window} must be >= 2 and max_goals={self.max_goals} >= 4")
+        if not self.imitation_std >= 0 or not self.trust_radius > 0 or self.nelder_mead_evaluations < 1:
+            raise ValueError(f"LearnerConfig: need imitation_std >= 0 (got {self.imitation_std}), trust_radius > 0 "
+                             f"(got {self.trust_radius}), nelder_mead_evaluations >= 1 (got {self.nelder_mead_evaluations})")
+        known = sorted({s for group in STRATEGIES.values() for s in group})
+        for strategy, cost in self.costs:
+            if strategy not in known:
+                raise ValueError(f"LearnerConfig.costs names {strategy!r}, not a strategy; strategies: {', '.join(known)}")
+            if not cost > 0:
+                raise ValueError(f"LearnerConfig.costs: the cost of {strategy} is {cost}; every cost must be > 0")
 
     @property
     def strategies(self) -> tuple[str, ...]:
@@ -137,7 +146,7 @@ class Learner:
     """The common interface: :meth:`choose`, :meth:`absorb`, :meth:`interest_map`."""
 
     def __init__(self, config: LearnerConfig, policy_dim: int, task_dims: dict[str, int],
-                 teacher: Teacher | None = None, seed: int = 0):
+                 teacher: Teacher | None = None, seed: int | tuple[int, ...] = 0):
         if "imitation" in config.strategies and teacher is None:
             raise ValueError(f"algorithm {config.algorithm!r} needs a teacher")
         self.config, self.policy_dim, self.task_dims, self.teacher = config, policy_dim, dict(task_dims), teacher

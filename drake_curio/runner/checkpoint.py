@@ -19,13 +19,13 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.runner.files import write_atomic
+from drake_curio.runner.files import RunFileError, write_atomic
 
 SCHEMA = "drake-curio-checkpoint/1"
 CHECKPOINT_FILE = "checkpoint.npz"
 
 
-class CheckpointError(ValueError):
+class CheckpointError(RunFileError):
     """A checkpoint that cannot be continued from (one line: file and reason)."""
 
 
@@ -48,7 +48,10 @@ def read_checkpoint(path: Path, expected_fingerprint: str) -> tuple[dict, dict[s
     configuration has ``expected_fingerprint``."""
     path = Path(path)
     try:
-        with np.load(path, allow_pickle=False) as stored:
+        stored = np.load(path, allow_pickle=False)
+        if not isinstance(stored, np.lib.npyio.NpzFile):
+            raise ValueError("an .npy array, not an .npz archive")
+        with stored:
             arrays = {name: stored[name] for name in stored.files}
         meta = json.loads(arrays.pop("meta").tobytes().decode())
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, UnicodeDecodeError) as error:

@@ -25,7 +25,7 @@ import multiprocessing
 import time
 from pathlib import Path
 
-from drake_curio.runner.files import write_atomic
+from drake_curio.runner.files import RunFileError, locked, write_atomic
 
 JOBS_SCHEMA = "drake-curio-jobs/1"
 JOBS_FILE = "jobs.json"
@@ -40,7 +40,7 @@ class Job:
     """The job's run directory."""
 
 
-class ComparisonInUse(ValueError):
+class ComparisonInUse(RunFileError):
     """OUT holds the job list of another comparison."""
 
 
@@ -62,20 +62,25 @@ def job_list(experiment: str, algorithms, seeds, episodes: int, out: Path, mode:
 def write_jobs(out: Path, jobs: list[Job]) -> Path:
     """``OUT/jobs.json``.  A list that extends the stored one (more seeds or
     algorithms, every stored job unchanged) replaces it; a directory holding
-    any other list is refused."""
+    any other list is refused.  OUT is locked while the list is checked and
+    written."""
     path = Path(out) / JOBS_FILE
     document = {"schema": JOBS_SCHEMA, "jobs": [dc.asdict(job) | {"argv": list(job.argv)} for job in jobs]}
-    if path.exists():
-        try:
-            stored = json.loads(path.read_text())
-            kept = stored["schema"] == JOBS_SCHEMA and all(job in document["jobs"] for job in stored["jobs"])
-        except (OSError, ValueError, KeyError, TypeError):
-            kept = False
-        if not kept:
-            raise ComparisonInUse(f"{out} holds another comparison ({path}); choose another --out")
-        if stored == document:
-            return path
-    write_atomic(path, json.dumps(document, indent=1) + "\n")
+    with locked(out):
+        if path.exists():
+            try:
+                stored = json.loads(path.read_text())
+                assert stored["schema"] == JOBS_SCHEMA
+                dropped = [job["name"] for job in stored["jobs"] if job not in document["jobs"]]
+            except (OSError, ValueError, KeyError, TypeError, AssertionError):
+                raise ComparisonInUse(f"{path} is not a job list of this version; choose another --out") from None
+            if dropped:
+                raise ComparisonInUse(f"{out} holds a comparison with jobs this one would drop or change "
+                                      f"({', '.join(dropped[:3])}{', ...' if len(dropped) > 3 else ''}); "
+                                      f"ask for the same grid or a larger one, or choose another --out")
+            if stored == document:
+                return path
+        write_atomic(path, json.dumps(document, indent=1) + "\n")
     return path
 
 
@@ -118,9 +123,12 @@ def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None) -> list[Jo
     results = []
     context = multiprocessing.get_context("spawn")
     with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        pending = [pool.submit(run_job, job, Path(log_dir)) for job in jobs]
+        pending = {pool.submit(run_job, job, Path(log_dir)): job for job in jobs}
         for future in futures.as_completed(pending):
-            results.append(future.result())
+            try:
+                results.append(future.result())
+            except Exception as error:  # a worker that died (killed, out of memory): its job failed
+                results.append(JobResult(pending[future], -1, 0.0, f"worker lost ({type(error).__name__}: {error})"))
             if done:
                 done(results[-1], len(results), len(jobs))
     order = {job.name: i for i, job in enumerate(jobs)}

@@ -11,7 +11,11 @@ from pathlib import Path
 LOCK_FILE = ".lock"
 
 
-class RunDirectoryInUse(ValueError):
+class RunFileError(ValueError):
+    """A run directory or file that cannot be used as asked (one line)."""
+
+
+class RunDirectoryInUse(RunFileError):
     """A run directory that may not be written: it holds another run, or
     another process is writing it."""
 
@@ -76,7 +80,7 @@ def repair_log(path: Path) -> list[dict]:
     """The records of an episode log about to be continued, with a torn last
     line (the episode in flight when a run was killed) cut off the file, so
     appending goes on at a line boundary.  A bad line before the last is not
-    a kill but damage: a ValueError names it and the file is left as it is."""
+    a kill but damage: a RunFileError names it and the file is left as it is."""
     path = Path(path)
     records, good_bytes = [], 0
     with open(path, "rb") as file:
@@ -88,7 +92,7 @@ def repair_log(path: Path) -> list[dict]:
             records.append(json.loads(line))
         except ValueError:
             if number < len(lines):
-                raise ValueError(f"{path} line {number} is damaged (not a JSON record)") from None
+                raise RunFileError(f"{path} line {number} is damaged (not a JSON record)") from None
             break
         good_bytes += len(line)
     if good_bytes < path.stat().st_size:

@@ -48,6 +48,9 @@ from drake_curio.runner.random_run import EPISODES_FILE
 
 CONFIG_FILE = "config.json"
 EVALUATION_FILE = "evaluation.csv"
+LEARNER_STREAM = 1
+"""The learner's generator is seeded with (seed, LEARNER_STREAM), apart from
+the world's noise generator (seed) and random_run's policies (seed, 2)."""
 RUN_KEYS = ("experiment", "episodes", "eval_every", "world", "learner")
 """The keys of config.json that define a run (the others record provenance)."""
 
@@ -147,7 +150,8 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
         raise RunDirectoryInUse(f"{out} already holds this run; add --resume to continue it, or choose another --out")
 
     world = PoppyTablet(world_config)
-    learner = Learner(learner_config, world.space.dim, TASK_SPACES, load_teacher(), seed=world_config.seed)
+    learner = Learner(learner_config, world.space.dim, TASK_SPACES, load_teacher(),
+                      seed=(world_config.seed, LEARNER_STREAM))
     key = fingerprint(config)
     done, touched, rows = 0, 0, []
     if stored is not None and checkpoint_path.exists():
@@ -171,6 +175,8 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
     def evaluate(n):
         errors = learner.evaluate(sets)
         rows.append([n] + [errors[c] for c in columns[1:]])
+
+    def write_evaluation():
         lines = [",".join(columns)] + [",".join([str(r[0])] + [f"{v:.6f}" for v in r[1:]]) for r in rows]
         write_atomic(out / EVALUATION_FILE, "\n".join(lines) + "\n")
 
@@ -180,9 +186,16 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
                 "world_noise": world.noise_state, "learner": values}
         write_checkpoint(checkpoint_path, meta, arrays)
 
+    # Executions already in the log are executed again and checked, and nothing
+    # is written until the first new one: a log that does not replay is
+    # refused with the directory as it was.
+    replay_until = min(len(logged), episodes)
+    origin = f"the checkpoint at execution {done}" if done else "the start (no checkpoint yet)"
     if done == 0:
         rows = []
         evaluate(0)
+        if replay_until == 0:
+            write_evaluation()
     choices = [(r["strategy"], r["task_space"]) for r in logged[:done]]
     outcomes = [r["outcome"] for r in logged[:done]]
     start = time.perf_counter()
@@ -192,16 +205,23 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
             touched += record["outcome"]["touched"]
             outcomes.append(record["outcome"])
             choices.append((record["strategy"], record["task_space"]))
-            if episode < len(logged):
-                _check_replay(logged[episode], record, log_path, episode)
-            else:
+            new = episode >= replay_until
+            if new:
                 log.append(record)
-            if (episode + 1) % eval_every == 0 or episode + 1 == episodes:
-                evaluate(episode + 1)
-            if (episode + 1) % checkpoint_every == 0 or episode + 1 == episodes:
-                checkpoint(episode + 1)
+            else:
+                _check_replay(logged[episode], record, log_path, episode, origin)
+            n = episode + 1
+            if n % eval_every == 0 or n == episodes:
+                evaluate(n)
+                if new:
+                    write_evaluation()
+            if new and (n % checkpoint_every == 0 or n == episodes):
+                checkpoint(n)
             if progress:
-                progress(episode + 1, episodes)
+                progress(n, episodes)
+    if done < replay_until == episodes:  # the whole rest was replayed: its files are written now
+        write_evaluation()
+        checkpoint(episodes)
     seconds = time.perf_counter() - start
     figure = touches_figure(outcomes, world.area, f"{learner_config.algorithm} ({world_config.mode}): "
                                                   f"{touched} of {episodes} touched")
@@ -233,9 +253,9 @@ def _execute(learner: Learner, world: PoppyTablet, episode: int) -> dict:
     }
 
 
-def _check_replay(logged: dict, record: dict, log_path: Path, episode: int) -> None:
+def _check_replay(logged: dict, record: dict, log_path: Path, episode: int, origin: str) -> None:
     replayed = json.loads(json.dumps(record))
     for field, value in replayed.items():
         if field != "wall_seconds" and logged.get(field) != value:
             raise CheckpointError(f"{log_path} line {episode + 1} ({field}) differs from its execution again "
-                                  f"from the checkpoint; the run does not replay here, so it is not continued")
+                                  f"from {origin}; the run does not replay here, so it is not continued")

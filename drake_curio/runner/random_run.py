@@ -12,7 +12,7 @@ import numpy as np
 
 from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig, write_replay
 from drake_curio.runner.figures import save, touches_figure
-from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse
+from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
 
 EPISODES_FILE = "episodes.jsonl"
 REPLAY_EPISODES = 5
@@ -33,9 +33,14 @@ def run_random(config: PoppyTabletConfig, episodes: int, out: Path, html: bool =
     touch figure ``out/touches.png`` and with ``html`` a replay of the first
     episodes.  A directory that already holds an episode log is refused."""
     out = Path(out)
+    with locked(out):
+        return _run_random(config, episodes, out, html)
+
+
+def _run_random(config: PoppyTabletConfig, episodes: int, out: Path, html: bool) -> RandomRunSummary:
     log_path = out / EPISODES_FILE
-    if log_path.exists():
-        raise RunDirectoryInUse(f"{out} already holds a run ({log_path}); choose another --out")
+    if log_path.exists() or (out / "config.json").exists():
+        raise RunDirectoryInUse(f"{out} already holds a run; choose another --out")
     world = PoppyTablet(config)
     policies = np.random.default_rng([config.seed, 2])
     start = time.perf_counter()

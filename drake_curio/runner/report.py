@@ -14,28 +14,41 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.runner.figures import plt, save
-from drake_curio.runner.files import read_episodes, write_atomic
-from drake_curio.runner.learning_run import EVALUATION_FILE
+from drake_curio.runner.config import ConfigError, read_json
+from drake_curio.runner.files import RunFileError, read_episodes, write_atomic
+from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE
 from drake_curio.runner.random_run import EPISODES_FILE
 
 
 def load_run(directory: Path) -> dict:
+    """A finished run directory of ``drake-curio run --algorithm``; a
+    RunFileError (one line) for anything else."""
     directory = Path(directory)
-    config_path = directory / "config.json"
-    if not config_path.exists():
-        raise FileNotFoundError(f"{directory} is not a run directory (no config.json)")
-    config = json.loads(config_path.read_text())
-    with open(directory / EVALUATION_FILE) as file:
-        rows = list(csv.DictReader(file))
-    evaluation = {key: np.array([float(row[key]) for row in rows]) for key in rows[0]}
-    return {"dir": directory, "config": config, "evaluation": evaluation,
-            "episodes": read_episodes(directory / EPISODES_FILE)}
+    try:
+        config = read_json(directory / CONFIG_FILE, "run configuration")
+        algorithm, episodes = config["learner"]["algorithm"], int(config["episodes"])
+        with open(directory / EVALUATION_FILE, encoding="utf-8") as file:
+            rows = list(csv.DictReader(file))
+        evaluation = {key: np.array([float(row[key]) for row in rows]) for key in rows[0]}
+        records = read_episodes(directory / EPISODES_FILE)
+    except (ConfigError, OSError, KeyError, TypeError, ValueError, IndexError) as error:
+        raise RunFileError(f"{directory} is not a readable run directory ({type(error).__name__}: {error})") from None
+    if len(records) != episodes or evaluation["episode"][-1] != episodes:
+        raise RunFileError(f"{directory} is not a finished run ({len(records)} of {episodes} executions logged, "
+                           f"evaluated up to {int(evaluation['episode'][-1])}); continue it with --resume")
+    return {"dir": directory, "config": config, "evaluation": evaluation, "episodes": records,
+            "algorithm": algorithm}
 
 
 def _by_algorithm(runs):
     groups = defaultdict(list)
     for run in runs:
-        groups[run["config"]["learner"]["algorithm"]].append(run)
+        groups[run["algorithm"]].append(run)
+    for algorithm, group in groups.items():
+        shapes = {(run["config"]["episodes"], run["config"]["eval_every"]) for run in group}
+        if len(shapes) > 1:
+            raise RunFileError(f"the {algorithm} runs differ in episodes or eval_every ({sorted(shapes)}); "
+                               f"report runs of one length together")
     return dict(sorted(groups.items()))
 
 
@@ -43,7 +56,7 @@ def error_figure(runs, column="overall"):
     figure, axes = plt.subplots(figsize=(6.4, 4))
     for algorithm, group in _by_algorithm(runs).items():
         x = group[0]["evaluation"]["episode"]
-        ys = np.array([run["evaluation"][column] for run in group if len(run["evaluation"][column]) == len(x)])
+        ys = np.array([run["evaluation"][column] for run in group])
         mean = ys.mean(axis=0)
         std = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(mean)
         axes.plot(x, mean, label=f"{algorithm} (n={len(ys)})")
@@ -61,7 +74,7 @@ def share_figure(runs, field, algorithm="sgim-actscl", bins=10):
     figure, axes = plt.subplots(figsize=(6.4, 3.5))
     if not group:
         return figure
-    episodes = len(group[0]["episodes"])
+    episodes = min(len(run["episodes"]) for run in group)
     edges = np.linspace(0, episodes, bins + 1).astype(int)
     values = sorted({str(e[field]) for run in group for e in run["episodes"]})
     for value in values:
@@ -185,7 +198,7 @@ def share_table(runs, field: str, algorithm: str = "sgim-actscl", window: int = 
     values = sorted({str(e[field]) for run in group for e in run["episodes"]})
     rows = []
     for a in range(0, episodes, window):
-        chosen = [str(e[field]) for run in group for e in run["episodes"][a : a + window]]
+        chosen = [str(e[field]) for run in group for e in run["episodes"][a : min(a + window, episodes)]]
         rows.append({"executions": f"{a}-{min(a + window, episodes)}",
                      **{v: f"{100 * chosen.count(v) / len(chosen):.0f} %" for v in values}})
     return rows

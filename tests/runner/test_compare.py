@@ -39,7 +39,7 @@ def test_compare_runs_the_grid_in_processes_into_one_report_and_refuses_another_
     assert "4 runs" in page and "random" in page
     assert len(json.loads((out / JOBS_FILE).read_text())["jobs"]) == 4
     assert main(argv[:-4] + ["--episodes", "40", "--out", str(out)]) == 2
-    assert "holds another comparison" in capsys.readouterr().err
+    assert "jobs this one would drop or change" in capsys.readouterr().err
     assert main(["compare", "poppy-tablet", "--algorithms", "random,greedy", "--episodes", "5", "--plan",
                  "--out", str(tmp_path / "g")]) == 2
     assert not (tmp_path / "g").exists()

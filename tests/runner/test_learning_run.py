@@ -15,7 +15,7 @@ from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner.checkpoint import SCHEMA, CheckpointError, write_checkpoint
 from drake_curio.runner.config import ConfigError
 from drake_curio.runner.learning_run import run_learner
-from drake_curio.runner.files import RunDirectoryInUse, locked
+from drake_curio.runner.files import RunDirectoryInUse, RunFileError, locked
 
 EPISODES = 150
 WORLD, LEARNER = PoppyTabletConfig(seed=4), LearnerConfig(algorithm="sgim-actscl")
@@ -114,11 +114,13 @@ def test_a_log_that_does_not_replay_or_is_damaged_is_refused(whole, tmp_path):
     tampered["theta"][0] = 0.123
     lines[10] = json.dumps(tampered)
     (out / "episodes.jsonl").write_text("\n".join(lines) + "\n")
-    with pytest.raises(CheckpointError, match=r"line 11 \(theta\) differs from its execution again"):
+    before = snapshot(out)
+    with pytest.raises(CheckpointError, match=r"line 11 \(theta\) differs from its execution again from the start"):
         run(out, resume=True)
+    assert snapshot(out) == before  # refused with the directory as it was
     lines[10] = "{not json"
     (out / "episodes.jsonl").write_text("\n".join(lines) + "\n")
-    with pytest.raises(ValueError, match="line 11 is damaged"):
+    with pytest.raises(RunFileError, match="line 11 is damaged"):
         run(out, resume=True)
 
 
@@ -138,3 +140,17 @@ def test_a_directory_another_process_is_writing_is_refused(tmp_path):
         with pytest.raises(RunDirectoryInUse, match="being written by another process"):
             run(out, resume=True)
     assert [p.name for p in out.iterdir()] == [".lock"]
+
+
+def test_a_refused_replay_after_a_checkpoint_writes_nothing(whole, tmp_path):
+    out = copy_run(whole, tmp_path / "run")
+    (out / "checkpoint.npz").unlink()
+    lines = (out / "episodes.jsonl").read_text().splitlines()
+    tampered = json.loads(lines[130])  # after evaluation and checkpoint points of the replay
+    tampered["outcome"]["touched"] = not tampered["outcome"]["touched"]
+    lines[130] = json.dumps(tampered)
+    (out / "episodes.jsonl").write_text("\n".join(lines) + "\n")
+    before = snapshot(out)
+    with pytest.raises(CheckpointError, match=r"line 131 \(outcome\)"):
+        run(out, resume=True)
+    assert snapshot(out) == before

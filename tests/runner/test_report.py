@@ -8,7 +8,8 @@ from drake_curio.runner.report import pair_shares, summary_table
 def fake_run(algorithm, pairs, final):
     episodes = [{"strategy": s, "task_space": t, "outcome": {"touched": t is not None}} for s, t in pairs]
     evaluation = {k: np.array([1.0, final]) for k in ("omega1", "omega2", "omega3", "overall")}
-    return {"config": {"learner": {"algorithm": algorithm}}, "episodes": episodes, "evaluation": evaluation}
+    config = {"learner": {"algorithm": algorithm}, "episodes": len(episodes), "eval_every": 100}
+    return {"config": config, "algorithm": algorithm, "episodes": episodes, "evaluation": evaluation}
 
 
 def test_pair_shares_count_executions_per_strategy_and_task_space():
