@@ -1,6 +1,8 @@
 """Learner overhead per execution (choose + absorb, no environment) against
 the size of the episodic memory, and the cost of copying the learner that
-the CuriosityController's abstract state implies.
+the CuriosityController's abstract state implies (Drake copies it twice per
+event; memory rows and region goals are shared between copies, so a copy
+costs O(regions), not O(executions)).
 
     python benchmarks/learner.py
 """
@@ -16,18 +18,19 @@ from drake_curio.runner.learning_run import load_teacher
 
 
 def filled(algorithm: str, n: int, rng) -> Learner:
-    """A learner whose memory holds n executions (a third touching), its
-    region trees fed as a run would."""
+    """A learner whose memory holds n executions (a third touching) and whose
+    region trees hold one goal per goal episode (n / executions_per_goal),
+    as after a run of n executions."""
     learner = Learner(LearnerConfig(algorithm=algorithm), 37, TASK_SPACES, load_teacher(), seed=0)
-    for _ in range(n):
-        decision = learner.choose() if learner.config.algorithm == "random" else None
-        theta = rng.uniform(size=37)
+    spaces, strategies = list(TASK_SPACES), learner.config.strategies
+    per_goal = learner.config.executions_per_goal
+    for i in range(n):
         point = rng.uniform(size=5) if rng.random() < 0.33 else None
-        vectors = {s: None if point is None else point[:d] for s, d in TASK_SPACES.items()}
-        if decision is None:
-            learner.memory.add(theta, vectors)
-        else:
-            learner.absorb(decision, vectors)
+        learner.memory.add(rng.uniform(size=37), {s: None if point is None else point[:d] for s, d in TASK_SPACES.items()})
+        if i % per_goal == per_goal - 1:
+            space = spaces[rng.integers(len(spaces))]
+            strategy = strategies[rng.integers(len(strategies))]
+            learner.trees[space].add(rng.uniform(size=TASK_SPACES[space]), strategy, -rng.uniform())
     return learner
 
 

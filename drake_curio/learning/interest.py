@@ -47,10 +47,19 @@ def progress(competences, window: int, cost: float = 1.0) -> float:
 class Region:
     lower: np.ndarray
     upper: np.ndarray
-    goals: list = dc.field(default_factory=list)
-    """(goal, strategy, competence) in the order attempted."""
+    goals: tuple = ()
+    """(goal, strategy, competence) in the order attempted.  A tuple, never
+    modified in place (an attempt rebinds it), so copies of a tree share the
+    goals: see :meth:`__deepcopy__`."""
     children: tuple | None = None
     split: tuple[int, float] | None = None
+
+    def __deepcopy__(self, memo) -> "Region":
+        """New nodes over the same (immutable) bounds and goal tuples: a copy
+        costs O(regions), not O(goals).  Drake copies the learner, trees
+        included, at every CuriosityController event."""
+        children = None if self.children is None else tuple(child.__deepcopy__(memo) for child in self.children)
+        return Region(self.lower, self.upper, self.goals, children, self.split)
 
     def competences(self, strategy: str | None = None) -> list[float]:
         return [c for _, s, c in self.goals if strategy is None or s == strategy]
@@ -90,9 +99,10 @@ class RegionTree:
 
     def add(self, goal, strategy: str, value: float) -> None:
         """Record the competence of one attempted goal; split its region if full."""
-        goal = np.asarray(goal, dtype=float)
+        goal = np.array(goal, dtype=float)  # a private copy, made read-only below
         region = self.leaf(goal)
-        region.goals.append((goal, strategy, float(value)))
+        goal.flags.writeable = False
+        region.goals = region.goals + ((goal, strategy, float(value)),)
         if len(region.goals) > self.max_goals:
             self._split(region)
 
@@ -120,8 +130,9 @@ class RegionTree:
         upper_left, lower_right = region.upper.copy(), region.lower.copy()
         upper_left[axis] = lower_right[axis] = value
         region.split = (axis, float(value))
-        region.children = (Region(region.lower.copy(), upper_left, left), Region(lower_right, region.upper.copy(), right))
-        region.goals = []
+        region.children = (Region(region.lower.copy(), upper_left, tuple(left)),
+                           Region(lower_right, region.upper.copy(), tuple(right)))
+        region.goals = ()
 
     def to_json(self) -> dict:
         def encode(region: Region) -> dict:
@@ -146,7 +157,7 @@ class RegionTree:
                 region.split = (int(node["split"][0]), float(node["split"][1]))
                 region.children = tuple(decode(child) for child in node["children"])
             else:
-                region.goals = [(np.asarray(g), s, float(c)) for g, s, c in node["goals"]]
+                region.goals = tuple((np.asarray(g), s, float(c)) for g, s, c in node["goals"])
             return region
 
         tree.root = decode(data["root"])

@@ -10,8 +10,51 @@ models) in :class:`IncrementalIndex` structures.
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 from scipy.spatial import cKDTree
+
+
+class _Storage:
+    def __init__(self, array: np.ndarray, used: int):
+        self.array, self.used = array, used
+
+
+class Rows:
+    """Append-only rows whose copies share storage, so ``copy.deepcopy`` costs
+    O(1) instead of O(n) (the CuriosityController's abstract state is copied
+    at every event).  Rows below a copy's length are never written again; a
+    copy appends in place while the storage's last row is its own, and
+    otherwise first moves its rows to storage of its own."""
+
+    def __init__(self, shape: tuple[int, ...] = (), dtype=float, capacity: int = 64):
+        self._storage = _Storage(np.empty((capacity, *shape), dtype=dtype), 0)
+        self._n = 0
+
+    def __len__(self) -> int:
+        return self._n
+
+    @property
+    def view(self) -> np.ndarray:
+        """The rows (a read-only view)."""
+        rows = self._storage.array[: self._n]
+        rows.flags.writeable = False
+        return rows
+
+    def append(self, row) -> None:
+        storage = self._storage
+        if storage.used != self._n or self._n == len(storage.array):
+            capacity = 2 * len(storage.array) if self._n == len(storage.array) else len(storage.array)
+            array = np.empty((capacity, *storage.array.shape[1:]), dtype=storage.array.dtype)
+            array[: self._n] = storage.array[: self._n]
+            storage = self._storage = _Storage(array, self._n)
+        storage.array[self._n] = row
+        self._n += 1
+        storage.used = self._n
+
+    def __deepcopy__(self, memo) -> "Rows":
+        return copy.copy(self)
 
 
 class IncrementalIndex:
@@ -25,61 +68,64 @@ class IncrementalIndex:
 
     def __init__(self, dim: int, min_tail: int = 64, rebuild_fraction: float = 0.05):
         self.dim = dim
-        self._points = np.empty((64, dim))
-        self._ids = np.empty(64, dtype=np.int64)
-        self._n = 0
+        self._points = Rows((dim,))
+        self._ids = Rows((), dtype=np.int64)
         self._tree: cKDTree | None = None
         self._n_indexed = 0
         self._min_tail, self._fraction = min_tail, rebuild_fraction
 
     def __len__(self) -> int:
-        return self._n
+        return len(self._ids)
+
+    def __deepcopy__(self, memo) -> "IncrementalIndex":
+        """Copies share the stored rows and the (never modified) tree."""
+        twin = copy.copy(self)
+        twin._points, twin._ids = copy.copy(self._points), copy.copy(self._ids)
+        return twin
 
     def add(self, point, ident: int) -> None:
-        if self._n == len(self._points):
-            self._points = np.vstack([self._points, np.empty_like(self._points)])
-            self._ids = np.concatenate([self._ids, np.empty_like(self._ids)])
-        self._points[self._n] = point
-        self._ids[self._n] = ident
-        self._n += 1
-        if self._n - self._n_indexed > max(self._min_tail, self._fraction * self._n_indexed):
-            self._tree = cKDTree(self._points[: self._n])
-            self._n_indexed = self._n
+        self._points.append(point)
+        self._ids.append(ident)
+        n = len(self._ids)
+        if n - self._n_indexed > max(self._min_tail, self._fraction * self._n_indexed):
+            self._tree = cKDTree(self._points.view)
+            self._n_indexed = n
 
     @property
     def points(self) -> np.ndarray:
-        return self._points[: self._n]
+        return self._points.view
 
     @property
     def ids(self) -> np.ndarray:
-        return self._ids[: self._n]
+        return self._ids.view
 
     def nearest(self, query, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
         """(distances, ids) of the ``k`` nearest points to ``query`` (fewer if
         fewer are stored), nearest first."""
         query = np.asarray(query, dtype=float)
-        if self._n == 0:
+        n = len(self)
+        if n == 0:
             return np.zeros(0), np.zeros(0, dtype=np.int64)
         distances, rows = [], []
         if self._tree is not None:
             d, i = self._tree.query(query, k=min(k, self._n_indexed))
             distances.append(np.atleast_1d(d))
             rows.append(np.atleast_1d(i))
-        tail = self._points[self._n_indexed : self._n]
+        tail = self.points[self._n_indexed :]
         if len(tail):
             distances.append(np.linalg.norm(tail - query, axis=1))
-            rows.append(np.arange(self._n_indexed, self._n))
+            rows.append(np.arange(self._n_indexed, n))
         d, i = np.concatenate(distances), np.concatenate(rows)
         order = np.argsort(d, kind="stable")[:k]
-        return d[order], self._ids[i[order]]
+        return d[order], self.ids[i[order]]
 
     def nearest_distances(self, queries) -> np.ndarray:
         """Distance from each of ``queries`` (M, dim) to its nearest point
         (inf when empty): the evaluation of seed 001 Sec. III-E.1."""
         queries = np.asarray(queries, dtype=float)
-        if self._n == 0:
+        if len(self) == 0:
             return np.full(len(queries), np.inf)
-        tree = self._tree if self._n_indexed == self._n else cKDTree(self._points[: self._n])
+        tree = self._tree if self._n_indexed == len(self) else cKDTree(self.points)
         return tree.query(queries, k=1)[0]
 
 
@@ -89,22 +135,18 @@ class EpisodicMemory:
     def __init__(self, policy_dim: int, task_dims: dict[str, int]):
         self.policy_dim = policy_dim
         self.task_dims = dict(task_dims)
-        self._thetas = np.empty((256, policy_dim))
-        self._n = 0
+        self._thetas = Rows((policy_dim,))
         self.outcomes = {space: IncrementalIndex(dim) for space, dim in task_dims.items()}
         self.policies = {space: IncrementalIndex(policy_dim) for space in task_dims}
 
     def __len__(self) -> int:
-        return self._n
+        return len(self._thetas)
 
     def add(self, theta, vectors: dict[str, np.ndarray | None]) -> int:
         """Store one execution; ``vectors`` maps task space -> outcome vector,
         or None where the episode reached nothing in that space."""
-        if self._n == len(self._thetas):
-            self._thetas = np.vstack([self._thetas, np.empty_like(self._thetas)])
-        ident = self._n
-        self._thetas[ident] = theta
-        self._n += 1
+        ident = len(self._thetas)
+        self._thetas.append(theta)
         for space, vector in vectors.items():
             if vector is not None:
                 self.outcomes[space].add(vector, ident)
@@ -112,22 +154,23 @@ class EpisodicMemory:
         return ident
 
     def theta(self, ident) -> np.ndarray:
-        return self._thetas[ident]
+        return self._thetas.view[ident]
 
     @property
     def thetas(self) -> np.ndarray:
-        return self._thetas[: self._n]
+        return self._thetas.view
 
     def to_arrays(self) -> dict[str, np.ndarray]:
         """The stored executions as arrays (for checkpoints): ``thetas`` (n,
         policy dim) and per task space ``reached.<space>`` (n,) bool and
         ``outcomes.<space>`` (n, dim), zero where nothing was reached."""
+        n = len(self)
         arrays = {"thetas": self.thetas.copy()}
         for space, dim in self.task_dims.items():
             index = self.outcomes[space]
-            reached = np.zeros(self._n, dtype=bool)
+            reached = np.zeros(n, dtype=bool)
             reached[index.ids] = True
-            vectors = np.zeros((self._n, dim))
+            vectors = np.zeros((n, dim))
             vectors[index.ids] = index.points
             arrays[f"reached.{space}"], arrays[f"outcomes.{space}"] = reached, vectors
         return arrays

@@ -24,10 +24,13 @@ trajectory source holds the home pose, so the PD-controlled arm returns home
 mechanism of the in-simulator loop.  The episode period must cover settle +
 the longest movement.
 
-The learner is abstract state, so Drake copies it (twice: into the update's
-scratch state and back) at every event; benchmarks/learner.py measures one
-copy.  Everything that changes lives in the Context, so a cloned Context is
-an independent learner.
+The learner is abstract state, so Drake copies it (``copy.deepcopy``, twice:
+into the update's scratch state and back) at every event.  The episodic
+memory's rows and the region trees' goals are append-only and shared between
+copies (:class:`~drake_curio.learning.memory.Rows`,
+:meth:`~drake_curio.learning.interest.Region.__deepcopy__`), so a copy costs
+O(regions) rather than O(executions) (benchmarks/learner.py), and a cloned
+Context is still an independent learner.
 """
 
 from __future__ import annotations

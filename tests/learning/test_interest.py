@@ -36,3 +36,18 @@ def test_regions_split_where_progress_differs():
     assert [len(r.goals) for r in again.leaves()] == [len(r.goals) for r in tree.leaves()]
     with pytest.raises(ValueError, match="max_goals"):
         RegionTree(2, max_goals=2)
+
+
+def test_a_copied_tree_shares_goals_yet_grows_apart():
+    import copy
+
+    rng = np.random.default_rng(4)
+    tree = RegionTree(2, max_goals=8, window=4)
+    for _ in range(30):
+        tree.add(rng.uniform(size=2), "autonomous", -rng.uniform())
+    twin = copy.deepcopy(tree)
+    assert twin.leaves()[0].goals is tree.leaves()[0].goals  # shared, not copied
+    before = tree.to_json()
+    for _ in range(40):
+        twin.add(rng.uniform(size=2), "imitation", -rng.uniform())
+    assert tree.to_json() == before and sum(len(r.goals) for r in twin.leaves()) == 70

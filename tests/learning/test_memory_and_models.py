@@ -51,3 +51,33 @@ def test_local_linear_model_recovers_a_linear_map_and_the_optimiser_moves_toward
     assert np.linalg.norm(better - centre) <= 0.1 + 1e-6
     with pytest.raises(ValueError, match="no stored outcome"):
         LocalLinearModel(EpisodicMemory(6, {"a": 2}), "a", centre)
+
+
+def test_copies_of_a_memory_share_storage_yet_diverge_independently():
+    """deepcopy is what Drake does with the CuriosityController's abstract
+    state: the copy and the original must each behave as if alone."""
+    import copy
+
+    rng = np.random.default_rng(2)
+    original = EpisodicMemory(3, {"a": 2})
+    for theta in rng.uniform(size=(100, 3)):
+        original.add(theta, {"a": theta[:2]})
+    twin = copy.deepcopy(original)
+    assert np.shares_memory(twin.thetas, original.thetas)  # no O(n) copy
+    histories = {id(original): [*original.thetas], id(twin): [*twin.thetas]}
+    for step in range(300):  # interleaved appends, through several rebuilds and growths
+        for memory in (original, twin) if step % 3 else (twin, original):
+            theta = rng.uniform(size=3)
+            memory.add(theta, {"a": theta[:2]})
+            histories[id(memory)].append(theta)
+    for memory in (original, twin):
+        history = np.array(histories[id(memory)])
+        np.testing.assert_array_equal(memory.thetas, history)
+        query = rng.uniform(size=2)
+        d, ids = memory.outcomes["a"].nearest(query, k=4)
+        brute = np.linalg.norm(history[:, :2] - query, axis=1)
+        np.testing.assert_allclose(d, np.sort(brute)[:4])
+        np.testing.assert_array_equal(np.sort(ids), np.sort(np.argsort(brute)[:4]))
+    assert not np.array_equal(original.thetas[100:], twin.thetas[100:])
+    with pytest.raises(ValueError):
+        original.thetas[0, 0] = 5.0  # stored rows are read-only

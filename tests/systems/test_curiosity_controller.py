@@ -64,3 +64,22 @@ def test_the_learning_loop_runs_inside_the_simulator():
     assert len(held.learner.memory) == 3  # three episodes ended, the fourth is under way
     state = diagram.GetSubsystemByName("poppy_tablet").GetOutputPort("poppy.state")
     assert np.all(np.isfinite(state.Eval(diagram.GetSubsystemByName("poppy_tablet").GetMyContextFromRoot(simulator.get_context()))))
+
+
+def test_a_cloned_context_holds_an_independent_learner():
+    """The learner's storage is shared between copies (cheap events), yet a
+    cloned Context must learn on its own: advance the original and a clone
+    with different outcomes and compare."""
+    controller, simulator, context = _controller("saggriac")
+    controller.GetInputPort("outcome").FixValue(context, NO_TOUCH)
+    simulator.AdvanceTo(3 * PERIOD + 0.1)
+    clone = context.Clone()
+    touch = outcome_of([[0.05, 0.05], [0.1, 0.06]], [0, 0], ActiveArea())
+    controller.GetInputPort("outcome").FixValue(clone, touch)
+    twin = Simulator(controller, clone)
+    twin.AdvanceTo(6 * PERIOD + 0.1)
+    simulator.AdvanceTo(6 * PERIOD + 0.1)
+    mine, theirs = (controller.learner_state(c).learner.memory for c in (context, clone))
+    assert len(mine) == len(theirs) == 6
+    assert len(mine.outcomes["omega1"]) == 0 and len(theirs.outcomes["omega1"]) == 3
+    np.testing.assert_array_equal(mine.thetas[:3], theirs.thetas[:3])
