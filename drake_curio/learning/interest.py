@@ -53,19 +53,27 @@ class Region:
     goals: see :meth:`__deepcopy__`."""
     children: tuple | None = None
     split: tuple[int, float] | None = None
+    _interests: dict = dc.field(default_factory=dict, repr=False, compare=False)
+    """(strategy, window, cost) -> (the goals it was computed on, interest)."""
 
     def __deepcopy__(self, memo) -> "Region":
         """New nodes over the same (immutable) bounds and goal tuples: a copy
         costs O(regions), not O(goals).  Drake copies the learner, trees
         included, at every CuriosityController event."""
         children = None if self.children is None else tuple(child.__deepcopy__(memo) for child in self.children)
-        return Region(self.lower, self.upper, self.goals, children, self.split)
+        return Region(self.lower, self.upper, self.goals, children, self.split, dict(self._interests))
 
     def competences(self, strategy: str | None = None) -> list[float]:
         return [c for _, s, c in self.goals if strategy is None or s == strategy]
 
     def interest(self, strategy: str | None, window: int, cost: float = 1.0) -> float:
-        return progress(self.competences(strategy), window, cost)
+        """Competence progress of the strategy's goals here (module
+        docstring); computed once per state of the goals."""
+        key = (strategy, window, cost)
+        cached = self._interests.get(key)
+        if cached is None or cached[0] is not self.goals:
+            cached = self._interests[key] = (self.goals, progress(self.competences(strategy), window, cost))
+        return cached[1]
 
     def contains(self, goal) -> bool:
         return bool(np.all(goal >= self.lower) and np.all(goal <= self.upper))
