@@ -108,7 +108,7 @@ def test_run_algorithm_writes_config_log_and_evaluation_and_report_reads_them(tm
     assert "unknown algorithm 'greedy'" in capsys.readouterr().err
     assert main(["report", *dirs, "--out", str(tmp_path / "report")]) == 0
     page = (tmp_path / "report" / "report.html").read_text()
-    assert "sgim-actscl" in page and page.count("data:image/png;base64") == 7
+    assert "sgim-actscl" in page and page.count("data:image/png;base64") == 8
     assert main(["report", str(tmp_path / "nothing")]) == 2
 
 

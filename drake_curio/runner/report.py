@@ -1,6 +1,7 @@
 """``drake-curio report DIR [DIR ...]``: figures and one self-contained HTML
 page over run directories of ``drake-curio run --algorithm`` (seed 001
-Figs. 5-9; runs of one algorithm with different seeds are pooled)."""
+Figs. 5-9, and the final interest map of one SGIM-ACTSCL run; runs of one
+algorithm with different seeds are pooled)."""
 
 from __future__ import annotations
 
@@ -16,7 +17,10 @@ import numpy as np
 from drake_curio.runner.figures import plt, save
 from drake_curio.runner.config import ConfigError, read_json
 from drake_curio.runner.files import RunFileError, read_episodes, write_atomic
-from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE
+from drake_curio.learning.interest import RegionTree
+from drake_curio.learning.sgim import STRATEGIES
+from drake_curio.runner.checkpoint import CHECKPOINT_FILE, fingerprint, read_checkpoint
+from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE, RUN_KEYS
 from drake_curio.runner.random_run import EPISODES_FILE
 
 
@@ -212,6 +216,41 @@ def _html_table(rows: list[dict]) -> str:
     return f"<table border=1><tr>{head}</tr>{body}</table>"
 
 
+def interest_figure(runs, algorithm="sgim-actscl", space="omega1"):
+    """The final interest map of one run (the first of ``algorithm``, read
+    from its checkpoint): the SAGG-RIAC regions of the 2-D task space
+    ``space``, coloured by competence progress per strategy (seed 003 eq. 1),
+    with the goals attempted in them."""
+    from matplotlib.collections import PatchCollection
+
+    group = _by_algorithm(runs).get(algorithm, [])
+    if not group:
+        return plt.subplots(figsize=(6.4, 3))[0]
+    run = group[0]
+    values, _ = read_checkpoint(run["dir"] / CHECKPOINT_FILE, fingerprint({k: run["config"][k] for k in RUN_KEYS}))
+    tree = RegionTree.from_json(values["learner"]["trees"][space])
+    window = run["config"]["learner"]["window"]
+    costs = dict(map(tuple, run["config"]["learner"]["costs"]))
+    strategies = STRATEGIES[algorithm]
+    leaves = tree.leaves()
+    figure, axes = plt.subplots(1, len(strategies), figsize=(4.2 * len(strategies), 3.6), squeeze=False)
+    for ax, strategy in zip(axes[0], strategies):
+        interests = np.array([r.interest(strategy, window, costs.get(strategy, 1.0)) for r in leaves])
+        patches = [plt.Rectangle(r.lower, *(r.upper - r.lower)) for r in leaves]
+        collection = PatchCollection(patches, cmap="viridis", edgecolor="0.3", linewidth=0.4)
+        collection.set_array(interests)
+        ax.add_collection(collection)
+        goals = np.array([g for r in leaves for g, s, _ in r.goals if s == strategy]).reshape(-1, 2)
+        ax.plot(goals[:, 0], goals[:, 1], ".", ms=1.5, color="white", alpha=0.6)
+        figure.colorbar(collection, ax=ax, label="competence progress")
+        ax.set_xlim(0, 1)
+        ax.set_ylim(0, 1)
+        ax.set_title(f"{strategy}: {len(goals)} goals", fontsize=9)
+    figure.suptitle(f"{run['dir'].name}: interest map of {space} after {run['config']['episodes']} executions "
+                    f"({len(leaves)} regions)", fontsize=10)
+    return figure
+
+
 def _demonstrated_starts() -> np.ndarray:
     from drake_curio.runner.learning_run import load_teacher
 
@@ -229,6 +268,7 @@ def write_report(directories, out: Path) -> Path:
         "task_space_over_time.png": share_figure(runs, "task_space"),
         "reached_and_lengths.png": reached_figure(runs, _demonstrated_starts()),
         "strategy_x_task_space.png": synergy_figure(runs),
+        "interest_map_omega1.png": interest_figure(runs),
     }
     paths = [save(figure, out / name) for name, figure in figures.items()]
     images = "".join(
