@@ -30,3 +30,9 @@ def test_scenes_know_nothing_of_learning():
         if any(n.startswith(("drake_curio.learning", "drake_curio.experiments")) for n in _imports(f))
     ]
     assert offenders == []
+
+
+def test_the_atomic_writer_stands_below_every_layer():
+    assert not any(n.startswith("drake_curio") for n in _imports(PACKAGE / "atomic.py"))
+    scenes = [n for f in (PACKAGE / "scenes").rglob("*.py") for n in _imports(f)]
+    assert not any(n.startswith("drake_curio.runner") for n in scenes)

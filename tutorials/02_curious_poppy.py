@@ -21,7 +21,7 @@ from drake_curio.experiments.poppy_tablet import PoppyTabletConfig, build_curiou
 from drake_curio.learning.sgim import Learner, LearnerConfig
 from drake_curio.learning.tablet import TASK_SPACES
 from drake_curio.runner.learning_run import load_teacher
-from drake_curio.scenes.viewing import write_text
+from drake_curio.atomic import write_atomic
 
 out = Path(os.environ.get("DRAKE_CURIO_OUT", "out/tutorials"))
 out.mkdir(parents=True, exist_ok=True)
@@ -74,7 +74,7 @@ for episode in range(episodes):
     print(f"episode {episode}: {decision.strategy:10s} towards {decision.space} goal ({goal})")
 simulator.AdvanceTo(episodes * period + 0.01)
 visualizer.PublishRecording()
-write_text(out / "curious_poppy.html", meshcat.StaticHtml())
+write_atomic(out / "curious_poppy.html", meshcat.StaticHtml())
 
 # %% [markdown]
 # ## What it learned

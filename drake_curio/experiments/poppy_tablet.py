@@ -36,6 +36,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
+from drake_curio.atomic import write_atomic
 from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
 from drake_curio.learning.tablet import ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, touching
 from drake_curio.scenes.scenario import load_scenario
@@ -253,9 +254,6 @@ def write_replay(world: PoppyTablet, thetas, html, meshcat=None) -> None:
     """A self-contained Meshcat page replaying the movements of ``thetas``
     one after the other (the kinematic mode's joint samples, so a dynamic
     run's replay shows the commanded movement)."""
-
-    from drake_curio.scenes.viewing import write_text
-
     meshcat = meshcat or Meshcat()
     station = build_learning_station()
     builder = DiagramBuilder()
@@ -282,7 +280,7 @@ def write_replay(world: PoppyTablet, thetas, html, meshcat=None) -> None:
         clock += times[-1] + 0.5
     visualizer.StopRecording()
     visualizer.PublishRecording()
-    write_text(Path(html), meshcat.StaticHtml())
+    write_atomic(Path(html), meshcat.StaticHtml())
 
 
 SETTLE = 0.5

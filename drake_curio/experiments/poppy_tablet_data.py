@@ -45,7 +45,7 @@ from pydrake.solvers import Solve
 from drake_curio.experiments.poppy_tablet import TIP_FRAME, TIP_RADIUS, PoppyTablet, PoppyTabletConfig
 from drake_curio.learning.dmp import DmpConfig, fit
 from drake_curio.learning.tablet import ActiveArea, Outcome
-from drake_curio.scenes.viewing import write_text
+from drake_curio.atomic import write_atomic
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 TEACHER_FILE, EVALUATION_FILE = "poppy_tablet_teacher.json", "poppy_tablet_evaluation.json"
@@ -173,8 +173,8 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
     teacher, evaluation = make_teacher(args.seed), make_evaluation()
     check_disjoint(evaluation, teacher)
-    write_text(args.out / TEACHER_FILE, json.dumps(teacher, indent=1) + "\n")
-    write_text(args.out / EVALUATION_FILE, json.dumps(evaluation, indent=1) + "\n")
+    write_atomic(args.out / TEACHER_FILE, json.dumps(teacher, indent=1) + "\n")
+    write_atomic(args.out / EVALUATION_FILE, json.dumps(evaluation, indent=1) + "\n")
     print(f"wrote {args.out / TEACHER_FILE} and {args.out / EVALUATION_FILE}")
 
 

@@ -8,6 +8,8 @@ import json
 import os
 from pathlib import Path
 
+from drake_curio.atomic import write_atomic  # noqa: F401  (the runner's writer, re-exported)
+
 LOCK_FILE = ".lock"
 
 
@@ -99,16 +101,3 @@ def repair_log(path: Path) -> list[dict]:
         with open(path, "r+b") as file:
             file.truncate(good_bytes)
     return records
-
-
-def write_atomic(path: Path, data: bytes | str) -> None:
-    """Write ``path`` through a temporary file and a rename: readers see the
-    old or the new file, never half of one."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "wb") as file:
-        file.write(data.encode() if isinstance(data, str) else data)
-        file.flush()
-        os.fsync(file.fileno())
-    os.replace(tmp, path)

@@ -13,6 +13,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
+from drake_curio.atomic import write_atomic
 from drake_curio.scenes.station import Station, build_station
 
 DEPTH_PNG_SCALE = 1000.0
@@ -83,7 +84,7 @@ def record(held: HomeHold, seconds: float, html: Path | None = None) -> None:
     simulator.AdvanceTo(seconds)
     if html is not None:
         held.visualizer.PublishRecording()
-        write_text(Path(html), held.visualizer_meshcat.StaticHtml())
+        write_atomic(Path(html), held.visualizer_meshcat.StaticHtml())
 
 
 @dc.dataclass
@@ -125,11 +126,4 @@ def _imwrite(path: Path, image: np.ndarray) -> None:
     tmp = path.with_name(path.name + ".tmp.png")
     if not cv2.imwrite(str(tmp), image):
         raise OSError(f"could not write image {path}")
-    tmp.replace(path)
-
-
-def write_text(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
     tmp.replace(path)
