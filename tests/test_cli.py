@@ -187,3 +187,23 @@ def test_report_refuses_an_unfinished_run(tmp_path, capsys):
         run_learner(PoppyTabletConfig(), LearnerConfig(algorithm="random"), 20, tmp_path / "run", progress=stop)
     assert main(["report", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 2
     assert "is not a finished run (7 of 20 executions logged" in capsys.readouterr().err
+
+
+def test_report_refuses_a_run_killed_before_its_final_checkpoint(tmp_path, capsys, monkeypatch):
+    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig
+    from drake_curio.learning.sgim import LearnerConfig
+    from drake_curio.runner import learning_run
+
+    real = learning_run.write_checkpoint
+
+    def killed_at_the_end(path, meta, arrays):
+        if meta["episodes_done"] == 30:
+            raise KeyboardInterrupt
+        real(path, meta, arrays)
+
+    monkeypatch.setattr(learning_run, "write_checkpoint", killed_at_the_end)
+    with pytest.raises(KeyboardInterrupt):
+        learning_run.run_learner(PoppyTabletConfig(), LearnerConfig(algorithm="sgim-actscl"), 30, tmp_path / "run",
+                                 eval_every=10, checkpoint_every=10)
+    assert main(["report", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 2
+    assert "checkpoint at execution 20 of 30" in capsys.readouterr().err

@@ -25,8 +25,9 @@ from drake_curio.runner.random_run import EPISODES_FILE
 
 
 def load_run(directory: Path) -> dict:
-    """A finished run directory of ``drake-curio run --algorithm``; a
-    RunFileError (one line) for anything else."""
+    """A finished run directory of ``drake-curio run --algorithm`` (every
+    execution logged and evaluated, the checkpoint at the last execution);
+    a RunFileError (one line) for anything else."""
     directory = Path(directory)
     try:
         config = read_json(directory / CONFIG_FILE, "run configuration")
@@ -35,13 +36,20 @@ def load_run(directory: Path) -> dict:
             rows = list(csv.DictReader(file))
         evaluation = {key: np.array([float(row[key]) for row in rows]) for key in rows[0]}
         records = read_episodes(directory / EPISODES_FILE)
+        learner = config["learner"]
+        window, costs = int(learner["window"]), dict(map(tuple, learner["costs"]))
+        key = fingerprint({k: config[k] for k in RUN_KEYS})
     except (ConfigError, OSError, KeyError, TypeError, ValueError, IndexError) as error:
         raise RunFileError(f"{directory} is not a readable run directory ({type(error).__name__}: {error})") from None
     if len(records) != episodes or evaluation["episode"][-1] != episodes:
         raise RunFileError(f"{directory} is not a finished run ({len(records)} of {episodes} executions logged, "
                            f"evaluated up to {int(evaluation['episode'][-1])}); continue it with --resume")
+    meta, _ = read_checkpoint(directory / CHECKPOINT_FILE, key)
+    if meta.get("episodes_done") != episodes:
+        raise RunFileError(f"{directory} is not a finished run (checkpoint at execution {meta.get('episodes_done')} "
+                           f"of {episodes}); continue it with --resume")
     return {"dir": directory, "config": config, "evaluation": evaluation, "episodes": records,
-            "algorithm": algorithm}
+            "algorithm": algorithm, "trees": meta["learner"]["trees"], "window": window, "costs": costs}
 
 
 def _by_algorithm(runs):
@@ -217,8 +225,8 @@ def _html_table(rows: list[dict]) -> str:
 
 
 def interest_figure(runs, algorithm="sgim-actscl", space="omega1"):
-    """The final interest map of one run (the first of ``algorithm``, read
-    from its checkpoint): the SAGG-RIAC regions of the 2-D task space
+    """The final interest map of one run (the first of ``algorithm``, from
+    its final checkpoint): the SAGG-RIAC regions of the 2-D task space
     ``space``, coloured by competence progress per strategy (seed 003 eq. 1),
     with the goals attempted in them."""
     from matplotlib.collections import PatchCollection
@@ -227,10 +235,7 @@ def interest_figure(runs, algorithm="sgim-actscl", space="omega1"):
     if not group:
         return plt.subplots(figsize=(6.4, 3))[0]
     run = group[0]
-    values, _ = read_checkpoint(run["dir"] / CHECKPOINT_FILE, fingerprint({k: run["config"][k] for k in RUN_KEYS}))
-    tree = RegionTree.from_json(values["learner"]["trees"][space])
-    window = run["config"]["learner"]["window"]
-    costs = dict(map(tuple, run["config"]["learner"]["costs"]))
+    tree, window, costs = RegionTree.from_json(run["trees"][space]), run["window"], run["costs"]
     strategies = STRATEGIES[algorithm]
     leaves = tree.leaves()
     figure, axes = plt.subplots(1, len(strategies), figsize=(4.2 * len(strategies), 3.6), squeeze=False)
