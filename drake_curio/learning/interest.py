@@ -79,6 +79,13 @@ class Region:
         return bool(np.all(goal >= self.lower) and np.all(goal <= self.upper))
 
 
+def _frozen(goal) -> np.ndarray:
+    """A private read-only copy: goals are shared between copies of a tree."""
+    goal = np.array(goal, dtype=float)
+    goal.flags.writeable = False
+    return goal
+
+
 class RegionTree:
     """SAGG-RIAC regions over [0, 1]^dim (module docstring)."""
 
@@ -107,9 +114,8 @@ class RegionTree:
 
     def add(self, goal, strategy: str, value: float) -> None:
         """Record the competence of one attempted goal; split its region if full."""
-        goal = np.array(goal, dtype=float)  # a private copy, made read-only below
+        goal = _frozen(goal)
         region = self.leaf(goal)
-        goal.flags.writeable = False
         region.goals = region.goals + ((goal, strategy, float(value)),)
         if len(region.goals) > self.max_goals:
             self._split(region)
@@ -165,7 +171,7 @@ class RegionTree:
                 region.split = (int(node["split"][0]), float(node["split"][1]))
                 region.children = tuple(decode(child) for child in node["children"])
             else:
-                region.goals = tuple((np.asarray(g), s, float(c)) for g, s, c in node["goals"])
+                region.goals = tuple((_frozen(g), s, float(c)) for g, s, c in node["goals"])
             return region
 
         tree.root = decode(data["root"])
