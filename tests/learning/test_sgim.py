@@ -113,3 +113,53 @@ def test_a_state_of_another_learner_is_refused():
     arrays["thetas"] = arrays["thetas"][:, :3]
     with pytest.raises(ValueError, match="thetas have shape"):
         Learner(LearnerConfig(algorithm="saggriac"), 4, SPACES, teacher()).restore(values, arrays)
+
+
+def _fed(costs=None, p_lowest=0.1):
+    """An SGIM-ACTSCL learner whose Omega_1 tree holds 10 goals per strategy:
+    autonomous competences rising by 0.08 per goal, imitation by 0.04, and
+    nothing in Omega_2."""
+    config = LearnerConfig(algorithm="sgim-actscl", window=10, p_random=0.0, p_lowest=p_lowest,
+                           **({"costs": costs} if costs else {}))
+    learner = Learner(config, 4, SPACES, teacher(), seed=1)
+    for k in range(10):
+        learner.trees["omega1"].add([0.2, 0.3], "autonomous", -0.9 + 0.08 * k)
+        learner.trees["omega1"].add([0.6, 0.7], "imitation", -0.9 + 0.04 * k)
+    return learner
+
+
+def test_task_space_region_and_strategy_are_drawn_in_proportion_to_interest_over_cost():
+    """Seed 000 Alg. IV.3 / eq. 2: weights = interest / cost - min; here the
+    autonomous interest is |sum older half - sum newer half| / window =
+    5 * 0.4 / 10 = 0.2, imitation 0.1, every Omega_2 option 0."""
+    learner = _fed()
+    draws = [learner._draw_by_interest(list(SPACES), ("autonomous", "imitation")) for _ in range(3000)]
+    assert {space for space, _, _ in draws} == {"omega1"}
+    share = np.mean([strategy == "autonomous" for _, _, strategy in draws])
+    assert abs(share - 2 / 3) < 0.03
+    costly = _fed(costs=(("autonomous", 4.0), ("imitation", 1.0)))  # 0.2 / 4 = 0.05 < 0.1
+    draws = [costly._draw_by_interest(list(SPACES), ("autonomous", "imitation")) for _ in range(3000)]
+    assert abs(np.mean([s == "autonomous" for _, _, s in draws]) - 1 / 3) < 0.03
+
+
+def test_the_lowest_competence_mode_aims_near_the_worst_goal_of_the_region():
+    learner = _fed(p_lowest=1.0)
+    region = learner.trees["omega1"].leaves()[0]
+    worst = min(region.goals, key=lambda entry: entry[2])[0]
+    goals = np.array([learner._goal_in(region) for _ in range(200)])
+    assert np.all(np.linalg.norm(goals - worst, axis=1) < 0.25) and np.all((goals >= 0) & (goals <= 1))
+    uniform = _fed(p_lowest=0.0)
+    spread = np.array([uniform._goal_in(region) for _ in range(200)])
+    assert spread.std(axis=0).min() > 0.2  # uniform in the unit square: std 0.29
+
+
+def test_evaluation_never_changes_the_learner():
+    evaluated, _ = run("sgim-actscl", 60, seed=7)
+    plain, _ = run("sgim-actscl", 60, seed=7)
+    for _ in range(60):
+        evaluated.evaluate(EVAL)
+        a, b = evaluated.choose(), plain.choose()
+        np.testing.assert_array_equal(a.theta, b.theta)
+        evaluated.absorb(a, toy(a.theta))
+        plain.absorb(b, toy(b.theta))
+    assert evaluated.interest_map() == plain.interest_map()
