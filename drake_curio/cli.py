@@ -110,16 +110,20 @@ def _parser() -> argparse.ArgumentParser:
     compare.set_defaults(run=_compare)
 
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
-    report.add_argument("dirs", nargs="+", type=Path)
+    report.add_argument("dirs", nargs="+", type=Path, help="run directories, or compare directories (their jobs)")
     report.add_argument("--out", type=Path, default=Path("out/report"))
     report.set_defaults(run=_report)
     return parser
 
 
 def _report(args) -> int:
+    from drake_curio.runner.compare import JOBS_FILE, read_jobs
     from drake_curio.runner.report import write_report
 
-    print(write_report(args.dirs, args.out))
+    dirs = []  # a compare directory stands for its jobs' run directories
+    for directory in args.dirs:
+        dirs += [Path(job.out) for job in read_jobs(directory / JOBS_FILE)] if (directory / JOBS_FILE).exists() else [directory]
+    print(write_report(dirs, args.out))
     return 0
 
 

@@ -85,10 +85,12 @@ def write_jobs(out: Path, jobs: list[Job]) -> Path:
 
 
 def read_jobs(path: Path) -> list[Job]:
-    document = json.loads(Path(path).read_text())
-    if document.get("schema") != JOBS_SCHEMA:
-        raise ValueError(f"{path} has schema {document.get('schema')!r}; this version reads {JOBS_SCHEMA!r}")
-    return [Job(j["name"], tuple(j["argv"]), j["out"]) for j in document["jobs"]]
+    try:
+        document = json.loads(Path(path).read_text())
+        assert document["schema"] == JOBS_SCHEMA
+        return [Job(j["name"], tuple(j["argv"]), j["out"]) for j in document["jobs"]]
+    except (OSError, ValueError, KeyError, TypeError, AssertionError):
+        raise RunFileError(f"{path} is not a job list of this version ({JOBS_SCHEMA})") from None
 
 
 @dc.dataclass

@@ -13,6 +13,7 @@ def test_the_job_list_is_commands_with_resume_and_round_trips(tmp_path):
     assert jobs[4].argv[jobs[4].argv.index("--seed") + 1] == "1" and "dynamic" in jobs[4].argv
     path = write_jobs(tmp_path, jobs)
     assert read_jobs(path) == jobs
+    assert main(["report", str(tmp_path), "--out", str(tmp_path / "r")]) == 2  # its runs do not exist yet
     assert write_jobs(tmp_path, jobs) == path  # the same list again is accepted
     more = job_list("poppy-tablet", ["saggriac", "imitation"], range(5), 50, tmp_path, "dynamic", 10)
     write_jobs(tmp_path, more)  # more seeds extend the grid
@@ -36,6 +37,8 @@ def test_compare_runs_the_grid_in_processes_into_one_report_and_refuses_another_
     printed = capsys.readouterr().out
     assert "4 of 4 jobs finished" in printed and "sgim-actscl  2" in printed
     page = (out / "report" / "report.html").read_text()
+    assert main(["report", str(out), "--out", str(tmp_path / "again")]) == 0  # a compare directory stands for its runs
+    assert "4 runs" in (tmp_path / "again" / "report.html").read_text()
     assert "4 runs" in page and "random" in page
     assert len(json.loads((out / JOBS_FILE).read_text())["jobs"]) == 4
     assert main(argv[:-4] + ["--episodes", "40", "--out", str(out)]) == 2
