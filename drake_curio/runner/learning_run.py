@@ -71,11 +71,22 @@ def evaluation_sets() -> dict[str, np.ndarray]:
 
 
 def _git_commit() -> str | None:
+    """The commit of the checkout this package is imported from, with
+    "-dirty" when the package has uncommitted changes; None outside git."""
+    package = Path(__file__).resolve().parents[1]
     try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
-                              cwd=Path(__file__).resolve().parent).stdout.strip()
+        def git(*args):
+            return subprocess.run(["git", *args], capture_output=True, text=True, check=True, cwd=package).stdout
+
+        commit = git("rev-parse", "HEAD").strip()
+        return commit + ("-dirty" if git("status", "--porcelain", "--", ".").strip() else "")
     except (OSError, subprocess.CalledProcessError):
         return None
+
+
+COMMIT = _git_commit()
+"""Read once, when this module is imported: the code a run executes, even if
+the checkout changes while it runs."""
 
 
 def run_config(world: PoppyTabletConfig, learner: LearnerConfig, episodes: int, eval_every: int) -> dict:
@@ -166,7 +177,7 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
     if len(logged) < done:
         raise CheckpointError(f"{checkpoint_path} is at execution {done} but {log_path} holds {len(logged)}")
     if stored is None:
-        provenance = {"version": getattr(drake_curio, "__version__", None), "commit": _git_commit()}
+        provenance = {"version": getattr(drake_curio, "__version__", None), "commit": COMMIT}
         write_atomic(out / CONFIG_FILE, json.dumps({**config, **provenance}, indent=1) + "\n")
 
     sets = evaluation_sets()
