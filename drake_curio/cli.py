@@ -118,12 +118,12 @@ def _parser() -> argparse.ArgumentParser:
 
 def _report(args) -> int:
     from drake_curio.runner.compare import JOBS_FILE, read_jobs
-    from drake_curio.runner.report import write_report
+    from drake_curio.runner.report import load_run, write_report
 
     dirs = []  # a compare directory stands for its jobs' run directories
     for directory in args.dirs:
         dirs += [Path(job.out) for job in read_jobs(directory / JOBS_FILE)] if (directory / JOBS_FILE).exists() else [directory]
-    print(write_report(dirs, args.out))
+    print(write_report([load_run(d) for d in dirs], args.out))
     return 0
 
 
@@ -160,8 +160,9 @@ def _compare(args) -> int:
     if finished:
         from drake_curio.runner.report import load_run, summary_table, write_report
 
-        page = write_report(finished, out / "report")
-        print(_table(summary_table([load_run(d) for d in finished])))
+        runs = [load_run(d) for d in finished]
+        page = write_report(runs, out / "report")
+        print(_table(summary_table(runs)))
         print(f"report: {page}")
     return 0 if len(finished) == len(jobs) else 1
 

@@ -65,21 +65,17 @@ def write_jobs(out: Path, jobs: list[Job]) -> Path:
     any other list is refused.  OUT is locked while the list is checked and
     written."""
     path = Path(out) / JOBS_FILE
-    document = {"schema": JOBS_SCHEMA, "jobs": [dc.asdict(job) | {"argv": list(job.argv)} for job in jobs]}
     with locked(out):
         if path.exists():
-            try:
-                stored = json.loads(path.read_text())
-                assert stored["schema"] == JOBS_SCHEMA
-                dropped = [job["name"] for job in stored["jobs"] if job not in document["jobs"]]
-            except (OSError, ValueError, KeyError, TypeError, AssertionError):
-                raise ComparisonInUse(f"{path} is not a job list of this version; choose another --out") from None
+            stored = read_jobs(path)
+            dropped = [job.name for job in stored if job not in jobs]
             if dropped:
                 raise ComparisonInUse(f"{out} holds a comparison with jobs this one would drop or change "
                                       f"({', '.join(dropped[:3])}{', ...' if len(dropped) > 3 else ''}); "
                                       f"ask for the same grid or a larger one, or choose another --out")
-            if stored == document:
+            if stored == jobs:
                 return path
+        document = {"schema": JOBS_SCHEMA, "jobs": [dc.asdict(job) | {"argv": list(job.argv)} for job in jobs]}
         write_atomic(path, json.dumps(document, indent=1) + "\n")
     return path
 

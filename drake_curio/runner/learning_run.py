@@ -203,7 +203,6 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
     replay_until = min(len(logged), episodes)
     origin = f"the checkpoint at execution {done}" if done else "the start (no checkpoint yet)"
     if done == 0:
-        rows = []
         evaluate(0)
         if replay_until == 0:
             write_evaluation()

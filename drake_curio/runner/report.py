@@ -20,7 +20,7 @@ from drake_curio.runner.files import RunFileError, read_episodes, write_atomic
 from drake_curio.learning.interest import RegionTree
 from drake_curio.learning.sgim import STRATEGIES
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, fingerprint, read_checkpoint
-from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE, RUN_KEYS
+from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE, RUN_KEYS, load_teacher
 from drake_curio.runner.random_run import EPISODES_FILE
 
 
@@ -257,13 +257,11 @@ def interest_figure(runs, algorithm="sgim-actscl", space="omega1"):
 
 
 def _demonstrated_starts() -> np.ndarray:
-    from drake_curio.runner.learning_run import load_teacher
-
     return np.array([d.outcome["omega1"] for d in load_teacher().demonstrations if d.outcome["omega1"] is not None])
 
 
-def write_report(directories, out: Path) -> Path:
-    runs = [load_run(d) for d in directories]
+def write_report(runs: list[dict], out: Path) -> Path:
+    """The figures and report.html of ``runs`` (from :func:`load_run`) in ``out``."""
     out = Path(out)
     figures = {
         "error_overall.png": error_figure(runs, "overall"),
@@ -280,8 +278,9 @@ def write_report(directories, out: Path) -> Path:
         f'<h2>{html.escape(p.stem)}</h2><img src="data:image/png;base64,{base64.b64encode(p.read_bytes()).decode()}">'
         for p in paths
     )
-    choices = "".join(f"<h2>sgim-actscl: {field} per {500} executions</h2>{_html_table(share_table(runs, field))}"
-                      for field in ("strategy", "task_space") if share_table(runs, field))
+    tables = {field: share_table(runs, field) for field in ("strategy", "task_space")}
+    choices = "".join(f"<h2>sgim-actscl: {field} per 500 executions</h2>{_html_table(rows)}"
+                      for field, rows in tables.items() if rows)
     page = (f"<!doctype html><meta charset='utf-8'><title>drake-curio report</title>"
             f"<h1>poppy-tablet: {len(runs)} runs</h1>{_html_table(summary_table(runs))}{choices}{images}")
     write_atomic(out / "report.html", page)
