@@ -32,7 +32,7 @@ from pydrake.multibody.plant import (
     MultibodyPlant,
     MultibodyPlantConfig,
 )
-from pydrake.multibody.tree import JointIndex, ModelInstanceIndex, PdControllerGains, RevoluteJoint
+from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains, RevoluteJoint
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, ConstantVectorSource, MatrixGain
 from pydrake.systems.sensors import CameraConfig, RgbdSensor
@@ -93,23 +93,22 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> 
     directives = LoadModelDirectives(str(models_dir() / scenario.directives.removeprefix("package://drake_curio/")))
     ProcessModelDirectives(directives, plant, parser)
     robot = plant.GetModelInstanceByName(robot_cfg.model_instance)
-    joints = _revolute_joints(plant, robot)
-    joint_names = [joint.name() for joint in joints]
+    joint_names = _revolute_joint_names(plant, robot)
     unknown = sorted(set(robot_cfg.home) - set(joint_names))
     unknown += sorted(set(robot_cfg.controlled_joints) - set(joint_names))
     if unknown:
         raise ValueError(f"scene {scenario.name}: joints not in {robot_cfg.model_instance}: {unknown}")
     if weld_uncontrolled and robot_cfg.controlled_joints:
-        for joint in joints:
-            if joint.name() not in robot_cfg.controlled_joints:
-                _weld_at(plant, joint, robot_cfg.home.get(joint.name(), 0.0))
-        joints = _revolute_joints(plant, robot)
-        joint_names = [joint.name() for joint in joints]
-    for joint in joints:
-        kp, kd = robot_cfg.gains.get(joint.name(), [robot_cfg.kp, robot_cfg.kd])
-        actuator = plant.AddJointActuator(joint.name(), joint, effort_limit=np.inf)
+        welded = [name for name in joint_names if name not in robot_cfg.controlled_joints]
+        for name in welded:
+            _weld_at(plant, name, robot, robot_cfg.home.get(name, 0.0))
+        joint_names = [name for name in joint_names if name not in welded]
+    for name in joint_names:
+        joint = plant.GetJointByName(name, robot)
+        kp, kd = robot_cfg.gains.get(name, [robot_cfg.kp, robot_cfg.kd])
+        actuator = plant.AddJointActuator(name, joint, effort_limit=np.inf)
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
-        joint.set_default_angle(robot_cfg.home.get(joint.name(), 0.0))
+        joint.set_default_angle(robot_cfg.home.get(name, 0.0))
     _exclude_self_collisions(plant, scene_graph, robot)
     plant.Finalize()
 
@@ -141,22 +140,29 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> 
     )
 
 
-def _revolute_joints(plant: MultibodyPlant, robot: ModelInstanceIndex) -> list[RevoluteJoint]:
-    return [
-        joint
-        for joint in (plant.get_joint(index) for index in plant.GetJointIndices(robot))
-        if isinstance(joint, RevoluteJoint)
-    ]
+def _revolute_joint_names(plant: MultibodyPlant, robot: ModelInstanceIndex) -> list[str]:
+    """The robot's revolute joints, by name, in plant order.  The type is read
+    on the C++ side (``type_name()``), never from the Python wrapper's class."""
+    joints = (plant.get_joint(index) for index in plant.GetJointIndices(robot))
+    return [joint.name() for joint in joints if joint.type_name() == RevoluteJoint.kTypeName]
 
 
-def _weld_at(plant: MultibodyPlant, joint: RevoluteJoint, angle: float) -> None:
-    """Replace ``joint`` by a weld holding its child at ``angle``:
-    X_PC = X_PF R(axis, angle) X_MC^-1 (F, M: the joint's frames on parent, child)."""
+def _weld_at(plant: MultibodyPlant, name: str, robot: ModelInstanceIndex, angle: float) -> None:
+    """Replace the revolute joint ``name`` by a weld holding its child at
+    ``angle``: X_PC = X_PF R(axis, angle) X_MC^-1 (F, M: the joint's frames on
+    parent, child).
+
+    Joints are looked up by name and no Python wrapper of the removed joint is
+    kept: once ``RemoveJoint`` has freed it, the bindings may hand out an old
+    wrapper for whatever Drake allocates at the same address next (a weld
+    seen as a ``RevoluteJoint``, reported with drake 1.58)."""
+    joint = plant.GetJointByName(name, robot)
     X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
     X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
     X_FM = RigidTransform(RotationMatrix(AngleAxis(angle, joint.revolute_axis())))
     parent, child = joint.parent_body().body_frame(), joint.child_body().body_frame()
     plant.RemoveJoint(joint)
+    del joint
     plant.WeldFrames(parent, child, X_PF @ X_FM @ X_CM.inverse())
 
 

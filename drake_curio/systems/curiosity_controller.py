@@ -8,7 +8,8 @@ Ports
   output ``episode_start``  when the current episode's movement begins
   output ``decision``       the current episode's
                             :class:`~drake_curio.learning.sgim.Decision`
-                            (strategy, task space, goal, theta), for loggers
+                            (strategy, task space, goal, theta), for loggers;
+                            :data:`NO_DECISION` before the first event
 
 Every ``period`` seconds a periodic unrestricted update event ends one episode
 and begins the next (seed 000 Alg. IV.1, one loop iteration per event): it
@@ -44,6 +45,12 @@ from drake_curio.learning.tablet import NO_TOUCH
 from drake_curio.systems.dmp_source import NO_EPISODE
 
 
+NO_DECISION = Decision(theta=np.empty(0), strategy="none", space=None, goal=None, goal_episode=0, execution=-1)
+"""The ``decision`` output before the first event has chosen anything.  An
+abstract port never holds ``None``: Drake's bindings from 1.58 on refuse it
+as a value (``Value[object](None)`` raises)."""
+
+
 class LearnerState:
     """The learner and the decision whose execution is under way."""
 
@@ -64,7 +71,7 @@ class CuriosityController(LeafSystem):
         state_only = {self.xd_ticket()}
         self.DeclareVectorOutputPort("theta", self._dim, self._calc_theta, prerequisites_of_calc=state_only)
         self.DeclareVectorOutputPort("episode_start", 1, self._calc_start, prerequisites_of_calc=state_only)
-        self.DeclareAbstractOutputPort("decision", lambda: AbstractValue.Make(None), self._calc_decision,
+        self.DeclareAbstractOutputPort("decision", lambda: AbstractValue.Make(NO_DECISION), self._calc_decision,
                                        prerequisites_of_calc={self.abstract_state_ticket(self._learner)})
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
 
@@ -87,4 +94,5 @@ class CuriosityController(LeafSystem):
         output.SetFromVector([context.get_discrete_state(self._command).value()[-1]])
 
     def _calc_decision(self, context, output) -> None:
-        output.set_value(self.learner_state(context).pending)
+        pending = self.learner_state(context).pending
+        output.set_value(NO_DECISION if pending is None else pending)

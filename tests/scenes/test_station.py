@@ -56,6 +56,36 @@ def test_poppy_has_the_source_joints_and_six_learning_joints(held_of):
     assert plant.HasFrameNamed("stylus_tip") and plant.HasFrameNamed("active_area")
 
 
+def test_welding_the_unmoved_joints_keeps_the_home_pose_and_actuates_only_the_learning_joints():
+    """build_station(weld_uncontrolled=True), the learning station of seed 001:
+    no weld is ever actuated (drake 1.58 once reported AddJointActuator on
+    'chest_welds_to_l_shoulder'), and every body sits where the full station
+    puts it at home, welded joints at non-zero angles included."""
+    import dataclasses as dc
+
+    from drake_curio.scenes.scenario import load_scenario
+    from drake_curio.scenes.station import build_station
+
+    scenario = load_scenario("poppy-tablet")
+    home = dict(scenario.robot.home, bust_x=0.2, head_z=-0.4, l_shoulder_x=0.5, l_elbow_y=0.7)
+    scenario = dc.replace(scenario, robot=dc.replace(scenario.robot, home=home))
+    full, welded = build_station(scenario), build_station(scenario, weld_uncontrolled=True)
+    plant = welded.plant
+    assert welded.joint_names == welded.actuated_joints == welded.controlled_joints == POPPY_LEARNING_JOINTS
+    assert plant.num_velocities() == plant.num_actuated_dofs() == len(POPPY_LEARNING_JOINTS)
+    for index in plant.GetJointActuatorIndices(welded.robot):
+        joint = plant.get_joint_actuator(index).joint()
+        assert joint.type_name() == "revolute" and joint.num_velocities() == 1, joint.name()
+    full_context, welded_context = full.plant.CreateDefaultContext(), plant.CreateDefaultContext()
+    for name in ["stylus_tip", "l_forearm", "head", "chest"]:
+        X_full = full.plant.GetFrameByName(name).CalcPoseInWorld(full_context)
+        X_welded = plant.GetFrameByName(name).CalcPoseInWorld(welded_context)
+        assert X_welded.IsNearlyEqualTo(X_full, 1e-12), name
+    nominal = build_station("poppy-tablet").plant
+    X_nominal = nominal.GetFrameByName("l_forearm").CalcPoseInWorld(nominal.CreateDefaultContext())
+    assert not X_nominal.IsNearlyEqualTo(full.plant.GetFrameByName("l_forearm").CalcPoseInWorld(full_context), 1e-3)
+
+
 @pytest.mark.parametrize("scene", ["icub-table", "icub-toys"])
 def test_icub_joint_count_is_what_the_urdf_declares(scene, held_of):
     source = ET.parse(icub_source_root() / "robots" / ICUB_MODEL / "model.urdf").getroot()

@@ -6,7 +6,7 @@ from pydrake.systems.analysis import Simulator
 
 from drake_curio.learning.sgim import Learner, LearnerConfig
 from drake_curio.learning.tablet import NO_TOUCH, TASK_SPACES, ActiveArea, outcome_of
-from drake_curio.systems.curiosity_controller import CuriosityController
+from drake_curio.systems.curiosity_controller import NO_DECISION, CuriosityController
 
 PERIOD, SETTLE = 2.5, 0.5
 
@@ -44,6 +44,19 @@ def test_each_event_absorbs_the_outcome_and_outputs_the_next_policy():
     simulator.AdvanceTo(2 * PERIOD + 0.1)
     memory = controller.learner_state(context).learner.memory
     assert len(memory) == 2 and len(memory.outcomes["omega1"]) == 1  # a miss reaches no task space
+
+
+def test_every_output_evaluates_before_the_first_event():
+    """An abstract port never holds None (refused as a value by Drake >= 1.58):
+    before the first event ``decision`` is NO_DECISION, theta the centre of
+    the policy space and no episode has begun."""
+    learner = Learner(LearnerConfig(algorithm="random"), 37, TASK_SPACES, seed=0)
+    controller = CuriosityController(learner, period=PERIOD, settle=SETTLE)
+    context = controller.CreateDefaultContext()
+    assert controller.GetOutputPort("decision").Eval(context) is NO_DECISION
+    assert NO_DECISION.execution == -1 and NO_DECISION.strategy == "none"
+    np.testing.assert_array_equal(controller.GetOutputPort("theta").Eval(context), np.full(37, 0.5))
+    assert controller.GetOutputPort("episode_start").Eval(context)[0] < 0
 
 
 def test_bad_period_is_refused():
