@@ -1,6 +1,7 @@
 # Quick start: `make demo` and `make test` (each creates .venv and installs first).
+# Another interpreter: `make test PYTHON=python3.12` (its own .venv-python3.12).
 PYTHON ?= python3
-VENV ?= .venv
+VENV ?= $(if $(filter python3,$(PYTHON)),.venv,.venv-$(notdir $(PYTHON)))
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
