@@ -86,6 +86,25 @@ def test_welding_the_unmoved_joints_keeps_the_home_pose_and_actuates_only_the_le
     assert not X_nominal.IsNearlyEqualTo(full.plant.GetFrameByName("l_forearm").CalcPoseInWorld(full_context), 1e-3)
 
 
+def test_welding_survives_an_allocator_that_reuses_freed_addresses():
+    """With glibc's caches off, a weld is allocated where a removed revolute
+    joint was; drake 1.58's bindings then hand back the removed joint's
+    Python wrapper for it, and code holding such wrappers actuates a weld
+    ('AddJointActuator with joint chest_welds_to_l_shoulder failed').  Run in
+    a fresh interpreter, where the allocator setting takes effect."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, GLIBC_TUNABLES="glibc.malloc.tcache_count=0:glibc.malloc.mxfast=0")
+    code = ("from drake_curio.scenes.station import build_station\n"
+            "for _ in range(5):\n"
+            "    assert build_station('poppy-tablet', weld_uncontrolled=True).actuated_joints == %r\n"
+            % POPPY_LEARNING_JOINTS)
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr.strip().splitlines()[-1]
+
+
 @pytest.mark.parametrize("scene", ["icub-table", "icub-toys"])
 def test_icub_joint_count_is_what_the_urdf_declares(scene, held_of):
     source = ET.parse(icub_source_root() / "robots" / ICUB_MODEL / "model.urdf").getroot()
