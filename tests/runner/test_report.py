@@ -37,3 +37,24 @@ def test_share_table_counts_each_window_of_the_pooled_runs():
     assert rows == [{"executions": "0-5", "autonomous": "40 %", "imitation": "60 %"},
                     {"executions": "5-10", "autonomous": "40 %", "imitation": "60 %"}]
     assert share_table(runs, "strategy", algorithm="saggriac") == []
+
+
+def test_the_p_value_is_welchs_for_unequal_spreads_and_run_counts():
+    """Welch's t-test (unequal variances, Welch-Satterthwaite degrees of
+    freedom), computed here from its formula; Student's pooled test gives
+    another value on these runs."""
+    from scipy.stats import t as student_t
+
+    low, high = [0.10, 0.12, 0.11], [0.20, 0.50, 0.30, 0.90, 0.25]
+    runs = [fake_run("saggriac", [], v) for v in low] + [fake_run("random", [], v) for v in high]
+    row = next(row for row in summary_table(runs) if row["algorithm"] == "random")
+    a, b = np.array(high), np.array(low)
+    va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+    t = (a.mean() - b.mean()) / np.sqrt(va + vb)
+    df = (va + vb) ** 2 / (va**2 / (a.size - 1) + vb**2 / (b.size - 1))
+    welch = 2 * student_t.sf(abs(t), df)
+    pooled = ((a.size - 1) * a.var(ddof=1) + (b.size - 1) * b.var(ddof=1)) / (a.size + b.size - 2)
+    t_pooled = (a.mean() - b.mean()) / np.sqrt(pooled * (1 / a.size + 1 / b.size))
+    student = 2 * student_t.sf(abs(t_pooled), a.size + b.size - 2)
+    assert f"{welch:.3f}" != f"{student:.3f}"
+    assert row["overall vs lowest (Welch p)"] == f"{welch:.3f}"

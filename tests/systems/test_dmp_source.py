@@ -33,6 +33,9 @@ def test_samples_are_the_learning_rollout():
     _, _, at = _source(theta, start=0.25)
     for k in (0, 1, 17, 500, 1000):
         np.testing.assert_allclose(at(0.25 + k * DT), np.r_[x[k], xdot[k]], atol=1e-12)
+    for k in (0, 17, 500):  # between samples: the nearest one, round() not floor()
+        np.testing.assert_allclose(at(0.25 + (k + 0.3) * DT), np.r_[x[k], xdot[k]], atol=1e-12)
+        np.testing.assert_allclose(at(0.25 + (k + 0.7) * DT), np.r_[x[k + 1], xdot[k + 1]], atol=1e-12)
 
 
 def test_zero_weights_give_the_critically_damped_approach_to_the_goal():

@@ -14,9 +14,9 @@ X_WA = RigidTransform(RollPitchYaw(0, 0, np.pi / 2), [0.268, -0.1685, 0.73])
 RADIUS = 0.004
 
 
-def _scripted(tip_positions_in_area, period=0.01, offset=None):
+def _scripted(tip_positions_in_area, period=0.01, offset=None, capacity=1024):
     """Feed one tip position (active-area frame) per sensor sample; return the sensor's context."""
-    sensor = TabletTouchSensor(X_WA, body_index=1, tip_radius=RADIUS, area=AREA, period=period)
+    sensor = TabletTouchSensor(X_WA, body_index=1, tip_radius=RADIUS, area=AREA, period=period, capacity=capacity)
     simulator = Simulator(sensor)
     context = simulator.get_mutable_context()
     if offset is not None:
@@ -45,6 +45,14 @@ def test_a_straight_stroke_gives_its_start_end_and_length():
     np.testing.assert_allclose(out[5], np.linalg.norm(end - start) / np.hypot(*AREA.size), atol=1e-9)
     outcome = sensor.GetOutputPort("outcome").Eval(context)
     assert len(outcome.points) == 31 and set(outcome.strokes) == {0}
+
+
+def test_touches_beyond_the_capacity_are_not_stored():
+    start, end = np.array([0.03, 0.02]), np.array([0.18, 0.11])
+    line = _line(start, end, 31, RADIUS - 0.0005)
+    sensor, context = _scripted(line, capacity=5)
+    outcome = sensor.GetOutputPort("outcome").Eval(context)
+    np.testing.assert_allclose(outcome.points, [p[:2] / AREA.size for p in line[:5]], atol=1e-9)
 
 
 def test_lifting_and_touching_again_is_one_list_without_the_gap():

@@ -1,0 +1,133 @@
+"""The learners' rules, each on a fixture that tells the right rule from a
+near miss: a non-zero minimum interest, nonlinear data, goals outside the
+trust radius, a best goal away from the worst one."""
+
+import numpy as np
+
+from drake_curio.learning.memory import EpisodicMemory
+from drake_curio.learning.models import LocalLinearModel, optimise_towards
+from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
+
+
+def _one_space_learner(**config):
+    """SGIM-ACTSCL over one task space whose tree holds 10 goals per strategy:
+    autonomous progress 0.2, imitation progress 0.1 (both non-zero)."""
+    teacher = Teacher("t", [Demonstration(np.full(2, 0.5), {"y": np.array([0.5, 0.5])})], ("y",))
+    config = LearnerConfig(algorithm="sgim-actscl", window=10, p_random=0.0, **config)
+    learner = Learner(config, 2, {"y": 2}, teacher, seed=3)
+    for k in range(10):
+        learner.trees["y"].add([0.2, 0.3], "autonomous", -0.9 + 0.08 * k)
+        learner.trees["y"].add([0.6, 0.7], "imitation", -0.9 + 0.04 * k)
+    return learner
+
+
+def test_the_interest_draw_subtracts_the_minimum_interest():
+    """Seed 000 Alg. IV.3: weights interest - min; with interests 0.2 and 0.1
+    the lower option gets weight 0 (without the subtraction: 1/3)."""
+    learner = _one_space_learner()
+    draws = [learner._draw_by_interest(["y"], ("autonomous", "imitation"))[2] for _ in range(500)]
+    assert set(draws) == {"autonomous"}
+
+
+def test_the_lowest_competence_mode_aims_at_the_worst_goal_not_the_best():
+    learner = Learner(LearnerConfig(algorithm="saggriac", p_lowest=1.0), 2, {"y": 2}, seed=3)
+    for k in range(10):
+        learner.trees["y"].add([0.2, 0.3], "autonomous", -0.5 + 0.05 * k)
+        learner.trees["y"].add([0.8, 0.8], "autonomous", -0.95 + 0.01 * k)
+    region = learner.trees["y"].leaves()[0]
+    worst, best = np.array([0.8, 0.8]), np.array([0.2, 0.3])
+    goals = np.array([learner._goal_in(region) for _ in range(200)])
+    assert np.median(np.linalg.norm(goals - worst, axis=1)) < 0.1
+    assert np.all(np.linalg.norm(goals - best, axis=1) > 0.3)
+
+
+def test_the_locally_weighted_model_follows_the_local_shape_of_nonlinear_data():
+    """Gaussian kernel weights (seed 003 Sec. III-B.2): at the peak of
+    y = sin 6 theta the kernel fit predicts the value better than an
+    unweighted linear fit over the same 40 neighbours, which averages the
+    curvature in (measured: 0.44-0.58 of its error over these seeds)."""
+    centre = np.array([np.pi / 12])
+    for seed in range(3):
+        memory = EpisodicMemory(1, {"y": 1})
+        for theta in np.random.default_rng(seed).uniform(size=(150, 1)):
+            memory.add(theta, {"y": np.sin(6 * theta)})
+        model = LocalLinearModel(memory, "y", centre)
+        _, ids = memory.policies["y"].nearest(centre, k=40)
+        X = np.hstack([memory.thetas[ids] - centre, np.ones((len(ids), 1))])
+        unweighted = np.linalg.lstsq(X, np.sin(6 * memory.thetas[ids]), rcond=None)[0][-1, 0]
+        kernel_error, plain_error = abs(model.predict(centre)[0] - 1.0), abs(unweighted - 1.0)
+        assert kernel_error < 0.8 * plain_error, (seed, kernel_error, plain_error)
+
+
+def test_nelder_mead_stays_in_its_trust_region_when_the_goal_is_far():
+    """A goal 0.4 away along x, a linear model of slope 1 and a trust radius r
+    of 0.05: the soft penalty 10 (s - r)^2 puts the optimal step at
+    s = (0.4 + 10 r) / 11 = 0.082, not at the 0.4 the model alone would take."""
+    memory = EpisodicMemory(2, {"y": 2})
+    rng = np.random.default_rng(1)
+    for theta in rng.uniform(0.3, 0.7, size=(200, 2)):
+        memory.add(theta, {"y": theta.copy()})
+    centre = np.array([0.5, 0.5])
+    model = LocalLinearModel(memory, "y", centre)
+    theta = optimise_towards(model, [0.9, 0.5], radius=0.05, maxfev=400)
+    step = np.linalg.norm(theta - centre)
+    assert abs(step - 0.9 / 11) < 0.01 and theta[0] > centre[0]
+
+
+def test_nelder_mead_stays_inside_the_policy_space():
+    memory = EpisodicMemory(2, {"y": 2})
+    for theta in np.random.default_rng(2).uniform(0.9, 1.0, size=(100, 2)):
+        memory.add(theta, {"y": theta.copy()})
+    model = LocalLinearModel(memory, "y", [0.98, 0.98])
+    theta = optimise_towards(model, [3.0, 3.0], radius=0.5, maxfev=400)
+    assert np.all(theta <= 1.0) and np.all(theta > 0.9)
+
+
+def test_evaluation_counts_an_unreached_space_as_the_unit_cube_diagonal():
+    """Seed 001 Sec. III-E.1 as implemented: distances capped at sqrt(dim);
+    a space nothing reached scores exactly its diagonal."""
+    learner = Learner(LearnerConfig(algorithm="random"), 2, {"a": 2, "b": 3}, seed=0)
+    learner.absorb(learner.choose(), {"a": np.array([0.5, 0.5]), "b": None})
+    points = {"a": np.array([[0.5, 0.5], [0.5, 0.9]]), "b": np.array([[0.1, 0.2, 0.3]])}
+    errors = learner.evaluate(points)
+    assert errors["b"] == np.sqrt(3) and errors["a"] == np.mean([0.0, 0.4])
+    assert errors["overall"] == np.mean([errors["a"], errors["b"]])
+
+
+def _steps_from_memory(p_global):
+    """For SAGG-RIAC's executions after the first of each goal episode: the
+    distance from the policy to the nearest policy stored before it."""
+    learner = Learner(LearnerConfig(algorithm="saggriac", p_global=p_global, p_random=0.0), 2, {"y": 2}, seed=5)
+    for theta in np.random.default_rng(0).uniform(0.4, 0.6, size=(100, 2)):
+        learner.memory.add(theta, {"y": theta.copy()})
+    steps = []
+    for _ in range(60):
+        decision = learner.choose()
+        if decision.execution > 0:
+            steps.append(np.linalg.norm(learner.memory.thetas - decision.theta, axis=1).min())
+        learner.absorb(decision, {"y": decision.theta.copy()})
+    return np.array(steps)
+
+
+def test_p_global_draws_uniform_policies_instead_of_optimising_locally():
+    """Seed 003 Sec. III-B.2: with p_global = 0 every later execution of a goal
+    episode is a step of about the trust radius (0.05) from a stored policy;
+    with p_global = 1 it is a uniform policy, often far from every one."""
+    local, uniform = _steps_from_memory(0.0), _steps_from_memory(1.0)
+    assert local.max() < 0.1
+    assert np.mean(uniform > 0.1) > 0.3
+
+
+def test_an_imitation_goal_is_the_demonstrated_outcome_not_the_requested_goal():
+    """Seed 001 Sec. II-B: competence is computed at reaching omega_d."""
+    demos = [Demonstration(np.full(2, x), {"y": np.array([x, 1 - x])}) for x in (0.1, 0.9)]
+    learner = Learner(LearnerConfig(algorithm="sgim-actscl", p_random=1.0), 2, {"y": 2},
+                      Teacher("t", demos, ("y",)), seed=4)
+    seen = 0
+    for _ in range(200):
+        decision = learner.choose()
+        if decision.strategy == "imitation":
+            seen += 1
+            np.testing.assert_array_equal(decision.goal, demos[decision.demonstration].outcome["y"])
+        learner.absorb(decision, {"y": decision.theta.copy()})
+    assert seen > 20
