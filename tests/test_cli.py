@@ -97,7 +97,7 @@ def test_run_algorithm_writes_config_log_and_evaluation_and_report_reads_them(tm
                      "--seed", "1", "--out", str(out)]) == 0
         config = json.loads((out / "config.json").read_text())
         assert config["learner"]["algorithm"] == algorithm and config["episodes"] == 60
-        rows = list(csv.DictReader(open(out / "evaluation.csv")))
+        rows = list(csv.DictReader((out / "evaluation.csv").read_text().splitlines()))
         assert [int(r["episode"]) for r in rows] == [0, 20, 40, 60]
         assert float(rows[-1]["overall"]) <= float(rows[0]["overall"])  # an empty memory is the worst
         records = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]

@@ -48,7 +48,7 @@ def read_checkpoint(path: Path, expected_fingerprint: str) -> tuple[dict, dict[s
     configuration has ``expected_fingerprint``."""
     path = Path(path)
     try:
-        stored = np.load(path, allow_pickle=False)
+        stored = np.load(io.BytesIO(path.read_bytes()), allow_pickle=False)  # no file left open on damage
         if not isinstance(stored, np.lib.npyio.NpzFile):
             raise ValueError("an .npy array, not an .npz archive")
         with stored:
