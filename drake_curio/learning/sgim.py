@@ -195,7 +195,13 @@ class Learner:
         goal = self.teacher.demonstrations[demo].outcome[space]
         return self._episode("imitation", space, np.asarray(goal, dtype=float), demo)
 
-    def _draw_by_interest(self, spaces, strategies):
+    def choice_probabilities(self, spaces=None, strategies=None) -> tuple[list[tuple], np.ndarray]:
+        """The (task space, region, strategy) options of the interest-driven
+        choice and their probabilities: proportional to interest / cost minus
+        the minimum over the options (seed 000 Alg. IV.3, eq. 2), uniform
+        when every option is at the minimum."""
+        spaces = list(self.task_dims) if spaces is None else spaces
+        strategies = self.config.strategies if strategies is None else strategies
         options, interests = [], []
         for space in spaces:
             for region in self.trees[space].leaves():
@@ -205,6 +211,10 @@ class Learner:
         interests = np.asarray(interests)
         weights = interests - interests.min()
         p = weights / weights.sum() if weights.sum() > 0 else np.full(len(options), 1.0 / len(options))
+        return options, p
+
+    def _draw_by_interest(self, spaces, strategies):
+        options, p = self.choice_probabilities(spaces, strategies)
         return options[self.rng.choice(len(options), p=p)]
 
     def _goal_in(self, region) -> np.ndarray:
