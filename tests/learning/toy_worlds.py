@@ -53,7 +53,7 @@ class PlanarArm(_Noisy):
         return {"hand": self._jitter((hand + 1) / 2)}
 
     def teacher(self) -> Teacher:
-        return _teacher(self, [np.array([0.9, 0.5, 0.5]), np.array([0.1, 0.9, 0.2])], ("hand",))
+        return _teacher(self, [np.array([1.0, 0.5, 0.5]), np.array([0.0, 0.9, 0.2])], ("hand",))  # at the bounds
 
 
 class LabelWorld(_Noisy):
