@@ -5,7 +5,7 @@ VENV ?= $(if $(filter python3,$(PYTHON)),.venv,.venv-$(notdir $(PYTHON)))
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install demo test diagrams clean
+.PHONY: install demo test diagrams mutants clean
 
 install: $(STAMP)
 
@@ -21,8 +21,14 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
+# Mutation testing of drake_curio/learning against tests/learning (mutmut; minutes, not in CI).
+mutants: $(STAMP)
+	$(BIN)/pip install --quiet mutmut
+	$(BIN)/mutmut run --max-children 2 || true
+	$(BIN)/mutmut export-cicd-stats && cat mutants/mutmut-cicd-stats.json
+
 diagrams: $(STAMP)
 	for script in diagrams/*.py; do $(BIN)/python $$script --out out/diagrams || exit 1; done
 
 clean:
-	rm -rf out .pytest_cache
+	rm -rf out .pytest_cache mutants

@@ -129,14 +129,14 @@ def _report(args) -> int:
 
 def _compare(args) -> int:
     from drake_curio.experiments.poppy_tablet import MODES
-    from drake_curio.learning.sgim import ALGORITHMS
+    from drake_curio.learning.strategies import PRESETS
     from drake_curio.runner import compare
 
     _choice("experiment", args.experiment, EXPERIMENTS)
     _choice("mode", args.mode, MODES)
-    algorithms = list(ALGORITHMS) if args.algorithms == "all" else args.algorithms.split(",")
+    algorithms = list(PRESETS) if args.algorithms == "all" else args.algorithms.split(",")
     for algorithm in algorithms:
-        _choice("algorithm", algorithm, ALGORITHMS)
+        _choice("algorithm", algorithm, PRESETS)
     if len(set(algorithms)) < len(algorithms):
         raise UsageError(f"--algorithms lists an algorithm twice: {args.algorithms}")
     for algorithm in algorithms:  # every run's parameters are checked before the plan is written
@@ -216,7 +216,7 @@ def _choice(kind: str, value: str, allowed) -> None:
 
 def _run(args) -> int:
     from drake_curio.experiments.poppy_tablet import MODES
-    from drake_curio.learning.sgim import ALGORITHMS
+    from drake_curio.learning.strategies import PRESETS
     from drake_curio.runner.learning_run import run_learner
     from drake_curio.runner.random_run import run_random
 
@@ -225,7 +225,7 @@ def _run(args) -> int:
     if args.algorithm is not None and args.policy is not None:
         raise UsageError("give --policy or --algorithm, not both")
     if args.algorithm is not None:
-        _choice("algorithm", args.algorithm, ALGORITHMS)
+        _choice("algorithm", args.algorithm, PRESETS)
         world, learner = _configs(args)
         out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
         summary = run_learner(world, learner, args.episodes, out, eval_every=args.eval_every,

@@ -36,8 +36,8 @@ out.mkdir(parents=True, exist_ok=True)
 # the choices visible in a few episodes.
 
 # %%
-learner = Learner(LearnerConfig(algorithm="sgim-actscl", executions_per_goal=2), policy_dim=37,
-                  task_dims=TASK_SPACES, teacher=load_teacher(), seed=2)
+learner = Learner(LearnerConfig(algorithm="sgim-actscl", executions_per_goal=2), policy_space=37,
+                  task_spaces=TASK_SPACES, teacher=load_teacher(), seed=2)
 
 # %% [markdown]
 # ## The loop as a Diagram

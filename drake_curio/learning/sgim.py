@@ -8,18 +8,10 @@ executions towards it, then records its competence for the goal in the
 region tree of that task space (Alg. IV.2, Goal Interest Mapping).  Every
 execution goes into the one episodic memory shared by all task spaces.
 
-Strategies
-  ``random``      a policy drawn uniformly from [0, 1]^dim;
-  ``autonomous``  SAGG-RIAC goal-directed exploration: the nearest-neighbour
-                  inverse model's policy first, then Nelder-Mead on a locally
-                  weighted forward model around the best policy so far, and
-                  with probability ``p_global`` a uniform random policy
-                  (seed 003 Sec. III-B.2);
-  ``imitation``   ask a teacher for the demonstration closest to the goal in
-                  the goal's task space (seed 001 Sec. III-D) and repeat it
-                  with small variations theta_d + epsilon (seed 003 Sec. IV-B);
-                  the goal becomes the demonstrated outcome omega_d, as seed
-                  001 Sec. II-B computes competence "at reaching the goal omega_d".
+Strategies are objects (:mod:`.strategies`: random, autonomous, imitation)
+and algorithms are presets of them (:data:`.strategies.PRESETS`).  Policies,
+goals and outcomes are given and returned in each space's own units
+(:mod:`.spaces`); the learner works in their unit cubes.
 
 Choice (seed 000 Alg. IV.3 with SAGG-RIAC's modes): with probability
 ``p_random`` a random task space, strategy and goal; otherwise a (task space,
@@ -44,15 +36,9 @@ import numpy as np
 
 from drake_curio.learning.interest import WORST_COMPETENCE, RegionTree, competence
 from drake_curio.learning.memory import EpisodicMemory
-from drake_curio.learning.models import LocalLinearModel, inverse_nearest, optimise_towards
-
-ALGORITHMS = ("random", "saggriac", "imitation", "sgim-actscl")
-STRATEGIES = {
-    "random": ("random",),
-    "saggriac": ("autonomous",),
-    "imitation": ("imitation",),
-    "sgim-actscl": ("autonomous", "imitation"),
-}
+from drake_curio.learning.models import inverse_nearest
+from drake_curio.learning.spaces import Space, as_space
+from drake_curio.learning.strategies import PRESETS, STRATEGIES, Imitation, Preset
 
 
 @dc.dataclass(frozen=True)
@@ -76,8 +62,8 @@ class LearnerConfig:
     nelder_mead_evaluations: int = 150
 
     def __post_init__(self):
-        if self.algorithm not in ALGORITHMS:
-            raise ValueError(f"LearnerConfig.algorithm={self.algorithm!r}; allowed: {', '.join(ALGORITHMS)}")
+        if self.algorithm not in PRESETS:
+            raise ValueError(f"LearnerConfig.algorithm={self.algorithm!r}; allowed: {', '.join(PRESETS)}")
         if self.executions_per_goal < 1:
             raise ValueError(f"LearnerConfig.executions_per_goal={self.executions_per_goal}; must be >= 1")
         for name in ("p_random", "p_lowest", "p_global"):
@@ -88,7 +74,7 @@ class LearnerConfig:
         if not self.imitation_std >= 0 or not self.trust_radius > 0 or self.nelder_mead_evaluations < 1:
             raise ValueError(f"LearnerConfig: need imitation_std >= 0 (got {self.imitation_std}), trust_radius > 0 "
                              f"(got {self.trust_radius}), nelder_mead_evaluations >= 1 (got {self.nelder_mead_evaluations})")
-        known = sorted({s for group in STRATEGIES.values() for s in group})
+        known = sorted(STRATEGIES)
         for strategy, cost in self.costs:
             if strategy not in known:
                 raise ValueError(f"LearnerConfig.costs names {strategy!r}, not a strategy; strategies: {', '.join(known)}")
@@ -96,8 +82,12 @@ class LearnerConfig:
                 raise ValueError(f"LearnerConfig.costs: the cost of {strategy} is {cost}; every cost must be > 0")
 
     @property
+    def preset(self) -> Preset:
+        return PRESETS[self.algorithm]
+
+    @property
     def strategies(self) -> tuple[str, ...]:
-        return STRATEGIES[self.algorithm]
+        return self.preset.strategies
 
     def cost(self, strategy: str) -> float:
         return dict(self.costs).get(strategy, 1.0)
@@ -111,27 +101,22 @@ class Demonstration:
 
 
 class Teacher:
-    """A demonstrator with a set of (theta_d, omega_d) and a domain of
-    expertise (the task spaces its demonstrations are meant for)."""
+    """A demonstrator with a set of (theta_d, omega_d), in the spaces' own
+    units, and a domain of expertise: the task spaces its demonstrations are
+    meant for (the first is where the Imitation learner measures them)."""
 
     def __init__(self, name: str, demonstrations: list[Demonstration], domain: tuple[str, ...]):
         if not demonstrations:
             raise ValueError(f"Teacher {name!r} has no demonstrations")
-        self.name, self.demonstrations, self.domain = name, demonstrations, domain
-
-    def closest(self, space: str, goal) -> int:
-        """Index of the demonstration whose outcome in ``space`` is closest to ``goal``."""
-        best, best_distance = 0, np.inf
-        for i, demo in enumerate(self.demonstrations):
-            vector = demo.outcome.get(space)
-            if vector is not None and (d := np.linalg.norm(vector - goal)) < best_distance:
-                best, best_distance = i, d
-        return best
+        if not domain:
+            raise ValueError(f"Teacher {name!r} has an empty domain")
+        self.name, self.demonstrations, self.domain = name, demonstrations, tuple(domain)
 
 
 @dc.dataclass
 class Decision:
-    """What to execute next and why."""
+    """What to execute next and why: ``theta`` in the policy space's units,
+    ``goal`` in its task space's (None for goal-less strategies)."""
 
     theta: np.ndarray
     strategy: str
@@ -142,39 +127,105 @@ class Decision:
     demonstration: int | None = None
 
 
-class Learner:
-    """The common interface: :meth:`choose`, :meth:`absorb`, :meth:`interest_map`."""
+class _Constant(tuple):
+    """Never changed after construction, so shared by deep copies of the
+    learner (Drake copies it at every controller event)."""
 
-    def __init__(self, config: LearnerConfig, policy_dim: int, task_dims: dict[str, int],
+    def __deepcopy__(self, memo):
+        return self
+
+
+def _read_only(array) -> np.ndarray:
+    array = np.array(array, dtype=float)
+    array.flags.writeable = False
+    return array
+
+
+class Learner:
+    """The episodic interface: :meth:`choose`, :meth:`absorb`,
+    :meth:`best_policy`, :meth:`interest_map`, :meth:`evaluate`,
+    :meth:`state` / :meth:`restore`.
+
+    ``policy_space`` and each of ``task_spaces`` are :mod:`.spaces` (an
+    integer n stands for [0, 1]^n); every outcome passed to :meth:`absorb` is
+    a dict over the task spaces of a value in that space or None (nothing
+    reached there)."""
+
+    def __init__(self, config: LearnerConfig, policy_space: Space | int, task_spaces: dict[str, Space | int],
                  teacher: Teacher | None = None, seed: int | tuple[int, ...] = 0):
         if "imitation" in config.strategies and teacher is None:
             raise ValueError(f"algorithm {config.algorithm!r} needs a teacher")
-        self.config, self.policy_dim, self.task_dims, self.teacher = config, policy_dim, dict(task_dims), teacher
+        self.config, self.teacher = config, teacher
+        self.policy_space = as_space(policy_space)
+        self.task_spaces = {name: as_space(space) for name, space in task_spaces.items()}
+        if teacher is not None and (unknown := sorted(set(teacher.domain) - set(self.task_spaces))):
+            raise ValueError(f"teacher {teacher.name!r}: domain names unknown task spaces {unknown}")
+        self.policy_dim = self.policy_space.dim
+        self.task_dims = {name: space.dim for name, space in self.task_spaces.items()}
+        self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in config.strategies}
         self.rng = np.random.default_rng(seed)
-        self.memory = EpisodicMemory(policy_dim, task_dims)
-        self.trees = {space: RegionTree(dim, config.max_goals, config.window) for space, dim in task_dims.items()}
-        self.demonstration_counts = np.zeros(len(teacher.demonstrations) if teacher else 0, dtype=int)
+        self.memory = EpisodicMemory(self.policy_dim, self.task_dims)
+        self.trees = {space: RegionTree(dim, config.max_goals, config.window) for space, dim in self.task_dims.items()}
+        self._demonstrations = _Constant(self._to_unit_demonstration(d) for d in (teacher.demonstrations if teacher else ()))
+        self.demonstration_counts = np.zeros(len(self._demonstrations), dtype=int)
         self.goal_episodes = 0
         self._current: dict | None = None
+
+    # -- units -------------------------------------------------------------------
+    def _to_unit_demonstration(self, demo: Demonstration):
+        outcome = {space: None if demo.outcome.get(space) is None else _read_only(self.task_spaces[space].to_unit(demo.outcome[space]))
+                   for space in self.task_spaces}
+        return _read_only(self.policy_space.to_unit(demo.theta)), outcome
+
+    def _unit_outcome(self, outcome: dict) -> dict:
+        return {space: None if outcome.get(space) is None else self.task_spaces[space].to_unit(outcome[space])
+                for space in self.task_spaces}
+
+    def demonstration_theta(self, demo: int) -> np.ndarray:
+        """Demonstration ``demo``'s policy, unit cube."""
+        return self._demonstrations[demo][0]
+
+    def demonstration_outcome(self, demo: int, space: str) -> np.ndarray | None:
+        """Demonstration ``demo``'s outcome in ``space``, unit cube."""
+        outcome = self._demonstrations[demo][1][space]
+        return None if outcome is None else np.asarray(outcome, dtype=float)
+
+    def closest_demonstration(self, space: str, goal) -> int:
+        """The demonstration whose outcome in ``space`` is closest to ``goal``
+        (unit cube): the teacher's answer to a request."""
+        best, best_distance = 0, np.inf
+        for i, (_, outcome) in enumerate(self._demonstrations):
+            vector = outcome[space]
+            if vector is not None and (d := np.linalg.norm(vector - goal)) < best_distance:
+                best, best_distance = i, d
+        return best
 
     # -- choose ------------------------------------------------------------------
     def choose(self) -> Decision:
         if self._current is None or self._current["done"] >= self.config.executions_per_goal:
             self._current = self._new_goal_episode()
         c = self._current
-        theta = self._theta_for(c)
-        return Decision(theta, c["strategy"], c["space"], c["goal"], self.goal_episodes, c["done"], c["demonstration"])
+        theta = self.strategies[c["strategy"]].propose(self, c, self.rng)
+        space = c["space"]
+        goal = None if c["goal"] is None else self.task_spaces[space].from_unit(c["goal"])
+        return Decision(self.policy_space.from_unit(theta), c["strategy"], space, goal, self.goal_episodes,
+                        c["done"], c["demonstration"])
 
     def _new_goal_episode(self) -> dict:
         self.goal_episodes += 1
-        strategies, spaces = self.config.strategies, list(self.task_dims)
-        if strategies == ("random",):
-            return self._episode("random", None, None)
-        if strategies == ("imitation",):
+        preset, spaces = self.config.preset, list(self.task_dims)
+        strategies = preset.strategies
+        if preset.choice == "none":
+            return self._episode(strategies[0], None, None)
+        if preset.choice == "least-demonstrated":
             counts = self.demonstration_counts
             least = np.flatnonzero(counts == counts.min())
             demo = int(self.rng.choice(least))
-            return self._imitation_episode("omega1" if "omega1" in spaces else spaces[0], demo)
+            space = self.teacher.domain[0]
+            episode = self._episode(strategies[0], space, None, **Imitation.demonstrate(self, space, demo))
+            if episode["goal"] is None:  # a demonstration that reached nothing in the domain: no goal to measure
+                episode["space"] = None
+            return episode
         if self.rng.random() < self.config.p_random:
             space = spaces[self.rng.integers(len(spaces))]
             strategy = strategies[self.rng.integers(len(strategies))]
@@ -182,18 +233,13 @@ class Learner:
         else:
             space, region, strategy = self._draw_by_interest(spaces, strategies)
             goal = self._goal_in(region)
-        if strategy == "imitation":
-            return self._imitation_episode(space, self.teacher.closest(space, goal))
-        return self._episode(strategy, space, goal)
+        return self._episode(strategy, space, goal, **self.strategies[strategy].begin(self, space, goal))
 
-    def _episode(self, strategy, space, goal, demonstration=None) -> dict:
-        return {"strategy": strategy, "space": space, "goal": goal, "demonstration": demonstration,
-                "done": 0, "best_competence": WORST_COMPETENCE}
-
-    def _imitation_episode(self, space, demo: int) -> dict:
-        self.demonstration_counts[demo] += 1
-        goal = self.teacher.demonstrations[demo].outcome[space]
-        return self._episode("imitation", space, np.asarray(goal, dtype=float), demo)
+    def _episode(self, strategy, space, requested, **begun) -> dict:
+        """A goal episode; ``begun`` is what the strategy's ``begin`` said (a
+        demonstration, a goal replacing the requested one)."""
+        return {"strategy": strategy, "space": space, "goal": begun.get("goal", requested),
+                "demonstration": begun.get("demonstration"), "done": 0, "best_competence": WORST_COMPETENCE}
 
     def choice_probabilities(self, spaces=None, strategies=None) -> tuple[list[tuple], np.ndarray]:
         """The (task space, region, strategy) options of the interest-driven
@@ -223,40 +269,30 @@ class Learner:
             return np.clip(lowest + self.rng.normal(0, 0.05, size=lowest.size), region.lower, region.upper)
         return self.rng.uniform(region.lower, region.upper)
 
-    def _theta_for(self, c) -> np.ndarray:
-        dim = self.policy_dim
-        if c["strategy"] == "random":
-            return self.rng.uniform(size=dim)
-        if c["strategy"] == "imitation":
-            theta_d = self.teacher.demonstrations[c["demonstration"]].theta
-            if c["done"] == 0:
-                return theta_d.copy()
-            return np.clip(theta_d + self.rng.normal(0, self.config.imitation_std, size=dim), 0.0, 1.0)
-        # autonomous: inverse model first, then local optimisation or global exploration
-        if c["done"] > 0 and self.rng.random() < self.config.p_global:
-            return self.rng.uniform(size=dim)
-        guess = inverse_nearest(self.memory, c["space"], c["goal"])
-        if guess is None:
-            return self.rng.uniform(size=dim)
-        if c["done"] == 0:
-            return guess[0]
-        model = LocalLinearModel(self.memory, c["space"], guess[0])
-        return optimise_towards(model, c["goal"], self.config.trust_radius, self.config.nelder_mead_evaluations)
+    def best_policy(self, space: str, goal) -> np.ndarray | None:
+        """Exploit mode: the policy (policy-space units) this learner would
+        execute to reach ``goal`` (task-space units) without exploring — the
+        nearest-neighbour inverse model's, the stored policy whose outcome in
+        ``space`` is closest to the goal; None before anything reached
+        ``space``.  Never changes the learner."""
+        found = inverse_nearest(self.memory, space, self.task_spaces[space].to_unit(goal))
+        return None if found is None else self.policy_space.from_unit(found[0])
 
     # -- absorb ------------------------------------------------------------------
     def absorb(self, decision: Decision, outcome: dict[str, np.ndarray | None]) -> float | None:
         """Store the execution; returns its competence for the goal (None for
         goal-less random executions).  Ends the goal episode after its last
         execution and records the goal's competence in the region tree."""
-        self.memory.add(decision.theta, outcome)
+        outcome = self._unit_outcome(outcome)
+        self.memory.add(self.policy_space.to_unit(decision.theta), outcome)
         c = self._current
         c["done"] += 1
         value = None
         if decision.space is not None:
-            value = competence(decision.goal, outcome.get(decision.space))
+            value = competence(c["goal"], outcome[decision.space])
             c["best_competence"] = max(c["best_competence"], value)
             if c["done"] >= self.config.executions_per_goal:
-                self.trees[decision.space].add(decision.goal, decision.strategy, c["best_competence"])
+                self.trees[decision.space].add(c["goal"], decision.strategy, c["best_competence"])
         return value
 
     # -- state -------------------------------------------------------------------
@@ -315,12 +351,12 @@ class Learner:
 
     def evaluate(self, sets: dict[str, np.ndarray]) -> dict[str, float]:
         """Frozen-learner evaluation (seed 001 Sec. III-E.1): per task space the
-        mean distance from each evaluation outcome to the closest outcome
-        reached so far (sqrt(dim), the unit cube's diagonal, where none is);
-        never changes the learner."""
+        mean distance, in the space's unit cube, from each evaluation outcome
+        (task-space units) to the closest outcome reached so far (sqrt(dim),
+        the cube's diagonal, where none is); never changes the learner."""
         errors = {}
         for space, points in sets.items():
-            d = self.memory.outcomes[space].nearest_distances(points)
+            d = self.memory.outcomes[space].nearest_distances(self.task_spaces[space].to_unit(points))
             errors[space] = float(np.mean(np.minimum(d, np.sqrt(self.task_dims[space]))))
         errors["overall"] = float(np.mean([errors[s] for s in sets]))
         return errors

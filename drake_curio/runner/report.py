@@ -18,7 +18,7 @@ from drake_curio.runner.figures import plt, save
 from drake_curio.runner.config import ConfigError, read_json
 from drake_curio.runner.files import RunFileError, read_episodes, write_atomic
 from drake_curio.learning.interest import RegionTree
-from drake_curio.learning.sgim import STRATEGIES
+from drake_curio.learning.strategies import PRESETS
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, fingerprint, read_checkpoint
 from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE, RUN_KEYS, load_teacher
 from drake_curio.runner.random_run import EPISODES_FILE
@@ -236,7 +236,7 @@ def interest_figure(runs, algorithm="sgim-actscl", space="omega1"):
         return plt.subplots(figsize=(6.4, 3))[0]
     run = group[0]
     tree, window, costs = RegionTree.from_json(run["trees"][space]), run["window"], run["costs"]
-    strategies = STRATEGIES[algorithm]
+    strategies = PRESETS[algorithm].strategies
     leaves = tree.leaves()
     figure, axes = plt.subplots(1, len(strategies), figsize=(4.2 * len(strategies), 3.6), squeeze=False)
     for ax, strategy in zip(axes[0], strategies):

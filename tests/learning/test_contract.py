@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 from toy_worlds import WORLDS
 
-from drake_curio.learning.sgim import ALGORITHMS, Learner, LearnerConfig
+from drake_curio.learning.sgim import Learner, LearnerConfig
+from drake_curio.learning.strategies import PRESETS
 
-CASES = [(algorithm, world) for algorithm in ALGORITHMS for world in WORLDS]
+CASES = [(algorithm, world) for algorithm in PRESETS for world in WORLDS]
 IDS = [f"{algorithm}-{world.name}" for algorithm, world in CASES]
 
 

@@ -5,7 +5,8 @@ to hit), nothing otherwise."""
 import numpy as np
 import pytest
 
-from drake_curio.learning.sgim import ALGORITHMS, Demonstration, Learner, LearnerConfig, Teacher
+from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
+from drake_curio.learning.strategies import PRESETS
 
 SPACES = {"omega1": 2, "omega2": 4}
 
@@ -38,7 +39,7 @@ def run(algorithm, n=300, seed=0, **config):
 EVAL = {"omega1": np.random.default_rng(9).uniform(size=(50, 2)), "omega2": np.random.default_rng(9).uniform(size=(50, 4))}
 
 
-@pytest.mark.parametrize("algorithm", ALGORITHMS)
+@pytest.mark.parametrize("algorithm", list(PRESETS))
 def test_every_configuration_runs_and_uses_only_its_strategies(algorithm):
     learner, decisions = run(algorithm)
     assert {d.strategy for d in decisions} <= set(learner.config.strategies) and len(learner.memory) == 300
@@ -84,7 +85,7 @@ def test_bad_configurations_are_refused():
         Learner(LearnerConfig(algorithm="imitation"), 4, SPACES, None)
 
 
-@pytest.mark.parametrize("algorithm", ALGORITHMS)
+@pytest.mark.parametrize("algorithm", list(PRESETS))
 def test_a_learner_restored_from_its_state_continues_exactly(algorithm):
     """Stopped after 137 executions (inside a goal episode), serialised
     through JSON and arrays, restored into a new learner: the next 80

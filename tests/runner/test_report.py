@@ -46,7 +46,8 @@ def test_the_p_value_is_welchs_for_unequal_spreads_and_run_counts():
     from scipy.stats import t as student_t
 
     low, high = [0.10, 0.12, 0.11], [0.20, 0.50, 0.30, 0.90, 0.25]
-    runs = [fake_run("saggriac", [], v) for v in low] + [fake_run("random", [], v) for v in high]
+    runs = [fake_run("saggriac", [("autonomous", "omega1")], v) for v in low]
+    runs += [fake_run("random", [("random", None)], v) for v in high]
     row = next(row for row in summary_table(runs) if row["algorithm"] == "random")
     a, b = np.array(high), np.array(low)
     va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size

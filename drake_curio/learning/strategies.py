@@ -1,0 +1,160 @@
+"""Strategies (seed 000 Sec. III: "how to learn") as objects, and the one
+registry of algorithm presets.
+
+A strategy has a ``name``, a ``cost`` kappa (seed 000 eq. 2), says whether it
+works towards a goal, may choose its goal itself (imitation: the
+demonstrated outcome), and proposes the policy of each execution of a goal
+episode, in the unit cube of the policy space.  It draws only from the
+generator it is given, in a fixed order, so a seeded learner is reproducible.
+
+Strategies here
+  ``random``      a policy drawn uniformly (motor babbling);
+  ``autonomous``  SAGG-RIAC goal-directed exploration (seed 003 Sec.
+                  III-B.2): the nearest-neighbour inverse model's policy
+                  first, then Nelder-Mead on a locally weighted forward model
+                  around the best policy so far, and with probability
+                  ``p_global`` a uniform random policy;
+  ``imitation``   ask the teacher for the demonstration closest to the goal
+                  (seed 001 Sec. III-D) and repeat it with small variations
+                  theta_d + epsilon (seed 003 Sec. IV-B); the goal becomes the
+                  demonstrated outcome omega_d (seed 001 Sec. II-B).
+
+A later experiment adds its own with :func:`register_strategy` and names it
+in a :class:`Preset` (:func:`register_preset`).
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+from typing import Callable
+
+import numpy as np
+
+from drake_curio.learning.models import LocalLinearModel, inverse_nearest, optimise_towards
+
+
+class Strategy:
+    """The interface; subclasses set ``name`` and ``needs_goal``."""
+
+    name = ""
+    needs_goal = True
+
+    def __init__(self, cost: float = 1.0):
+        if not cost > 0:
+            raise ValueError(f"strategy {self.name}: cost {cost}; every cost must be > 0")
+        self.cost = cost
+
+    def begin(self, learner, space: str | None, goal: np.ndarray | None) -> dict:
+        """What the goal episode remembers besides space and goal (e.g. the
+        demonstration); may replace the goal (``{"goal": ...}``)."""
+        return {}
+
+    def propose(self, learner, episode: dict, rng: np.random.Generator) -> np.ndarray:
+        """The policy (unit cube) of execution ``episode["done"]`` of the goal episode."""
+        raise NotImplementedError
+
+
+class RandomPolicy(Strategy):
+    name, needs_goal = "random", False
+
+    def propose(self, learner, episode, rng):
+        return rng.uniform(size=learner.policy_dim)
+
+
+class AutonomousExploration(Strategy):
+    name = "autonomous"
+
+    def propose(self, learner, episode, rng):
+        config, dim = learner.config, learner.policy_dim
+        if episode["done"] > 0 and rng.random() < config.p_global:
+            return rng.uniform(size=dim)
+        guess = inverse_nearest(learner.memory, episode["space"], episode["goal"])
+        if guess is None:
+            return rng.uniform(size=dim)
+        if episode["done"] == 0:
+            return guess[0]
+        model = LocalLinearModel(learner.memory, episode["space"], guess[0])
+        return optimise_towards(model, episode["goal"], config.trust_radius, config.nelder_mead_evaluations)
+
+
+class Imitation(Strategy):
+    name = "imitation"
+
+    def begin(self, learner, space, goal):
+        demo = learner.closest_demonstration(space, goal)
+        return self.demonstrate(learner, space, demo)
+
+    @staticmethod
+    def demonstrate(learner, space: str, demo: int) -> dict:
+        """Count the request; the goal becomes omega_d where the demonstration
+        reached ``space`` (otherwise the requested goal stays)."""
+        learner.demonstration_counts[demo] += 1
+        outcome = learner.demonstration_outcome(demo, space)
+        return {"demonstration": demo, **({} if outcome is None else {"goal": outcome})}
+
+    def propose(self, learner, episode, rng):
+        theta_d = learner.demonstration_theta(episode["demonstration"])
+        if episode["done"] == 0:
+            return theta_d.copy()
+        noise = rng.normal(0, learner.config.imitation_std, size=learner.policy_dim)
+        return np.clip(theta_d + noise, 0.0, 1.0)
+
+
+STRATEGIES: dict[str, Callable[[float], Strategy]] = {}
+"""Strategy name -> factory taking the cost."""
+
+
+def register_strategy(factory: type[Strategy]) -> type[Strategy]:
+    """Add a strategy class (usable as a decorator); its ``name`` must be new."""
+    if not factory.name or factory.name in STRATEGIES:
+        raise ValueError(f"register_strategy: {factory.name!r} is empty or already registered")
+    STRATEGIES[factory.name] = factory
+    return factory
+
+
+for _factory in (RandomPolicy, AutonomousExploration, Imitation):
+    register_strategy(_factory)
+
+
+@dc.dataclass(frozen=True)
+class Preset:
+    """An algorithm: its strategies and how a goal episode is chosen.
+
+    ``choice``: ``"interest"`` (task space x region x strategy by competence
+    progress, seed 000 Alg. IV.3 with SAGG-RIAC's modes), ``"none"`` (no goal:
+    the strategy alone, e.g. motor babbling) or ``"least-demonstrated"`` (one
+    of the least chosen demonstrations, in the teacher's domain: seed 001
+    Sec. III-E.2's Imitation learner)."""
+
+    name: str
+    strategies: tuple[str, ...]
+    choice: str = "interest"
+    description: str = ""
+
+    def __post_init__(self):
+        if self.choice not in ("interest", "none", "least-demonstrated"):
+            raise ValueError(f"Preset {self.name}: choice {self.choice!r}; allowed: interest, none, least-demonstrated")
+        unknown = [s for s in self.strategies if s not in STRATEGIES]
+        if not self.strategies or unknown:
+            raise ValueError(f"Preset {self.name}: unknown strategies {unknown}; registered: {', '.join(STRATEGIES)}")
+
+
+PRESETS: dict[str, Preset] = {}
+"""The one list of algorithm names."""
+
+
+def register_preset(preset: Preset) -> Preset:
+    if preset.name in PRESETS:
+        raise ValueError(f"register_preset: {preset.name!r} is already registered")
+    PRESETS[preset.name] = preset
+    return preset
+
+
+for _preset in (
+    Preset("random", ("random",), "none", "motor babbling: uniform random policies"),
+    Preset("saggriac", ("autonomous",), "interest", "SAGG-RIAC: goal babbling by competence progress"),
+    Preset("imitation", ("imitation",), "least-demonstrated", "imitation of the least chosen demonstration"),
+    Preset("sgim-actscl", ("autonomous", "imitation"), "interest",
+           "SGIM-ACTSCL: task space, region and strategy by competence progress (seed 001)"),
+):
+    register_preset(_preset)
