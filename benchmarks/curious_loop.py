@@ -16,9 +16,9 @@ import time
 
 from pydrake.systems.analysis import Simulator
 
-from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig, build_curious_poppy
+from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig, build_curious_poppy
 from drake_curio.learning.sgim import Learner, LearnerConfig
-from drake_curio.learning.tablet import TASK_SPACES
+from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES
 from drake_curio.runner.learning_run import load_teacher
 
 

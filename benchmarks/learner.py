@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 from drake_curio.learning.sgim import Learner, LearnerConfig
-from drake_curio.learning.tablet import TASK_SPACES
+from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES
 from drake_curio.runner.learning_run import load_teacher
 
 

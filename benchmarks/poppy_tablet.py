@@ -15,7 +15,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig, build_learning_station
+from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig, build_learning_station
 from drake_curio.learning.dmp import DmpConfig, rollout
 
 

@@ -128,7 +128,7 @@ def _report(args) -> int:
 
 
 def _compare(args) -> int:
-    from drake_curio.experiments.poppy_tablet import MODES
+    from drake_curio.experiments.poppy_tablet.world import MODES
     from drake_curio.learning.strategies import PRESETS
     from drake_curio.runner import compare
 
@@ -215,7 +215,7 @@ def _choice(kind: str, value: str, allowed) -> None:
 
 
 def _run(args) -> int:
-    from drake_curio.experiments.poppy_tablet import MODES
+    from drake_curio.experiments.poppy_tablet.world import MODES
     from drake_curio.learning.strategies import PRESETS
     from drake_curio.runner.learning_run import run_learner
     from drake_curio.runner.random_run import run_random
@@ -249,7 +249,7 @@ def _run(args) -> int:
 
 def _configs(args):
     """The world and learner configurations of the flags and ``--config``."""
-    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig
+    from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig
     from drake_curio.learning.sgim import LearnerConfig
     from drake_curio.runner.config import ConfigError, from_mapping, read_json
 

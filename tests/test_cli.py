@@ -175,7 +175,7 @@ def test_compare_checks_everything_before_writing_its_plan(tmp_path, capsys):
 
 
 def test_report_refuses_an_unfinished_run(tmp_path, capsys):
-    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig
+    from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig
     from drake_curio.learning.sgim import LearnerConfig
     from drake_curio.runner.learning_run import run_learner
 
@@ -190,7 +190,7 @@ def test_report_refuses_an_unfinished_run(tmp_path, capsys):
 
 
 def test_report_refuses_a_run_killed_before_its_final_checkpoint(tmp_path, capsys, monkeypatch):
-    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig
+    from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig
     from drake_curio.learning.sgim import LearnerConfig
     from drake_curio.runner import learning_run
 

@@ -17,9 +17,9 @@ from pathlib import Path
 from pydrake.geometry import Meshcat, MeshcatVisualizer
 from pydrake.systems.analysis import Simulator
 
-from drake_curio.experiments.poppy_tablet import PoppyTabletConfig, build_curious_poppy
+from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig, build_curious_poppy
 from drake_curio.learning.sgim import Learner, LearnerConfig
-from drake_curio.learning.tablet import TASK_SPACES
+from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES
 from drake_curio.runner.learning_run import load_teacher
 from drake_curio.atomic import write_atomic
 

@@ -36,13 +36,14 @@ from pathlib import Path
 import numpy as np
 
 import drake_curio
-from drake_curio.experiments import poppy_tablet_data as data
-from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig
+from drake_curio.experiments.poppy_tablet import datasets as data
+from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig
 from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
-from drake_curio.learning.tablet import TASK_SPACES, Outcome
+from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES, Outcome
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
 from drake_curio.runner.config import ConfigError, read_json
-from drake_curio.runner.figures import save, touches_figure
+from drake_curio.figures import save
+from drake_curio.experiments.poppy_tablet.figures import touches_figure
 from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked, repair_log, write_atomic
 from drake_curio.runner.random_run import EPISODES_FILE
 

@@ -10,8 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig, write_replay
-from drake_curio.runner.figures import save, touches_figure
+from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig, write_replay
+from drake_curio.figures import save
+from drake_curio.experiments.poppy_tablet.figures import touches_figure
 from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
 
 EPISODES_FILE = "episodes.jsonl"

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.runner.figures import plt, save
+from drake_curio.figures import plt, save
 from drake_curio.runner.config import ConfigError, read_json
 from drake_curio.runner.files import RunFileError, read_episodes, write_atomic
 from drake_curio.learning.interest import RegionTree

@@ -3,7 +3,7 @@
 Ports
   input  ``outcome``        what the sensor saw in the episode that just ended
                             (an object with ``task(space)``, e.g.
-                            :class:`~drake_curio.learning.tablet.Outcome`)
+                            :class:`~drake_curio.experiments.poppy_tablet.tablet.Outcome`)
   output ``theta``          the policy of the current episode
   output ``episode_start``  when the current episode's movement begins
   output ``decision``       the current episode's
@@ -41,7 +41,7 @@ from pydrake.common.value import AbstractValue, Value
 from pydrake.systems.framework import LeafSystem
 
 from drake_curio.learning.sgim import Decision, Learner
-from drake_curio.learning.tablet import NO_TOUCH
+from drake_curio.experiments.poppy_tablet.tablet import NO_TOUCH
 from drake_curio.systems.dmp_source import NO_EPISODE
 
 

@@ -10,7 +10,7 @@ import json
 import numpy as np
 import pytest
 
-from drake_curio.experiments.poppy_tablet import PoppyTabletConfig
+from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig
 from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner.checkpoint import SCHEMA, CheckpointError, write_checkpoint
 from drake_curio.runner.config import ConfigError

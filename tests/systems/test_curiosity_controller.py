@@ -5,7 +5,7 @@ import pytest
 from pydrake.systems.analysis import Simulator
 
 from drake_curio.learning.sgim import Learner, LearnerConfig
-from drake_curio.learning.tablet import NO_TOUCH, TASK_SPACES, ActiveArea, outcome_of
+from drake_curio.experiments.poppy_tablet.tablet import NO_TOUCH, TASK_SPACES, ActiveArea, outcome_of
 from drake_curio.systems.curiosity_controller import NO_DECISION, CuriosityController
 
 PERIOD, SETTLE = 2.5, 0.5
@@ -66,7 +66,7 @@ def test_bad_period_is_refused():
 
 
 def test_the_learning_loop_runs_inside_the_simulator():
-    from drake_curio.experiments.poppy_tablet import PoppyTabletConfig, build_curious_poppy
+    from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig, build_curious_poppy
 
     learner = Learner(LearnerConfig(algorithm="random"), 37, TASK_SPACES, seed=1)
     diagram, controller, _ = build_curious_poppy(learner, PoppyTabletConfig(mode="dynamic", noise=None, tau_max=0.5))

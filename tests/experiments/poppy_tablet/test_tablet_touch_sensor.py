@@ -5,8 +5,8 @@ import pytest
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.systems.analysis import Simulator
 
-from drake_curio.learning.tablet import ActiveArea
-from drake_curio.systems.tablet_touch_sensor import TabletTouchSensor
+from drake_curio.experiments.poppy_tablet.tablet import ActiveArea
+from drake_curio.experiments.poppy_tablet.touch_sensor import TabletTouchSensor
 
 AREA = ActiveArea()
 # The active area rotated and lifted like the poppy-tablet scene's (x along world +y).

@@ -7,22 +7,22 @@ Ports
                            when it changes the list of touched points is cleared;
                            negative: no episode, nothing is recorded
   output ``observables``   [touched, M_start (2), M_end (2), l] (6): M in [0,1]^2,
-                           l normalised (:mod:`drake_curio.learning.tablet`);
+                           l normalised (:mod:`drake_curio.experiments.poppy_tablet.tablet`);
                            zeros after ``touched`` = 0 when nothing was touched
-  output ``outcome``       the :class:`~drake_curio.learning.tablet.Outcome` so far
+  output ``outcome``       the :class:`~drake_curio.experiments.poppy_tablet.tablet.Outcome` so far
 
 The tablet samples the stylus tip every ``period`` seconds (a periodic
 discrete update; 100 Hz by default, ours: the seed gives no rate).  The tip is
 a ball of ``tip_radius`` whose centre is the point ``p_BT`` of the body
 ``body_index``; a sample touches when the ball reaches the surface above the
-active area (:func:`~drake_curio.learning.tablet.touching`).  In a simulation
+active area (:func:`~drake_curio.experiments.poppy_tablet.tablet.touching`).  In a simulation
 with contact the tablet holds the ball at its surface, so the same test reads
 the contact; in a kinematic replay the ball may pass below the surface, which
 is a touch as well.
 
 Parameter ``tip_offset`` (3, metres, world frame, default 0) shifts the
 sensed tip: the per-episode execution noise of
-:class:`~drake_curio.learning.tablet.TabletNoise`, set in the Context.
+:class:`~drake_curio.experiments.poppy_tablet.tablet.TabletNoise`, set in the Context.
 
 State (discrete): ``touches`` = capacity x [x, y, stroke] (metres in the
 active-area frame), ``count`` = [points stored, last sample touched, strokes
@@ -36,7 +36,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from drake_curio.learning.tablet import NO_TOUCH, ActiveArea, Outcome, outcome_of, touching
+from drake_curio.experiments.poppy_tablet.tablet import NO_TOUCH, ActiveArea, Outcome, outcome_of, touching
 from drake_curio.systems.dmp_source import NO_EPISODE
 
 

@@ -1,26 +1,11 @@
-"""Matplotlib figures of runs, drawn without a display (Agg)."""
+"""The poppy-tablet experiment's own figures (tablet metres, seed 001)."""
 
 from __future__ import annotations
 
-import io
-from pathlib import Path
+import numpy as np
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from drake_curio.learning.tablet import ActiveArea  # noqa: E402
-from drake_curio.runner.files import write_atomic  # noqa: E402
-
-
-def save(figure, path: Path) -> Path:
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=120, bbox_inches="tight")
-    plt.close(figure)
-    write_atomic(path, buffer.getvalue())
-    return path
+from drake_curio.experiments.poppy_tablet.tablet import ActiveArea
+from drake_curio.figures import plt
 
 
 def touches_figure(outcomes: list[dict], area: ActiveArea = ActiveArea(), title: str = ""):

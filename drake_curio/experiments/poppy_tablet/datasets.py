@@ -2,7 +2,7 @@
 
 Regenerate both files (deterministic for a given seed) with
 
-    python -m drake_curio.experiments.poppy_tablet_data [--seed 0] [--out DIR]
+    python -m drake_curio.experiments.poppy_tablet.datasets [--seed 0] [--out DIR]
 
 Teacher (seed 001 Sec. III-D): 24 demonstrations that touch points regularly
 spread over the tablet (a 6 x 4 grid at 1/12..11/12 x 1/8..7/8 of the
@@ -42,13 +42,13 @@ import numpy as np
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
-from drake_curio.experiments.poppy_tablet import TIP_FRAME, TIP_RADIUS, PoppyTablet, PoppyTabletConfig
+from drake_curio.experiments.poppy_tablet.world import TIP_FRAME, TIP_RADIUS, PoppyTablet, PoppyTabletConfig
 from drake_curio.learning.dmp import DmpConfig, fit
-from drake_curio.learning.tablet import ActiveArea, Outcome
+from drake_curio.experiments.poppy_tablet.tablet import ActiveArea, Outcome
 from drake_curio.atomic import write_atomic
 
-DATA_DIR = Path(__file__).resolve().parent.parent / "data"
-TEACHER_FILE, EVALUATION_FILE = "poppy_tablet_teacher.json", "poppy_tablet_evaluation.json"
+DATA_DIR = Path(__file__).resolve().parent / "data"
+TEACHER_FILE, EVALUATION_FILE = "teacher.json", "evaluation.json"
 SCHEMA = 1
 PRESS, ABOVE = 0.005, 0.03
 """Metres: the ball centre is PRESS below touching height at the target, ABOVE over it."""
@@ -123,7 +123,7 @@ def make_teacher(seed: int = 0) -> dict:
     return {
         "schema": SCHEMA,
         "what": "seed 001 teacher: 24 tap demonstrations recorded on a different robot",
-        "regenerate": f"python -m drake_curio.experiments.poppy_tablet_data --seed {seed}",
+        "regenerate": f"python -m drake_curio.experiments.poppy_tablet.datasets --seed {seed}",
         "seed": seed,
         "joint_offsets": joint_offsets.round(9).tolist(),
         "base_offset": base_offset.round(9).tolist(),
@@ -142,7 +142,7 @@ def make_evaluation(area: ActiveArea = ActiveArea()) -> dict:
     return {
         "schema": SCHEMA,
         "what": "seed 001 evaluation sets (Sec. III-E, Fig. 3)",
-        "regenerate": "python -m drake_curio.experiments.poppy_tablet_data",
+        "regenerate": "python -m drake_curio.experiments.poppy_tablet.datasets",
         "omega1": omega1.round(9).tolist(),
         "omega2": lines.round(9).tolist(),
         "omega3": np.column_stack([lines, lengths]).round(9).tolist(),

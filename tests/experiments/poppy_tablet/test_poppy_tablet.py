@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig
-from drake_curio.learning.tablet import TabletNoise
+from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig
+from drake_curio.experiments.poppy_tablet.tablet import TabletNoise
 
 START_TOLERANCE = 0.03
 """Metres between the kinematic and the dynamic M_start where both touch: the

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from drake_curio.experiments import poppy_tablet_data as data
-from drake_curio.experiments.poppy_tablet import PoppyTablet, PoppyTabletConfig
-from drake_curio.learning.tablet import Outcome
+from drake_curio.experiments.poppy_tablet import datasets as data
+from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig
+from drake_curio.experiments.poppy_tablet.tablet import Outcome
 
 
 @pytest.fixture(scope="module")

@@ -4,7 +4,7 @@ the tablet reports what was touched.
 :func:`build_poppy_tablet_diagram` wires the station (the 6 learning joints
 free, the other 7 welded at home), a
 :class:`~drake_curio.systems.dmp_source.DmpTrajectorySource` and a
-:class:`~drake_curio.systems.tablet_touch_sensor.TabletTouchSensor` into one
+:class:`~drake_curio.experiments.poppy_tablet.touch_sensor.TabletTouchSensor` into one
 Diagram with inputs ``theta``, ``episode_start`` and outputs ``observables``,
 ``outcome``, ``poppy.state``.
 
@@ -20,7 +20,7 @@ lasts the movement, ``MOVEMENT_DURATION_IN_TAU * tau``.  Two fidelity modes:
                plant enforces, and the tip from the plant's forward kinematics
                at the sensor's rate; the same touch test.
 
-Noise (:class:`~drake_curio.learning.tablet.TabletNoise`) is drawn from a
+Noise (:class:`~drake_curio.experiments.poppy_tablet.tablet.TabletNoise`) is drawn from a
 generator seeded by ``PoppyTabletConfig.seed``, one draw per episode in both
 modes, so equal seeds give equal runs.
 """
@@ -38,11 +38,11 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from drake_curio.atomic import write_atomic
 from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
-from drake_curio.learning.tablet import ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, touching
+from drake_curio.experiments.poppy_tablet.tablet import ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, touching
 from drake_curio.scenes.scenario import load_scenario
 from drake_curio.scenes.station import Station, build_station
 from drake_curio.systems.dmp_source import DmpTrajectorySource
-from drake_curio.systems.tablet_touch_sensor import TabletTouchSensor
+from drake_curio.experiments.poppy_tablet.touch_sensor import TabletTouchSensor
 
 SCENE = "poppy-tablet"
 MODES = ("kinematic", "dynamic")

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from drake_curio.learning.tablet import (
+from drake_curio.experiments.poppy_tablet.tablet import (
     NO_TOUCH,
     TASK_SPACES,
     ActiveArea,

@@ -1,0 +1,23 @@
+"""Matplotlib figures, drawn without a display (Agg) and saved atomically; below every layer."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from drake_curio.atomic import write_atomic  # noqa: E402
+
+__all__ = ["plt", "save"]
+
+
+def save(figure, path: Path) -> Path:
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=120, bbox_inches="tight")
+    plt.close(figure)
+    write_atomic(path, buffer.getvalue())
+    return path
