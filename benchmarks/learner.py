@@ -14,7 +14,7 @@ import numpy as np
 
 from drake_curio.learning.sgim import Learner, LearnerConfig
 from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES
-from drake_curio.runner.learning_run import load_teacher
+from drake_curio.experiments.poppy_tablet.experiment import load_teacher
 
 
 def filled(algorithm: str, n: int, rng) -> Learner:

@@ -9,7 +9,7 @@ from _common import arguments, write_graphviz
 from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig, build_curious_poppy
 from drake_curio.learning.sgim import Learner, LearnerConfig
 from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES
-from drake_curio.runner.learning_run import load_teacher
+from drake_curio.experiments.poppy_tablet.experiment import load_teacher
 
 if __name__ == "__main__":
     args = arguments("Draw the curious-Poppy learning loop Diagram.")

@@ -4,14 +4,17 @@
     drake-curio view SCENE [--seconds S] [--html FILE]
     drake-curio snapshot SCENE --camera NAME --out FILE.png
     drake-curio demo [--out DIR]
-    drake-curio run poppy-tablet --policy random --episodes N [--mode kinematic|dynamic]
-                                 [--seed S] [--out DIR] [--html]
-    drake-curio run poppy-tablet --algorithm random|saggriac|imitation|sgim-actscl
-                                 --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
-                                 [--resume] [--checkpoint-every K] [--config FILE.json]
-    drake-curio compare poppy-tablet [--algorithms all|A,B] [--seeds K] --episodes N [--jobs J]
-                                     [--mode M] [--eval-every K] [--config FILE] [--out DIR] [--plan]
+    drake-curio experiments
+    drake-curio run EXPERIMENT --policy random --episodes N [--mode M] [--seed S] [--out DIR] [--html]
+    drake-curio run EXPERIMENT --algorithm A --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
+                               [--resume] [--checkpoint-every K] [--config FILE.json] [world options]
+    drake-curio compare EXPERIMENT [--algorithms all|A,B] [--seeds K] --episodes N [--jobs J]
+                                   [--mode M] [--eval-every K] [--config FILE] [--out DIR] [--plan]
+                                   [world options]
     drake-curio report DIR [DIR ...] [--out DIR]
+
+``drake-curio run EXPERIMENT --help`` lists that experiment's world options
+(its configuration's scalar parameters).
 
 User mistakes (a wrong scene or camera name, a bad number) print one line to
 stderr and exit with status 2; no traceback.
@@ -32,17 +35,19 @@ class UsageError(Exception):
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = _parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = _parser(_named_experiment(argv))
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()
         return EXIT_USAGE
+    from drake_curio.experiments import UnknownExperiment
     from drake_curio.runner.config import ConfigError
     from drake_curio.runner.files import RunFileError
 
     try:
         return args.run(args)
-    except (UsageError, ConfigError, RunFileError) as error:
+    except (UsageError, ConfigError, RunFileError, UnknownExperiment) as error:
         print(f"drake-curio: {error}", file=sys.stderr)
         return EXIT_USAGE
     except OSError as error:  # a path that cannot be read or written: the user's to fix
@@ -54,9 +59,49 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
-def _parser() -> argparse.ArgumentParser:
+def _named_experiment(argv: list[str]):
+    """The experiment of ``run EXPERIMENT ...`` or ``compare EXPERIMENT ...``
+    (its options join the parser), None otherwise or for an unknown name."""
+    from drake_curio import experiments
+
+    if len(argv) >= 2 and argv[0] in ("run", "compare") and argv[1] in experiments.names():
+        return experiments.get(argv[1])
+    return None
+
+
+def _world_options(parser, experiment) -> None:
+    """One option per scalar field of the experiment's world configuration."""
+    if experiment is None:
+        return
+    group = parser.add_argument_group(f"{experiment.name} world options")
+    defaults = experiment.config_type()
+    for field in experiment.options():
+        kind = {"int": int, "float": float, "str": str, "bool": _boolean}.get(getattr(field.type, "__name__", field.type))
+        group.add_argument(f"--{field.name.replace('_', '-')}", dest=f"world_{field.name}", type=kind, default=None,
+                           metavar=kind.__name__.upper() if kind is not _boolean else "true|false",
+                           help=f"world parameter {field.name} (default {getattr(defaults, field.name)})")
+
+
+def _world_flags(args) -> dict:
+    """The world options given on the command line."""
+    return {key.removeprefix("world_"): value for key, value in vars(args).items()
+            if key.startswith("world_") and value is not None}
+
+
+def _boolean(text: str) -> bool:
+    if text.lower() in ("true", "1", "yes"):
+        return True
+    if text.lower() in ("false", "0", "no"):
+        return False
+    raise argparse.ArgumentTypeError(f"not true or false: {text!r}")
+
+
+def _parser(experiment=None) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drake-curio", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command")
+
+    listing = sub.add_parser("experiments", help="list the experiments")
+    listing.set_defaults(run=_experiments)
 
     scenes = sub.add_parser("scenes", help="list the scenes")
     scenes.set_defaults(run=_scenes)
@@ -79,12 +124,12 @@ def _parser() -> argparse.ArgumentParser:
     demo.set_defaults(run=_demo)
 
     run = sub.add_parser("run", help="run an experiment into a directory of logs and figures")
-    run.add_argument("experiment", help="poppy-tablet")
+    run.add_argument("experiment", help="an experiment (drake-curio experiments lists them)")
     run.add_argument("--policy", default=None, help="random: uniform policies, no learner")
-    run.add_argument("--algorithm", default=None, help="random, saggriac, imitation or sgim-actscl (seed 001)")
+    run.add_argument("--algorithm", default=None, help="one of the experiment's algorithms (drake-curio experiments)")
     run.add_argument("--eval-every", type=_positive_int, default=100, help="evaluate every K episodes (default 100)")
     run.add_argument("--episodes", type=_positive_int, required=True)
-    run.add_argument("--mode", default="kinematic", help="kinematic (forward kinematics) or dynamic (full simulation)")
+    run.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     run.add_argument("--seed", type=_nonnegative_int, default=0)
     run.add_argument("--out", type=Path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
     run.add_argument("--html", action="store_true", help="also write a Meshcat replay of the first episodes")
@@ -94,19 +139,21 @@ def _parser() -> argparse.ArgumentParser:
                      help="write the checkpoint every K episodes (default 100)")
     run.add_argument("--config", type=Path, default=None,
                      help='JSON file {"learner": {...}, "world": {...}} of parameters beyond the flags')
+    _world_options(run, experiment)
     run.set_defaults(run=_run)
 
     compare = sub.add_parser("compare", help="run algorithms x seeds in parallel processes, then one report")
-    compare.add_argument("experiment", help="poppy-tablet")
+    compare.add_argument("experiment", help="an experiment (drake-curio experiments lists them)")
     compare.add_argument("--algorithms", default="all", help="comma-separated, or all (default)")
     compare.add_argument("--seeds", type=_positive_int, default=2, help="seeds 0 .. K-1 (default 2)")
     compare.add_argument("--episodes", type=_positive_int, required=True)
     compare.add_argument("--jobs", type=_positive_int, default=1, help="parallel processes (default 1)")
-    compare.add_argument("--mode", default="kinematic", help="kinematic or dynamic")
+    compare.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     compare.add_argument("--eval-every", type=_positive_int, default=100)
     compare.add_argument("--config", type=Path, default=None, help="JSON parameters for every run (see run --config)")
     compare.add_argument("--out", type=Path, default=None, help="default out/compare-<experiment>-<mode>")
     compare.add_argument("--plan", action="store_true", help="only write OUT/jobs.json (for another executor)")
+    _world_options(compare, experiment)
     compare.set_defaults(run=_compare)
 
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
@@ -128,22 +175,21 @@ def _report(args) -> int:
 
 
 def _compare(args) -> int:
-    from drake_curio.experiments.poppy_tablet.world import MODES
-    from drake_curio.learning.strategies import PRESETS
     from drake_curio.runner import compare
 
-    _choice("experiment", args.experiment, EXPERIMENTS)
-    _choice("mode", args.mode, MODES)
-    algorithms = list(PRESETS) if args.algorithms == "all" else args.algorithms.split(",")
+    experiment = _experiment(args)
+    algorithms = list(experiment.presets) if args.algorithms == "all" else args.algorithms.split(",")
     for algorithm in algorithms:
-        _choice("algorithm", algorithm, PRESETS)
+        _choice("algorithm", algorithm, experiment.presets)
     if len(set(algorithms)) < len(algorithms):
         raise UsageError(f"--algorithms lists an algorithm twice: {args.algorithms}")
     for algorithm in algorithms:  # every run's parameters are checked before the plan is written
-        _configs(argparse.Namespace(config=args.config, mode=args.mode, seed=0, algorithm=algorithm))
+        _configs(experiment, argparse.Namespace(**{**vars(args), "seed": 0, "algorithm": algorithm}))
     out = args.out or Path("out") / f"compare-{args.experiment}-{args.mode}"
+    world_argv = [item for key, value in _world_flags(args).items()
+                  for item in (f"--{key.replace('_', '-')}", str(value).lower() if isinstance(value, bool) else str(value))]
     jobs = compare.job_list(args.experiment, algorithms, range(args.seeds), args.episodes, out, args.mode,
-                            args.eval_every, args.config)
+                            args.eval_every, args.config, world_argv)
     plan = compare.write_jobs(out, jobs)
     print(f"{len(jobs)} jobs in {plan}")
     if args.plan:
@@ -167,6 +213,26 @@ def _compare(args) -> int:
     return 0 if len(finished) == len(jobs) else 1
 
 
+def _experiment(args):
+    """The experiment named on the command line, its mode (defaulted) checked."""
+    from drake_curio import experiments
+
+    experiment = experiments.get(args.experiment)
+    args.mode = args.mode or experiment.modes[0]
+    _choice("mode", args.mode, experiment.modes)
+    return experiment
+
+
+def _experiments(args) -> int:
+    from drake_curio import experiments
+
+    for name in experiments.names():
+        experiment = experiments.get(name)
+        print(f"{name:14s} {experiment.description}")
+        print(f"{'':14s} modes: {', '.join(experiment.modes)}; algorithms: {', '.join(experiment.presets)}")
+    return 0
+
+
 def _table(rows: list[dict]) -> str:
     """Rows of equal keys as an aligned text table."""
     keys = list(rows[0])
@@ -176,7 +242,6 @@ def _table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-EXPERIMENTS = ("poppy-tablet",)
 POLICIES = ("random",)
 
 
@@ -215,20 +280,17 @@ def _choice(kind: str, value: str, allowed) -> None:
 
 
 def _run(args) -> int:
-    from drake_curio.experiments.poppy_tablet.world import MODES
-    from drake_curio.learning.strategies import PRESETS
     from drake_curio.runner.learning_run import run_learner
     from drake_curio.runner.random_run import run_random
 
-    _choice("experiment", args.experiment, EXPERIMENTS)
-    _choice("mode", args.mode, MODES)
+    experiment = _experiment(args)
     if args.algorithm is not None and args.policy is not None:
         raise UsageError("give --policy or --algorithm, not both")
     if args.algorithm is not None:
-        _choice("algorithm", args.algorithm, PRESETS)
-        world, learner = _configs(args)
+        _choice("algorithm", args.algorithm, experiment.presets)
+        world, learner = _configs(experiment, args)
         out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
-        summary = run_learner(world, learner, args.episodes, out, eval_every=args.eval_every,
+        summary = run_learner(experiment, world, learner, args.episodes, out, eval_every=args.eval_every,
                               progress=_progress, resume=args.resume, checkpoint_every=args.checkpoint_every)
         _print_learning_summary(summary, out)
         return 0
@@ -236,20 +298,19 @@ def _run(args) -> int:
         raise UsageError("--resume and --config go with --algorithm")
     policy = args.policy or "random"
     _choice("policy", policy, POLICIES)
-    world, _ = _configs(args)
+    world, _ = _configs(experiment, args)
     out = args.out or Path("out") / f"{args.experiment}-{policy}-{args.mode}-s{args.seed}"
-    summary = run_random(world, args.episodes, out, html=args.html)
+    summary = run_random(experiment, world, args.episodes, out, html=args.html)
     rate = summary.episodes / summary.seconds
     print(f"{summary.episodes} episodes in {summary.seconds:.1f} s ({rate:.0f}/s); "
-          f"{summary.touched} touched the tablet ({100 * summary.touched / summary.episodes:.1f}%)")
+          f"{summary.reached} reached a task space ({100 * summary.reached / summary.episodes:.1f}%)")
     for path in summary.files:
         print(f"  {path}")
     return 0
 
 
-def _configs(args):
+def _configs(experiment, args):
     """The world and learner configurations of the flags and ``--config``."""
-    from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig
     from drake_curio.learning.sgim import LearnerConfig
     from drake_curio.runner.config import ConfigError, from_mapping, read_json
 
@@ -261,12 +322,13 @@ def _configs(args):
         if not isinstance(extra.setdefault(section, {}), dict):
             raise ConfigError(f"--config file {args.config}: {section} must be a mapping of parameters, "
                               f"not {type(extra[section]).__name__}")
-    for section, flag in (("world", "mode"), ("world", "seed"), ("learner", "algorithm")):
+    flags = _world_flags(args)
+    for section, flag in (("world", "mode"), ("world", "seed"), ("learner", "algorithm"), *(("world", f) for f in flags)):
         if flag in extra[section]:
-            raise ConfigError(f"--config file {args.config}: set {section}.{flag} with --{flag}")
-    world = from_mapping(PoppyTabletConfig, {**extra.get("world", {}), "mode": args.mode, "seed": args.seed}, "world")
-    learner = from_mapping(LearnerConfig, {**extra.get("learner", {}), "algorithm": args.algorithm or "random"},
-                           "learner")
+            raise ConfigError(f"--config file {args.config}: set {section}.{flag} with --{flag.replace('_', '-')}")
+    world = from_mapping(experiment.config_type, {**extra["world"], **flags, "mode": args.mode, "seed": args.seed},
+                         "world")
+    learner = from_mapping(LearnerConfig, {**extra["learner"], "algorithm": args.algorithm or "random"}, "learner")
     return world, learner
 
 
@@ -275,12 +337,12 @@ def _print_learning_summary(summary, out: Path) -> None:
     n = summary.episodes
     began = "" if summary.resumed_at is None else f" (continued from execution {summary.resumed_at})"
     print(f"{out}: {n} executions{began}, {summary.seconds:.1f} s here")
-    print(f"  touched the tablet  {summary.touched} ({100 * summary.touched / n:.1f} %)")
+    print(f"  reached a task space  {summary.reached} ({100 * summary.reached / n:.1f} %)")
     for title, counts in (("strategies", summary.strategies), ("task spaces", summary.task_spaces)):
         shares = ", ".join(f"{k} {100 * v / n:.0f} %" for k, v in sorted(counts.items()))
-        print(f"  {title:18s}  {shares}")
+        print(f"  {title:20s}  {shares}")
     errors = ", ".join(f"{k} {v:.4f}" for k, v in summary.final_errors.items())
-    print(f"  final distance      {errors}  (mean distance to the evaluation sets, seed 001 Fig. 5)")
+    print(f"  final evaluation      {errors}  (mean distance to the evaluation sets, seed 001 Fig. 5)")
     for path in summary.files:
         print(f"  {path}")
 

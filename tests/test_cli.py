@@ -1,6 +1,7 @@
 import pytest
 
 from drake_curio.cli import main
+from drake_curio.experiments.poppy_tablet.experiment import EXPERIMENT
 
 
 def test_scenes_lists_every_scene(capsys):
@@ -108,7 +109,11 @@ def test_run_algorithm_writes_config_log_and_evaluation_and_report_reads_them(tm
     assert "unknown algorithm 'greedy'" in capsys.readouterr().err
     assert main(["report", *dirs, "--out", str(tmp_path / "report")]) == 0
     page = (tmp_path / "report" / "report.html").read_text()
-    assert "sgim-actscl" in page and page.count("data:image/png;base64") == 8
+    figures = {p.name for p in (tmp_path / "report").glob("*.png")}
+    assert figures == {"error_omega1.png", "error_omega2.png", "error_omega3.png", "error_overall.png",
+                       "strategy_over_time.png", "task_space_over_time.png", "strategy_x_task_space.png",
+                       "interest_map_omega1.png", "reached_and_lengths.png"}
+    assert "sgim-actscl" in page and page.count("data:image/png;base64") == len(figures)
     assert main(["report", str(tmp_path / "nothing")]) == 2
 
 
@@ -148,7 +153,7 @@ def test_a_config_file_sets_learner_and_world_parameters_and_resume_is_for_learn
     stored = json.loads((out / "config.json").read_text())
     assert stored["learner"]["window"] == 10 and stored["learner"]["costs"] == [["autonomous", 1.0], ["imitation", 3.0]]
     assert stored["world"]["noise"] is None
-    assert "final distance" in capsys.readouterr().out
+    assert "final evaluation" in capsys.readouterr().out
     assert main(["run", "poppy-tablet", "--policy", "random", "--episodes", "5", "--resume", "--out", str(out)]) == 2
     assert "--resume and --config go with --algorithm" in capsys.readouterr().err
 
@@ -184,7 +189,8 @@ def test_report_refuses_an_unfinished_run(tmp_path, capsys):
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        run_learner(PoppyTabletConfig(), LearnerConfig(algorithm="random"), 20, tmp_path / "run", progress=stop)
+        run_learner(EXPERIMENT, PoppyTabletConfig(), LearnerConfig(algorithm="random"), 20, tmp_path / "run",
+                    progress=stop)
     assert main(["report", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 2
     assert "is not a finished run (7 of 20 executions logged" in capsys.readouterr().err
 
@@ -203,7 +209,7 @@ def test_report_refuses_a_run_killed_before_its_final_checkpoint(tmp_path, capsy
 
     monkeypatch.setattr(learning_run, "write_checkpoint", killed_at_the_end)
     with pytest.raises(KeyboardInterrupt):
-        learning_run.run_learner(PoppyTabletConfig(), LearnerConfig(algorithm="sgim-actscl"), 30, tmp_path / "run",
-                                 eval_every=10, checkpoint_every=10)
+        learning_run.run_learner(EXPERIMENT, PoppyTabletConfig(), LearnerConfig(algorithm="sgim-actscl"), 30,
+                                 tmp_path / "run", eval_every=10, checkpoint_every=10)
     assert main(["report", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 2
     assert "checkpoint at execution 20 of 30" in capsys.readouterr().err

@@ -20,7 +20,7 @@ from pydrake.systems.analysis import Simulator
 from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig, build_curious_poppy
 from drake_curio.learning.sgim import Learner, LearnerConfig
 from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES
-from drake_curio.runner.learning_run import load_teacher
+from drake_curio.experiments.poppy_tablet.experiment import load_teacher
 from drake_curio.atomic import write_atomic
 
 out = Path(os.environ.get("DRAKE_CURIO_OUT", "out/tutorials"))

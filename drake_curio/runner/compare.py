@@ -1,4 +1,4 @@
-"""``drake-curio compare poppy-tablet``: a grid of learning runs (algorithms
+"""``drake-curio compare EXPERIMENT``: a grid of learning runs (algorithms
 x seeds), run in parallel processes here, then one report.
 
 The grid is a list of :class:`Job`, each one ``drake-curio run`` command line
@@ -44,8 +44,10 @@ class ComparisonInUse(RunFileError):
     """OUT holds the job list of another comparison."""
 
 
-def job_list(experiment: str, algorithms, seeds, episodes: int, out: Path, mode: str = "kinematic",
-             eval_every: int = 100, config: Path | None = None) -> list[Job]:
+def job_list(experiment: str, algorithms, seeds, episodes: int, out: Path, mode: str,
+             eval_every: int = 100, config: Path | None = None, world_argv=()) -> list[Job]:
+    """One resumable ``drake-curio run`` per algorithm and seed; ``world_argv``:
+    world options given to every run."""
     out = Path(out).resolve()
     jobs = []
     for algorithm in algorithms:
@@ -55,6 +57,7 @@ def job_list(experiment: str, algorithms, seeds, episodes: int, out: Path, mode:
                     "--mode", mode, "--seed", str(seed), "--eval-every", str(eval_every), "--out", str(out / name)]
             if config is not None:
                 argv += ["--config", str(Path(config).resolve())]
+            argv += list(world_argv)
             jobs.append(Job(name, tuple(argv + ["--resume"]), str(out / name)))
     return jobs
 

@@ -10,6 +10,8 @@ from pathlib import Path
 
 from drake_curio.atomic import write_atomic  # noqa: F401  (the runner's writer, re-exported)
 
+EPISODES_FILE = "episodes.jsonl"
+
 LOCK_FILE = ".lock"
 
 

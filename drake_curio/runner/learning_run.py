@@ -1,19 +1,21 @@
-"""``drake-curio run poppy-tablet --algorithm A``: one learner on the
-poppy-tablet world, into a run directory (seed 001 Sec. III-E).
+"""``drake-curio run EXPERIMENT --algorithm A``: one learner on one
+experiment's world (:mod:`drake_curio.experiments`), into a run directory.
 
 DIR/config.json     the run's parameters (experiment, episodes, eval_every,
                     world, learner) and its provenance (package version, git
                     commit)
 DIR/episodes.jsonl  one line per execution, appended and flushed as it ends:
                     goal episode, strategy, task space, goal, theta, outcome,
-                    competence, wall seconds
+                    whether any task space was reached, competence, wall
+                    seconds
 DIR/evaluation.csv  every ``eval_every`` executions the frozen learner's mean
-                    distance to the 441/625/625 evaluation sets per task space
-                    and overall (seed 001 Fig. 5); evaluating never changes it
+                    distance to the experiment's evaluation sets per task
+                    space and overall (seed 001 Fig. 5), and the experiment's
+                    own columns; evaluating never changes the learner
 DIR/checkpoint.npz  every ``checkpoint_every`` executions and at the end, the
                     learner, the world's noise generator and the run's
                     counters (:mod:`.checkpoint`), written atomically
-DIR/touches.png     M_start and drawings of the whole run
+DIR/*.png           the experiment's figures of the run
 
 Resuming (``resume=True``) continues the run in DIR from its checkpoint (or
 from the start when it has none yet): the executions logged after the
@@ -36,39 +38,17 @@ from pathlib import Path
 import numpy as np
 
 import drake_curio
-from drake_curio.experiments.poppy_tablet import datasets as data
-from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig
-from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
-from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES, Outcome
+from drake_curio.experiments.base import Experiment
+from drake_curio.learning.sgim import Learner, LearnerConfig
+from drake_curio.runner import seeds
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
 from drake_curio.runner.config import ConfigError, read_json
-from drake_curio.figures import save
-from drake_curio.experiments.poppy_tablet.figures import touches_figure
-from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked, repair_log, write_atomic
-from drake_curio.runner.random_run import EPISODES_FILE
+from drake_curio.runner.files import EPISODES_FILE, EpisodeLog, RunDirectoryInUse, locked, repair_log, write_atomic
 
 CONFIG_FILE = "config.json"
 EVALUATION_FILE = "evaluation.csv"
-LEARNER_STREAM = 1
-"""The learner's generator is seeded with (seed, LEARNER_STREAM), apart from
-the world's noise generator (seed) and random_run's policies (seed, 2)."""
 RUN_KEYS = ("experiment", "episodes", "eval_every", "world", "learner")
 """The keys of config.json that define a run (the others record provenance)."""
-
-
-def load_teacher() -> Teacher:
-    """The 24-tap teacher of seed 001 (an expert of Omega_1), from package data."""
-    stored = data.load(data.TEACHER_FILE)
-    demos = [
-        Demonstration(np.asarray(d["theta"]), {s: Outcome.from_json(d["outcome"]).task(s) for s in TASK_SPACES})
-        for d in stored["demonstrations"]
-    ]
-    return Teacher("taps", demos, ("omega1",))
-
-
-def evaluation_sets() -> dict[str, np.ndarray]:
-    stored = data.load(data.EVALUATION_FILE)
-    return {space: np.asarray(stored[space]) for space in TASK_SPACES}
 
 
 def _git_commit() -> str | None:
@@ -90,9 +70,9 @@ COMMIT = _git_commit()
 the checkout changes while it runs."""
 
 
-def run_config(world: PoppyTabletConfig, learner: LearnerConfig, episodes: int, eval_every: int) -> dict:
+def run_config(experiment: Experiment, world, learner: LearnerConfig, episodes: int, eval_every: int) -> dict:
     """The run-defining part of config.json, as its JSON reads back."""
-    config = {"experiment": "poppy-tablet", "episodes": episodes, "eval_every": eval_every,
+    config = {"experiment": experiment.name, "episodes": episodes, "eval_every": eval_every,
               "world": dc.asdict(world), "learner": dc.asdict(learner)}
     return json.loads(json.dumps(config))
 
@@ -124,7 +104,8 @@ def difference(stored, wanted, where: str = "") -> str | None:
 @dc.dataclass
 class LearningRunSummary:
     episodes: int
-    touched: int
+    reached: int
+    """Executions that reached at least one task space (touched the tablet)."""
     seconds: float
     final_errors: dict[str, float]
     files: list[Path]
@@ -134,10 +115,10 @@ class LearningRunSummary:
     """The execution the run continued from, None for a run started here."""
 
 
-def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, episodes: int, out: Path,
+def run_learner(experiment: Experiment, world_config, learner_config: LearnerConfig, episodes: int, out: Path,
                 eval_every: int = 100, progress=None, resume: bool = False,
                 checkpoint_every: int = 100) -> LearningRunSummary:
-    """Run (or with ``resume`` continue) one learner into ``out`` (module
+    """Run (or with ``resume`` continue) one learner of ``experiment`` into ``out`` (module
     docstring).  Refused before anything is written, with
     :class:`RunDirectoryInUse`, :class:`ConfigError` or
     :class:`CheckpointError`: a directory holding another experiment, a
@@ -145,12 +126,13 @@ def run_learner(world_config: PoppyTabletConfig, learner_config: LearnerConfig, 
     unreadable or of another run, a log that does not replay, a directory
     another process is writing."""
     with locked(out):
-        return _run_learner(world_config, learner_config, episodes, Path(out), eval_every, progress, resume,
-                            checkpoint_every)
+        return _run_learner(experiment, world_config, learner_config, episodes, Path(out), eval_every, progress,
+                            resume, checkpoint_every)
 
 
-def _run_learner(world_config, learner_config, episodes, out, eval_every, progress, resume, checkpoint_every):
-    config = run_config(world_config, learner_config, episodes, eval_every)
+def _run_learner(experiment, world_config, learner_config, episodes, out, eval_every, progress, resume,
+                 checkpoint_every):
+    config = run_config(experiment, world_config, learner_config, episodes, eval_every)
     stored = read_run_config(out)
     log_path, checkpoint_path = out / EPISODES_FILE, out / CHECKPOINT_FILE
     if stored is None:
@@ -161,17 +143,18 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
     elif not resume:
         raise RunDirectoryInUse(f"{out} already holds this run; add --resume to continue it, or choose another --out")
 
-    world = PoppyTablet(world_config)
-    learner = Learner(learner_config, world.space.dim, TASK_SPACES, load_teacher(),
-                      seed=(world_config.seed, LEARNER_STREAM))
+    world = experiment.make_world(world_config)
+    policy_space, task_spaces = experiment.spaces(world_config)
+    learner = Learner(learner_config, policy_space, task_spaces, experiment.teacher(world_config),
+                      seed=seeds.learner(world_config.seed))
     key = fingerprint(config)
-    done, touched, rows = 0, 0, []
+    done, reached, rows = 0, 0, []
     if stored is not None and checkpoint_path.exists():
         meta, arrays = read_checkpoint(checkpoint_path, key)
         try:
             learner.restore(meta["learner"], arrays)
             world.noise_state = meta["world_noise"]
-            done, touched, rows = int(meta["episodes_done"]), int(meta["touched"]), list(meta["evaluation"])
+            done, reached, rows = int(meta["episodes_done"]), int(meta["reached"]), list(meta["evaluation"])
         except (KeyError, TypeError, ValueError) as error:
             raise CheckpointError(f"{checkpoint_path} does not fit this run ({type(error).__name__}: {error})") from None
     logged = repair_log(log_path) if stored is not None and log_path.exists() else []
@@ -181,11 +164,13 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
         provenance = {"version": getattr(drake_curio, "__version__", None), "commit": COMMIT}
         write_atomic(out / CONFIG_FILE, json.dumps({**config, **provenance}, indent=1) + "\n")
 
-    sets = evaluation_sets()
-    columns = ["episode", *TASK_SPACES, "overall"]
+    sets = experiment.evaluation_sets(world_config)
+    columns = ["episode", *task_spaces, "overall"]
+    columns += sorted(experiment.evaluate(learner, world_config, seeds.evaluation(world_config.seed, 0)))
 
     def evaluate(n):
         errors = learner.evaluate(sets)
+        errors.update(experiment.evaluate(learner, world_config, seeds.evaluation(world_config.seed, n)))
         rows.append([n] + [errors[c] for c in columns[1:]])
 
     def write_evaluation():
@@ -194,7 +179,7 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
 
     def checkpoint(n):
         values, arrays = learner.state()
-        meta = {"fingerprint": key, "episodes_done": n, "touched": touched, "evaluation": rows,
+        meta = {"fingerprint": key, "episodes_done": n, "reached": reached, "evaluation": rows,
                 "world_noise": world.noise_state, "learner": values}
         write_checkpoint(checkpoint_path, meta, arrays)
 
@@ -207,15 +192,13 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
         evaluate(0)
         if replay_until == 0:
             write_evaluation()
-    choices = [(r["strategy"], r["task_space"]) for r in logged[:done]]
-    outcomes = [r["outcome"] for r in logged[:done]]
+    records = list(logged[:done])
     start = time.perf_counter()
     with EpisodeLog(log_path) as log:
         for episode in range(done, episodes):
-            record = _execute(learner, world, episode)
-            touched += record["outcome"]["touched"]
-            outcomes.append(record["outcome"])
-            choices.append((record["strategy"], record["task_space"]))
+            record = _execute(experiment, learner, world, episode)
+            reached += record["reached"]
+            records.append(record)
             new = episode >= replay_until
             if new:
                 log.append(record)
@@ -234,34 +217,43 @@ def _run_learner(world_config, learner_config, episodes, out, eval_every, progre
         write_evaluation()
         checkpoint(episodes)
     seconds = time.perf_counter() - start
-    figure = touches_figure(outcomes, world.area, f"{learner_config.algorithm} ({world_config.mode}): "
-                                                  f"{touched} of {episodes} touched")
-    files = [out / CONFIG_FILE, log_path, out / EVALUATION_FILE, checkpoint_path, save(figure, out / "touches.png")]
+    figures = experiment.run_figures(records, world_config, out, learner_config.algorithm)
+    files = [out / CONFIG_FILE, log_path, out / EVALUATION_FILE, checkpoint_path, *figures]
     final = dict(zip(columns[1:], rows[-1][1:]))
-    return LearningRunSummary(episodes, touched, seconds, final, files,
-                              dict(Counter(s for s, _ in choices)), dict(Counter(str(t) for _, t in choices)),
+    return LearningRunSummary(episodes, reached, seconds, final, files,
+                              dict(Counter(r["strategy"] for r in records)),
+                              dict(Counter(str(r["task_space"]) for r in records)),
                               resumed_at=done if stored is not None else None)
 
 
-def _execute(learner: Learner, world: PoppyTablet, episode: int) -> dict:
+def _execute(experiment: Experiment, learner: Learner, world, episode: int) -> dict:
     """One execution: choose, execute, absorb; its episodes.jsonl record."""
     began = time.perf_counter()
     decision = learner.choose()
     outcome = world.execute(decision.theta)
-    value = learner.absorb(decision, {space: outcome.task(space) for space in TASK_SPACES})
+    values = experiment.task_values(outcome)
+    value = learner.absorb(decision, values)
     return {
         "episode": episode,
         "goal_episode": decision.goal_episode,
         "execution": decision.execution,
         "strategy": decision.strategy,
         "task_space": decision.space,
-        "goal": None if decision.goal is None else np.round(decision.goal, 6).tolist(),
+        "goal": _json_value(decision.goal, 6),
         "demonstration": decision.demonstration,
         "theta": np.round(decision.theta, 9).tolist(),
-        "outcome": outcome.to_json(),
+        "outcome": experiment.outcome_json(outcome),
+        "reached": any(v is not None for v in values.values()),
         "competence": None if value is None else round(value, 6),
         "wall_seconds": round(time.perf_counter() - began, 6),
     }
+
+
+def _json_value(value, digits: int):
+    """A goal as JSON: None, a label, or a rounded list."""
+    if value is None or isinstance(value, str):
+        return value
+    return np.round(value, digits).tolist()
 
 
 def _check_replay(logged: dict, record: dict, log_path: Path, episode: int, origin: str) -> None:

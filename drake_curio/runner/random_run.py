@@ -1,6 +1,6 @@
-"""``drake-curio run poppy-tablet --policy random``: uniform random policies
-on the poppy-tablet world, logged episode by episode (seed 001's Random
-baseline without learning)."""
+"""``drake-curio run EXPERIMENT --policy random``: uniform random policies on
+an experiment's world, logged episode by episode (the Random baseline
+without a learner)."""
 
 from __future__ import annotations
 
@@ -10,60 +10,62 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig, write_replay
-from drake_curio.figures import save
-from drake_curio.experiments.poppy_tablet.figures import touches_figure
-from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
+from drake_curio.experiments.base import Experiment
+from drake_curio.runner import seeds
+from drake_curio.runner.files import EPISODES_FILE, EpisodeLog, RunDirectoryInUse, locked
 
-EPISODES_FILE = "episodes.jsonl"
 REPLAY_EPISODES = 5
 
 
 @dc.dataclass
 class RandomRunSummary:
     episodes: int
-    touched: int
+    reached: int
+    """Episodes that reached at least one task space (touched the tablet)."""
     seconds: float
     files: list[Path]
 
 
-def run_random(config: PoppyTabletConfig, episodes: int, out: Path, html: bool = False) -> RandomRunSummary:
-    """Execute ``episodes`` policies drawn uniformly from [0,1]^37 with a
-    generator seeded by ``config.seed`` and write ``out/episodes.jsonl``
-    (theta, outcome, wall seconds per line, appended as each ends), the
-    touch figure ``out/touches.png`` and with ``html`` a replay of the first
-    episodes.  A directory that already holds an episode log is refused."""
+def run_random(experiment: Experiment, config, episodes: int, out: Path, html: bool = False) -> RandomRunSummary:
+    """Execute ``episodes`` policies drawn uniformly from the policy space
+    with the generator :func:`~drake_curio.runner.seeds.policies` and write
+    ``out/episodes.jsonl`` (theta, outcome, reached, wall seconds per line,
+    appended as each ends), the experiment's figures and with ``html`` a
+    replay of the first episodes.  A directory that already holds a run is
+    refused."""
     out = Path(out)
     with locked(out):
-        return _run_random(config, episodes, out, html)
+        return _run_random(experiment, config, episodes, out, html)
 
 
-def _run_random(config: PoppyTabletConfig, episodes: int, out: Path, html: bool) -> RandomRunSummary:
+def _run_random(experiment: Experiment, config, episodes: int, out: Path, html: bool) -> RandomRunSummary:
     log_path = out / EPISODES_FILE
     if log_path.exists() or (out / "config.json").exists():
         raise RunDirectoryInUse(f"{out} already holds a run; choose another --out")
-    world = PoppyTablet(config)
-    policies = np.random.default_rng([config.seed, 2])
+    world = experiment.make_world(config)
+    policy_space, _ = experiment.spaces(config)
+    policies = np.random.default_rng(seeds.policies(config.seed))
     start = time.perf_counter()
-    thetas, outcomes = [], []
+    thetas, records = [], []
     with EpisodeLog(log_path) as log:
         for episode in range(episodes):
-            theta = policies.uniform(size=world.space.dim)
+            theta = policy_space.from_unit(policies.uniform(size=policy_space.dim))
             began = time.perf_counter()
-            outcome = world.execute(theta).to_json()
-            outcomes.append(outcome)
-            log.append({
+            outcome = world.execute(theta)
+            values = experiment.task_values(outcome)
+            record = {
                 "episode": episode,
                 "theta": np.round(theta, 9).tolist(),
-                "outcome": outcome,
+                "outcome": experiment.outcome_json(outcome),
+                "reached": any(v is not None for v in values.values()),
                 "wall_seconds": round(time.perf_counter() - began, 6),
-            })
+            }
+            log.append(record)
+            records.append(record)
             thetas.append(theta)
     seconds = time.perf_counter() - start
-    touched = sum(o["touched"] for o in outcomes)
-    files = [log_path, save(touches_figure(outcomes, world.area, f"random policies ({config.mode}): "
-                                           f"{touched} of {episodes} touched the tablet"), out / "touches.png")]
-    if html:
-        write_replay(world, thetas[:REPLAY_EPISODES], out / "replay.html")
+    reached = sum(r["reached"] for r in records)
+    files = [log_path, *experiment.run_figures(records, config, out, "random policies")]
+    if html and experiment.write_replay(world, thetas[:REPLAY_EPISODES], out / "replay.html"):
         files.append(out / "replay.html")
-    return RandomRunSummary(episodes, touched, seconds, files)
+    return RandomRunSummary(episodes, reached, seconds, files)

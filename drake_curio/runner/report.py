@@ -1,7 +1,12 @@
 """``drake-curio report DIR [DIR ...]``: figures and one self-contained HTML
-page over run directories of ``drake-curio run --algorithm`` (seed 001
-Figs. 5-9, and the final interest map of one SGIM-ACTSCL run; runs of one
-algorithm with different seeds are pooled)."""
+page over run directories of ``drake-curio run EXPERIMENT --algorithm`` of
+one experiment (runs of one algorithm with different seeds are pooled).
+
+For every experiment: the evaluation errors over time (seed 001 Fig. 5),
+the choice of strategy and task space over time and their pairing (Figs. 7-9)
+for the learner that chooses among the most strategies, its final interest
+map over a 2-D task space, and the summary table; then the experiment's own
+figures (:meth:`~drake_curio.experiments.base.Experiment.report_figures`)."""
 
 from __future__ import annotations
 
@@ -20,8 +25,8 @@ from drake_curio.runner.files import RunFileError, read_episodes, write_atomic
 from drake_curio.learning.interest import RegionTree
 from drake_curio.learning.strategies import PRESETS
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, fingerprint, read_checkpoint
-from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE, RUN_KEYS, load_teacher
-from drake_curio.runner.random_run import EPISODES_FILE
+from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE, RUN_KEYS
+from drake_curio.runner.files import EPISODES_FILE
 
 
 def load_run(directory: Path) -> dict:
@@ -49,10 +54,13 @@ def load_run(directory: Path) -> dict:
         raise RunFileError(f"{directory} is not a finished run (checkpoint at execution {meta.get('episodes_done')} "
                            f"of {episodes}); continue it with --resume")
     return {"dir": directory, "config": config, "evaluation": evaluation, "episodes": records,
-            "algorithm": algorithm, "trees": meta["learner"]["trees"], "window": window, "costs": costs}
+            "experiment": config["experiment"], "algorithm": algorithm, "trees": meta["learner"]["trees"],
+            "window": window, "costs": costs}
 
 
-def _by_algorithm(runs):
+def by_algorithm(runs) -> dict[str, list[dict]]:
+    """The runs of each algorithm (sorted by name); runs of one algorithm
+    must have one length and evaluation period."""
     groups = defaultdict(list)
     for run in runs:
         groups[run["algorithm"]].append(run)
@@ -66,7 +74,7 @@ def _by_algorithm(runs):
 
 def error_figure(runs, column="overall"):
     figure, axes = plt.subplots(figsize=(6.4, 4))
-    for algorithm, group in _by_algorithm(runs).items():
+    for algorithm, group in by_algorithm(runs).items():
         x = group[0]["evaluation"]["episode"]
         ys = np.array([run["evaluation"][column] for run in group])
         mean = ys.mean(axis=0)
@@ -80,9 +88,16 @@ def error_figure(runs, column="overall"):
     return figure
 
 
-def share_figure(runs, field, algorithm="sgim-actscl", bins=10):
+def choosing_algorithm(runs) -> str | None:
+    """The algorithm whose choices the report shows: of those choosing by
+    interest, the one with the most strategies (SGIM-ACTSCL in seed 001)."""
+    candidates = [a for a in by_algorithm(runs) if a in PRESETS and PRESETS[a].choice == "interest"]
+    return max(candidates, key=lambda a: (len(PRESETS[a].strategies), a), default=None)
+
+
+def share_figure(runs, field, algorithm, bins=10):
     """Share of executions per value of ``field`` (strategy or task_space) over time."""
-    group = _by_algorithm(runs).get(algorithm, [])
+    group = by_algorithm(runs).get(algorithm, [])
     figure, axes = plt.subplots(figsize=(6.4, 3.5))
     if not group:
         return figure
@@ -103,51 +118,16 @@ def share_figure(runs, field, algorithm="sgim-actscl", bins=10):
     return figure
 
 
-SCATTER_POINTS = 4000
-
-
-def reached_figure(runs, demonstrations=None):
-    """Seed 001 Fig. 6: per algorithm, the points M_start reached (Omega_1,
-    tablet coordinates in [0, 1]^2, every run pooled; the teacher's
-    demonstrated M_start as crosses) and the histogram of the lengths l
-    (Omega_3's last coordinate) of the drawings."""
-    groups = _by_algorithm(runs)
-    figure, axes = plt.subplots(len(groups), 2, figsize=(8, 2.6 * len(groups)), squeeze=False)
-    bins = np.linspace(0, 1, 21)
-    for row, (algorithm, group) in enumerate(groups.items()):
-        starts = np.array([e["outcome"]["omega1"] for run in group for e in run["episodes"] if e["outcome"]["touched"]])
-        lengths = [e["outcome"]["length"] for run in group for e in run["episodes"] if e["outcome"]["touched"]]
-        points, histogram = axes[row]
-        shown = starts
-        if len(starts) > SCATTER_POINTS:  # a fixed subset keeps the PNG small; the histogram uses them all
-            shown = starts[np.random.default_rng(0).choice(len(starts), SCATTER_POINTS, replace=False)]
-        if len(shown):
-            points.plot(shown[:, 0], shown[:, 1], ".", ms=1.5, alpha=0.4, color="tab:blue")
-        if demonstrations is not None:
-            points.plot(demonstrations[:, 0], demonstrations[:, 1], "x", ms=5, color="tab:red", label="demonstrations")
-            points.legend(fontsize=7, loc="upper right")
-        points.set_xlim(0, 1)
-        points.set_ylim(0, 1)
-        points.set_title(f"{algorithm}: M_start of {len(shown)} of {len(starts)} touches ({len(group)} runs)", fontsize=9)
-        histogram.hist(lengths, bins=bins, color="tab:green")
-        histogram.set_yscale("log")
-        histogram.set_title(f"{algorithm}: length l of the drawings", fontsize=9)
-    axes[-1, 0].set_xlabel("tablet x (normalised)")
-    axes[-1, 1].set_xlabel("l (normalised by the tablet diagonal)")
-    figure.tight_layout()
-    return figure
-
-
 def pair_shares(run) -> dict[tuple[str, str], float]:
     """Share of a run's executions per (strategy, task space) pair."""
     pairs = [(e["strategy"], str(e["task_space"])) for e in run["episodes"]]
     return {pair: pairs.count(pair) / len(pairs) for pair in set(pairs)}
 
 
-def synergy_figure(runs, algorithm="sgim-actscl"):
+def synergy_figure(runs, algorithm):
     """Seed 001 Fig. 9: the share of executions of each strategy with each
     task space over the whole run, mean and spread over the runs."""
-    group = _by_algorithm(runs).get(algorithm, [])
+    group = by_algorithm(runs).get(algorithm, [])
     figure, axes = plt.subplots(figsize=(6.4, 3.5))
     if not group:
         return figure
@@ -169,19 +149,21 @@ def synergy_figure(runs, algorithm="sgim-actscl"):
 
 
 def summary_table(runs) -> list[dict]:
-    """Per algorithm: final distances and the share of executions touching,
-    mean ± standard deviation over runs (ddof 1), and Welch's t-test p-value
-    of the final overall distance against the algorithm lowest on it."""
+    """Per algorithm: the final evaluation columns and the share of
+    executions reaching a task space, mean ± standard deviation over runs
+    (ddof 1), and Welch's t-test p-value of the final overall distance
+    against the algorithm lowest on it."""
     from scipy.stats import ttest_ind
 
-    groups = _by_algorithm(runs)
-    finals = {a: {k: np.array([run["evaluation"][k][-1] for run in group]) for k in ("omega1", "omega2", "omega3", "overall")}
+    groups = by_algorithm(runs)
+    columns = [k for k in next(iter(groups.values()))[0]["evaluation"] if k != "episode"]
+    finals = {a: {k: np.array([run["evaluation"][k][-1] for run in group]) for k in columns}
               for a, group in groups.items()}
     lowest = min(finals, key=lambda a: finals[a]["overall"].mean())
     rows = []
     for algorithm, group in groups.items():
         final = finals[algorithm]
-        touched = np.array([np.mean([e["outcome"]["touched"] for e in run["episodes"]]) for run in group])
+        reached = np.array([np.mean([e["reached"] for e in run["episodes"]]) for run in group])
         if algorithm == lowest:
             p = "lowest"
         elif min(len(final["overall"]), len(finals[lowest]["overall"])) < 2:
@@ -190,7 +172,7 @@ def summary_table(runs) -> list[dict]:
             p = f"{ttest_ind(final['overall'], finals[lowest]['overall'], equal_var=False).pvalue:.3f}"
         rows.append({"algorithm": algorithm, "runs": len(group),
                      **{k: f"{v.mean():.4f} ± {_std(v):.4f}" for k, v in final.items()},
-                     "touched": f"{100 * touched.mean():.1f} % ± {100 * _std(touched):.1f}",
+                     "reached": f"{100 * reached.mean():.1f} % ± {100 * _std(reached):.1f}",
                      "overall vs lowest (Welch p)": p})
     return rows
 
@@ -199,11 +181,11 @@ def _std(values) -> float:
     return float(np.std(values, ddof=1)) if len(values) > 1 else 0.0
 
 
-def share_table(runs, field: str, algorithm: str = "sgim-actscl", window: int = 500) -> list[dict]:
+def share_table(runs, field: str, algorithm: str, window: int = 500) -> list[dict]:
     """Share of executions per value of ``field`` in consecutive windows of
     ``window`` executions, pooled over the algorithm's runs (the numbers
     behind Figs. 7 and 8)."""
-    group = _by_algorithm(runs).get(algorithm, [])
+    group = by_algorithm(runs).get(algorithm, [])
     if not group:
         return []
     episodes = min(len(run["episodes"]) for run in group)
@@ -224,14 +206,14 @@ def _html_table(rows: list[dict]) -> str:
     return f"<table border=1><tr>{head}</tr>{body}</table>"
 
 
-def interest_figure(runs, algorithm="sgim-actscl", space="omega1"):
+def interest_figure(runs, algorithm, space):
     """The final interest map of one run (the first of ``algorithm``, from
     its final checkpoint): the SAGG-RIAC regions of the 2-D task space
     ``space``, coloured by competence progress per strategy (seed 003 eq. 1),
     with the goals attempted in them."""
     from matplotlib.collections import PatchCollection
 
-    group = _by_algorithm(runs).get(algorithm, [])
+    group = by_algorithm(runs).get(algorithm, [])
     if not group:
         return plt.subplots(figsize=(6.4, 3))[0]
     run = group[0]
@@ -256,32 +238,42 @@ def interest_figure(runs, algorithm="sgim-actscl", space="omega1"):
     return figure
 
 
-def _demonstrated_starts() -> np.ndarray:
-    return np.array([d.outcome["omega1"] for d in load_teacher().demonstrations if d.outcome["omega1"] is not None])
-
-
 def write_report(runs: list[dict], out: Path) -> Path:
-    """The figures and report.html of ``runs`` (from :func:`load_run`) in ``out``."""
+    """The figures and report.html of ``runs`` (from :func:`load_run`, all of
+    one experiment) in ``out``."""
+    from drake_curio import experiments
+
     out = Path(out)
-    figures = {
-        "error_overall.png": error_figure(runs, "overall"),
-        "error_omega1.png": error_figure(runs, "omega1"),
-        "error_omega3.png": error_figure(runs, "omega3"),
-        "strategy_over_time.png": share_figure(runs, "strategy"),
-        "task_space_over_time.png": share_figure(runs, "task_space"),
-        "reached_and_lengths.png": reached_figure(runs, _demonstrated_starts()),
-        "strategy_x_task_space.png": synergy_figure(runs),
-        "interest_map_omega1.png": interest_figure(runs),
-    }
+    names = sorted({run["experiment"] for run in runs})
+    if len(names) != 1:
+        raise RunFileError(f"report runs of one experiment at a time; these are of {', '.join(names)}")
+    experiment = experiments.get(names[0])
+    groups = by_algorithm(runs)
+    columns = [k for k in runs[0]["evaluation"] if k != "episode"]
+    figures = {f"error_{column}.png": error_figure(runs, column) for column in columns}
+    chooser = choosing_algorithm(runs)
+    tables = {}
+    if chooser is not None:
+        group = groups[chooser]
+        for field in ("strategy", "task_space"):
+            if len({str(e[field]) for run in group for e in run["episodes"]}) > 1:
+                figures[f"{field}_over_time.png"] = share_figure(runs, field, chooser)
+                tables[field] = share_table(runs, field, chooser)
+        if len(PRESETS[chooser].strategies) > 1:
+            figures["strategy_x_task_space.png"] = synergy_figure(runs, chooser)
+        planar = [space for space, tree in group[0]["trees"].items() if tree["dim"] == 2]
+        if planar:
+            figures[f"interest_map_{planar[0]}.png"] = interest_figure(runs, chooser, planar[0])
+    for stem, _, figure in experiment.report_figures(groups):
+        figures[f"{stem}.png"] = figure
     paths = [save(figure, out / name) for name, figure in figures.items()]
     images = "".join(
         f'<h2>{html.escape(p.stem)}</h2><img src="data:image/png;base64,{base64.b64encode(p.read_bytes()).decode()}">'
         for p in paths
     )
-    tables = {field: share_table(runs, field) for field in ("strategy", "task_space")}
-    choices = "".join(f"<h2>sgim-actscl: {field} per 500 executions</h2>{_html_table(rows)}"
+    choices = "".join(f"<h2>{chooser}: {field} per 500 executions</h2>{_html_table(rows)}"
                       for field, rows in tables.items() if rows)
     page = (f"<!doctype html><meta charset='utf-8'><title>drake-curio report</title>"
-            f"<h1>poppy-tablet: {len(runs)} runs</h1>{_html_table(summary_table(runs))}{choices}{images}")
+            f"<h1>{html.escape(experiment.name)}: {len(runs)} runs</h1>{_html_table(summary_table(runs))}{choices}{images}")
     write_atomic(out / "report.html", page)
     return out / "report.html"

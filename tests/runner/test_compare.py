@@ -21,7 +21,7 @@ def test_the_job_list_is_commands_with_resume_and_round_trips(tmp_path):
 
 
 def test_a_job_run_twice_continues_rather_than_repeats(tmp_path):
-    job = job_list("poppy-tablet", ["imitation"], [0], 20, tmp_path, eval_every=10)[0]
+    job = job_list("poppy-tablet", ["imitation"], [0], 20, tmp_path, "kinematic", eval_every=10)[0]
     assert run_job(job, tmp_path / "logs").code == 0
     first = (tmp_path / job.name / "episodes.jsonl").read_text()
     again = run_job(job, tmp_path / "logs")

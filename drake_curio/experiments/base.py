@@ -1,0 +1,101 @@
+"""The Experiment interface: what the runner, the CLI, the report and compare
+need to know of an experiment, and nothing more.
+
+An experiment is an instance of a subclass of :class:`Experiment`,
+registered by name (:mod:`drake_curio.experiments`).  It declares
+
+* ``name``, ``description``; ``modes`` (fidelity modes, the first the
+  default) and ``presets`` (the algorithm names it supports, from
+  :data:`~drake_curio.learning.strategies.PRESETS`);
+* ``config_type``: its world configuration, a frozen dataclass that checks
+  its own values and has the fields ``mode`` and ``seed`` (JSON round trip
+  through :func:`drake_curio.runner.config.from_mapping`); its other scalar
+  fields become ``drake-curio run EXPERIMENT --field`` options;
+* :meth:`spaces`: the policy space and the task (outcome) spaces, with their
+  bounds in the world's units (:mod:`drake_curio.learning.spaces`);
+* :meth:`make_world`: the environment, whose ``execute(theta)`` runs one
+  episode and returns the world's outcome, and whose ``noise_state`` (JSON
+  values) a checkpoint saves;
+* :meth:`task_values` and :meth:`outcome_json`: the outcome as the learner
+  reads it (a value or None per task space) and as the log records it;
+* :meth:`teacher`, :meth:`evaluation_sets` (points in each task space) and
+  :meth:`evaluate` (extra evaluation columns, e.g. exploit-mode error);
+* :meth:`run_figures`, :meth:`report_figures` and :meth:`write_replay`.
+
+This interaction style is episodic (policy -> outcome: seeds 000, 001, 003).
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from drake_curio.learning.sgim import Learner, Teacher
+from drake_curio.learning.spaces import Space
+
+
+class Experiment:
+    name: str = ""
+    description: str = ""
+    config_type: type = type(None)
+    modes: tuple[str, ...] = ()
+    presets: tuple[str, ...] = ()
+
+    # -- the world ---------------------------------------------------------------
+    def spaces(self, config) -> tuple[Space, dict[str, Space]]:
+        """(policy space, {task space name: space})."""
+        raise NotImplementedError
+
+    def make_world(self, config) -> Any:
+        """An environment with ``execute(theta) -> outcome`` and a
+        ``noise_state`` property (JSON values, settable)."""
+        raise NotImplementedError
+
+    def task_values(self, outcome) -> dict[str, Any]:
+        """The outcome in each task space (that space's units), None where nothing was reached."""
+        raise NotImplementedError
+
+    def outcome_json(self, outcome) -> dict:
+        """The outcome as one JSON object of the log."""
+        raise NotImplementedError
+
+    # -- teaching and evaluation -------------------------------------------------
+    def teacher(self, config) -> Teacher | None:
+        return None
+
+    def evaluation_sets(self, config) -> dict[str, np.ndarray]:
+        """Points of each task space (its units) for the learner's own
+        evaluation, :meth:`~drake_curio.learning.sgim.Learner.evaluate`."""
+        raise NotImplementedError
+
+    def evaluate(self, learner: Learner, config, seed) -> dict[str, float]:
+        """Evaluation columns beyond the learner's own (default none); must
+        not change the learner, and draws any noise from ``seed`` only."""
+        return {}
+
+    # -- what a person looks at --------------------------------------------------
+    def run_figures(self, records: list[dict], config, out: Path, label: str) -> list[Path]:
+        """Figures of one run written into ``out`` (records: episodes.jsonl
+        lines; ``label``: what chose the policies, an algorithm or "random
+        policies")."""
+        return []
+
+    def report_figures(self, groups: dict[str, list[dict]]) -> list[tuple[str, str, Any]]:
+        """(file stem, title, matplotlib figure) the report adds; ``groups``:
+        the loaded runs of each algorithm (dicts with "config", "episodes",
+        "evaluation", ...: :func:`drake_curio.runner.report.load_run`)."""
+        return []
+
+    def write_replay(self, world, thetas, path: Path) -> bool:
+        """A self-contained Meshcat page replaying ``thetas``; False when the
+        experiment has none."""
+        return False
+
+    # -- derived -------------------------------------------------------------------
+    def options(self) -> list[dc.Field]:
+        """The config fields offered as command-line options: scalars other than mode and seed."""
+        return [f for f in dc.fields(self.config_type)
+                if f.name not in ("mode", "seed") and f.type in (int, float, str, bool, "int", "float", "str", "bool")]
