@@ -14,7 +14,7 @@ def test_scenes_lists_every_scene(capsys):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["view", "mars"], "unknown scene 'mars'; valid scenes: icub-cup, icub-table, icub-toys, poppy-tablet"),
+        (["view", "mars"], "unknown scene 'mars'; valid scenes: icub-cup, icub-table, icub-toys, planar-arm, poppy-tablet"),
         (["snapshot", "mars", "--camera", "x", "--out", "x.png"], "unknown scene 'mars'"),
         (["snapshot", "poppy-tablet", "--camera", "eye", "--out", "x.png"], "valid cameras: tablet_camera"),
     ],
@@ -69,7 +69,7 @@ def test_run_is_reproducible_from_its_seed(tmp_path):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["run", "poppy-fishing", "--episodes", "5"], "unknown experiment 'poppy-fishing'; valid: poppy-tablet"),
+        (["run", "poppy-fishing", "--episodes", "5"], "unknown experiment 'poppy-fishing'; valid: planar-arm, poppy-tablet"),
         (["run", "poppy-tablet", "--policy", "greedy", "--episodes", "5"], "unknown policy 'greedy'"),
         (["run", "poppy-tablet", "--mode", "fast", "--episodes", "5"], "unknown mode 'fast'; valid: kinematic, dynamic"),
     ],

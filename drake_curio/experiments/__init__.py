@@ -22,7 +22,7 @@ from drake_curio.experiments.base import Experiment
 ENTRY_POINT_GROUP = "drake_curio.experiments"
 BUILT_IN = {
     "poppy-tablet": "drake_curio.experiments.poppy_tablet.experiment:EXPERIMENT",
-    # "planar-arm": "drake_curio.experiments.planar_arm.experiment:EXPERIMENT",
+    "planar-arm": "drake_curio.experiments.planar_arm.experiment:EXPERIMENT",
 }
 _registered: dict[str, Experiment] = {}
 _loaded: dict[str, Experiment] = {}

@@ -226,7 +226,7 @@ class Learner:
             if episode["goal"] is None:  # a demonstration that reached nothing in the domain: no goal to measure
                 episode["space"] = None
             return episode
-        if self.rng.random() < self.config.p_random:
+        if preset.choice == "random-goal" or self.rng.random() < self.config.p_random:
             space = spaces[self.rng.integers(len(spaces))]
             strategy = strategies[self.rng.integers(len(strategies))]
             goal = self.rng.uniform(size=self.task_dims[space])

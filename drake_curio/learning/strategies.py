@@ -116,15 +116,20 @@ for _factory in (RandomPolicy, AutonomousExploration, Imitation):
     register_strategy(_factory)
 
 
+CHOICES = ("interest", "random-goal", "none", "least-demonstrated")
+
+
 @dc.dataclass(frozen=True)
 class Preset:
     """An algorithm: its strategies and how a goal episode is chosen.
 
     ``choice``: ``"interest"`` (task space x region x strategy by competence
-    progress, seed 000 Alg. IV.3 with SAGG-RIAC's modes), ``"none"`` (no goal:
-    the strategy alone, e.g. motor babbling) or ``"least-demonstrated"`` (one
-    of the least chosen demonstrations, in the teacher's domain: seed 001
-    Sec. III-E.2's Imitation learner)."""
+    progress, seed 000 Alg. IV.3 with SAGG-RIAC's modes), ``"random-goal"``
+    (a task space and a goal drawn uniformly: random goal babbling, the
+    baseline of SAGG-RIAC's authors), ``"none"`` (no goal: the strategy
+    alone, e.g. motor babbling) or ``"least-demonstrated"`` (one of the least
+    chosen demonstrations, in the teacher's domain: seed 001 Sec. III-E.2's
+    Imitation learner)."""
 
     name: str
     strategies: tuple[str, ...]
@@ -132,8 +137,8 @@ class Preset:
     description: str = ""
 
     def __post_init__(self):
-        if self.choice not in ("interest", "none", "least-demonstrated"):
-            raise ValueError(f"Preset {self.name}: choice {self.choice!r}; allowed: interest, none, least-demonstrated")
+        if self.choice not in CHOICES:
+            raise ValueError(f"Preset {self.name}: choice {self.choice!r}; allowed: {', '.join(CHOICES)}")
         unknown = [s for s in self.strategies if s not in STRATEGIES]
         if not self.strategies or unknown:
             raise ValueError(f"Preset {self.name}: unknown strategies {unknown}; registered: {', '.join(STRATEGIES)}")
@@ -153,6 +158,7 @@ def register_preset(preset: Preset) -> Preset:
 for _preset in (
     Preset("random", ("random",), "none", "motor babbling: uniform random policies"),
     Preset("saggriac", ("autonomous",), "interest", "SAGG-RIAC: goal babbling by competence progress"),
+    Preset("random-goal", ("autonomous",), "random-goal", "random goal babbling: uniform goals, goal-directed"),
     Preset("imitation", ("imitation",), "least-demonstrated", "imitation of the least chosen demonstration"),
     Preset("sgim-actscl", ("autonomous", "imitation"), "interest",
            "SGIM-ACTSCL: task space, region and strategy by competence progress (seed 001)"),

@@ -19,9 +19,9 @@ from drake_curio.runner.learning_run import run_learner
 from drake_curio.runner.files import RunDirectoryInUse, RunFileError, locked
 
 EPISODES = 150
-EXPERIMENTS = ["poppy-tablet"]
-"""Each experiment's richest learner runs, and another of its algorithms is refused."""
-LEARNERS = {"poppy-tablet": ("sgim-actscl", "saggriac")}
+EXPERIMENTS = ["poppy-tablet", "planar-arm"]
+LEARNERS = {"poppy-tablet": ("sgim-actscl", "saggriac"), "planar-arm": ("saggriac", "random-goal")}
+"""Per experiment: the learner that runs, and another of its algorithms (refused in its directory)."""
 
 
 @pytest.fixture(scope="module", params=EXPERIMENTS)

@@ -2,17 +2,18 @@ import pytest
 
 from drake_curio.scenes.scenario import Scenario, UnknownName, load_scenario, scene_names
 
-SCENES = ["icub-cup", "icub-table", "icub-toys", "poppy-tablet"]
+SCENES = ["icub-cup", "icub-table", "icub-toys", "planar-arm", "poppy-tablet"]
+WITH_CAMERAS = ["icub-cup", "icub-table", "icub-toys", "poppy-tablet"]
 
 
-def test_the_four_scenes_exist():
+def test_the_scenes_exist():
     assert scene_names() == SCENES
 
 
 @pytest.mark.parametrize("scene", SCENES)
 def test_scene_loads_typed(scene):
     scenario = load_scenario(scene)
-    assert scenario.name == scene and scenario.description and scenario.cameras
+    assert scenario.name == scene and scenario.description and bool(scenario.cameras) == (scene in WITH_CAMERAS)
     assert all(camera.renderer_name == "vtk" for camera in scenario.cameras)
 
 

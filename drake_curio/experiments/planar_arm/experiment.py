@@ -1,0 +1,109 @@
+"""The planar-arm experiment: motor babbling, random goal babbling and
+SAGG-RIAC learn where the arm's hand goes (:mod:`.arm`).
+
+Evaluation, every ``eval_every`` executions (evaluation.csv):
+
+``hand``, ``overall``  the learner's own (seed 001 Sec. III-E.1): mean
+                       distance, in the task space's unit square, from each
+                       test goal to the nearest hand position reached;
+``nearest``            the same distance in world units;
+``exploit``            the reference library's protocol: for each test goal
+                       the learner's best policy (exploit mode,
+                       :meth:`~drake_curio.learning.sgim.Learner.best_policy`)
+                       executed on the arm with the world's noise, mean
+                       distance from the hand to the goal in world units.
+                       Executed on the closed-form arm in both modes (they
+                       agree to 0.2 mm, a hundredth of the noise), with noise
+                       drawn from the run's evaluation stream.
+
+The test goals: 200 points drawn uniformly in the task-space box (seed 0)
+and kept when a hand position of the arm lies within 5 mm (a 64^3 grid of
+joint angles), so they cover the reachable area evenly -- not with the
+density of motor babbling, which would favour the random learner.
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.planar_arm.arm import (
+    HAND_LOWER, HAND_UPPER, MAX_ANGLE, MODES, N_JOINTS, PlanarArm, PlanarArmConfig, hand_position,
+)
+from drake_curio.learning.spaces import Box
+
+TEST_GOALS = 200
+JOINTS = Box((-MAX_ANGLE,) * N_JOINTS, (MAX_ANGLE,) * N_JOINTS, tuple(f"joint{i + 1}" for i in range(N_JOINTS)))
+HAND = Box(HAND_LOWER, HAND_UPPER, ("x", "y"))
+
+
+@functools.lru_cache(maxsize=1)
+def test_goals() -> np.ndarray:
+    grid = np.linspace(-MAX_ANGLE, MAX_ANGLE, 64)
+    reachable = cKDTree(hand_position(np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, N_JOINTS)))
+    rng, goals = np.random.default_rng(0), []
+    while len(goals) < TEST_GOALS:
+        candidate = rng.uniform(HAND_LOWER, HAND_UPPER)
+        if reachable.query(candidate)[0] < 0.005:
+            goals.append(candidate)
+    goals = np.array(goals)
+    goals.flags.writeable = False
+    return goals
+
+
+class PlanarArmExperiment(Experiment):
+    name = "planar-arm"
+    description = "a 3-joint planar arm learns where its hand goes (the reference library's standard example)"
+    config_type = PlanarArmConfig
+    modes = MODES
+    presets = ("random", "random-goal", "saggriac")
+
+    def spaces(self, config):
+        return JOINTS, {"hand": HAND}
+
+    def make_world(self, config):
+        return PlanarArm(config)
+
+    def task_values(self, outcome):
+        return {"hand": outcome}
+
+    def outcome_json(self, outcome) -> dict:
+        return {"hand": np.round(outcome, 6).tolist()}
+
+    def evaluation_sets(self, config):
+        return {"hand": test_goals()}
+
+    def evaluate(self, learner, config, seed) -> dict[str, float]:
+        goals = test_goals()
+        arm = PlanarArm(PlanarArmConfig(noise=config.noise), seed=seed)
+        reached = learner.memory.outcomes["hand"].points
+        if len(reached) == 0:
+            nearest = np.full(len(goals), np.linalg.norm(np.subtract(HAND_UPPER, HAND_LOWER)))
+        else:
+            nearest = cKDTree(HAND.from_unit(reached)).query(goals)[0]
+        exploit = []
+        for goal in goals:
+            theta = learner.best_policy("hand", goal)
+            exploit.append(np.linalg.norm(arm.execute(np.zeros(N_JOINTS) if theta is None else theta) - goal))
+        return {"exploit": float(np.mean(exploit)), "nearest": float(np.mean(nearest))}
+
+    def run_figures(self, records, config, out: Path, label: str) -> list[Path]:
+        from drake_curio.experiments.planar_arm.figures import reached_figure
+        from drake_curio.figures import save
+
+        hands = np.array([r["outcome"]["hand"] for r in records])
+        title = f"{label} ({config.mode}): {len(records)} executions"
+        return [save(reached_figure(hands, test_goals(), title), Path(out) / "reached.png")]
+
+    def write_replay(self, world, thetas, path: Path) -> bool:
+        from drake_curio.experiments.planar_arm.figures import write_replay
+
+        write_replay(thetas, path)
+        return True
+
+
+EXPERIMENT = PlanarArmExperiment()
