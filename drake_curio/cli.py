@@ -263,15 +263,21 @@ def _integer(minimum: int):
 _positive_int, _nonnegative_int = _integer(1), _integer(0)
 
 
-def _progress(done: int, total: int) -> None:
-    """A one-line progress bar on stderr (only on a terminal)."""
-    if not sys.stderr.isatty():
-        return
-    if done == total or done % max(1, total // 200) == 0:
-        width = 40
-        filled = width * done // total
-        print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total}", end="" if done < total else "\n",
-              file=sys.stderr, flush=True)
+class _Progress:
+    """The runner's progress callback as a tqdm bar on stderr (shown only on a
+    terminal); a resumed run's bar starts at the execution it continues from."""
+
+    def __init__(self):
+        self._bar = None
+
+    def __call__(self, done: int, total: int) -> None:
+        from tqdm import tqdm
+
+        if self._bar is None:
+            self._bar = tqdm(total=total, initial=done - 1, unit="execution", disable=None, leave=False)
+        self._bar.update(done - self._bar.n)
+        if done == total:
+            self._bar.close()
 
 
 def _choice(kind: str, value: str, allowed) -> None:
@@ -291,7 +297,7 @@ def _run(args) -> int:
         world, learner = _configs(experiment, args)
         out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
         summary = run_learner(experiment, world, learner, args.episodes, out, eval_every=args.eval_every,
-                              progress=_progress, resume=args.resume, checkpoint_every=args.checkpoint_every)
+                              progress=_Progress(), resume=args.resume, checkpoint_every=args.checkpoint_every)
         _print_learning_summary(summary, out)
         return 0
     if args.resume or args.config:
