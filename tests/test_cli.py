@@ -62,7 +62,9 @@ def test_run_is_reproducible_from_its_seed(tmp_path):
 
     for name in ("a", "b"):
         assert main(["run", "poppy-tablet", "--episodes", "20", "--seed", "9", "--out", str(tmp_path / name)]) == 0
-    strip = lambda path: [{k: v for k, v in json.loads(line).items() if k != "wall_seconds"} for line in path.read_text().splitlines()]  # noqa: E731
+    def strip(path):
+        return [{k: v for k, v in json.loads(line).items() if k != "wall_seconds"} for line in path.read_text().splitlines()]
+
     assert strip(tmp_path / "a" / "episodes.jsonl") == strip(tmp_path / "b" / "episodes.jsonl")
 
 

@@ -173,8 +173,8 @@ class Learner:
 
     # -- units -------------------------------------------------------------------
     def _to_unit_demonstration(self, demo: Demonstration):
-        outcome = {space: None if demo.outcome.get(space) is None else _read_only(self.task_spaces[space].to_unit(demo.outcome[space]))
-                   for space in self.task_spaces}
+        outcome = self._unit_outcome(demo.outcome)
+        outcome = {space: None if value is None else _read_only(value) for space, value in outcome.items()}
         return _read_only(self.policy_space.to_unit(demo.theta)), outcome
 
     def _unit_outcome(self, outcome: dict) -> dict:

@@ -13,7 +13,6 @@ from __future__ import annotations
 import base64
 import csv
 import html
-import json
 from collections import defaultdict
 from pathlib import Path
 

@@ -55,7 +55,8 @@ def test_the_same_seed_gives_the_same_run():
 
 
 def test_goal_directed_learners_reach_the_hard_outcomes_more_than_random():
-    hits = {alg: sum(toy(d.theta)["omega1"] is not None for d in run(alg, 400)[1]) for alg in ("random", "saggriac", "sgim-actscl")}
+    hits = {alg: sum(toy(d.theta)["omega1"] is not None for d in run(alg, 400)[1])
+            for alg in ("random", "saggriac", "sgim-actscl")}
     assert hits["saggriac"] > 1.5 * hits["random"] and hits["sgim-actscl"] > 1.5 * hits["random"]
 
 

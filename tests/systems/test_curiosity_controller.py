@@ -76,7 +76,8 @@ def test_the_learning_loop_runs_inside_the_simulator():
     held = controller.learner_state(controller.GetMyContextFromRoot(simulator.get_context()))
     assert len(held.learner.memory) == 3  # three episodes ended, the fourth is under way
     state = diagram.GetSubsystemByName("poppy_tablet").GetOutputPort("poppy.state")
-    assert np.all(np.isfinite(state.Eval(diagram.GetSubsystemByName("poppy_tablet").GetMyContextFromRoot(simulator.get_context()))))
+    poppy = diagram.GetSubsystemByName("poppy_tablet")
+    assert np.all(np.isfinite(state.Eval(poppy.GetMyContextFromRoot(simulator.get_context()))))
 
 
 def test_a_cloned_context_holds_an_independent_learner():

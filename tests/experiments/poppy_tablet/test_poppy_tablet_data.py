@@ -27,7 +27,8 @@ def test_the_teacher_holds_24_taps_spread_over_the_tablet(teacher):
 
 def test_the_stored_teacher_is_what_the_generator_makes(teacher):
     again = data.make_teacher(teacher["seed"])
-    np.testing.assert_allclose([d["theta"] for d in again["demonstrations"]], [d["theta"] for d in teacher["demonstrations"]], atol=1e-6)
+    np.testing.assert_allclose([d["theta"] for d in again["demonstrations"]],
+                               [d["theta"] for d in teacher["demonstrations"]], atol=1e-6)
 
 
 def test_the_learner_re_executing_a_demonstration_lands_near_but_not_on_it(teacher):
@@ -51,6 +52,7 @@ def test_the_evaluation_sets(teacher):
     assert omega3[:, 4].min() > 0 and omega3[:, 4].max() <= 1
     assert np.all((np.asarray(evaluation["omega1"]) >= 0) & (np.asarray(evaluation["omega1"]) <= 1))
     data.check_disjoint(evaluation, teacher)
-    spoiled = dict(evaluation, omega1=evaluation["omega1"] + [Outcome.from_json(teacher["demonstrations"][0]["outcome"]).task("omega1").tolist()])
+    demonstrated = Outcome.from_json(teacher["demonstrations"][0]["outcome"]).task("omega1").tolist()
+    spoiled = dict(evaluation, omega1=evaluation["omega1"] + [demonstrated])
     with pytest.raises(ValueError, match="omega1 contains"):
         data.check_disjoint(spoiled, teacher)
