@@ -9,15 +9,19 @@
   window of the zeta most recent goals attempted in it (seed 003 eq. 1, seed
   000 eq. 2 with the strategy cost kappa):
   |sum of the older half - sum of the newer half| / (zeta kappa).
-* :class:`RegionTree`: SAGG-RIAC's partition of a goal space (seed 003
-  Sec. III-A.1, after Baranes and Oudeyer, its ref. [25]): a region holding
-  more than ``max_goals`` goals splits along the cut that maximises the
-  difference in interest between its two children, weighted by their sizes.
+* :class:`RegionTree`: a partition of a space into regions that split when
+  they hold more than ``max_goals`` entries, along the cut of best quality
+  under a split rule (:data:`SPLIT_RULES`).  SAGG-RIAC's rule (seed 003 Sec.
+  III-A.1, after Baranes and Oudeyer, its ref. [25]) is the default: the cut
+  maximising the difference in interest between the two children, weighted
+  by their sizes.  Another rule (IAC's variance split, seed 004) is a
+  function of the same signature added to :data:`SPLIT_RULES`.
 """
 
 from __future__ import annotations
 
 import dataclasses as dc
+from typing import Callable
 
 import numpy as np
 
@@ -86,14 +90,37 @@ def _frozen(goal) -> np.ndarray:
     return goal
 
 
-class RegionTree:
-    """SAGG-RIAC regions over [0, 1]^dim (module docstring)."""
+def competence_progress_split(left: list, right: list, window: int) -> float:
+    """SAGG-RIAC's quality of a cut: card(R1) card(R2) |interest(R1) -
+    interest(R2)|; the cardinalities keep a handful of goals from deciding a
+    cut.  ``left``, ``right``: the (goal, strategy, competence) entries on
+    either side."""
+    difference = abs(progress([c for _, _, c in left], window) - progress([c for _, _, c in right], window))
+    return len(left) * len(right) * difference
 
-    def __init__(self, dim: int, max_goals: int = 40, window: int = 20, cuts_per_dim: int = 9):
+
+SPLIT_RULES: dict[str, Callable[[list, list, int], float]] = {"competence-progress": competence_progress_split}
+"""Split rule name -> quality(left entries, right entries, window); the cut of
+highest quality is taken, ties going to the most balanced cut."""
+
+
+class RegionTree:
+    """Regions over the box [lower, upper] (default the unit cube), split by
+    the rule ``split_rule`` (module docstring)."""
+
+    def __init__(self, dim: int, max_goals: int = 40, window: int = 20, cuts_per_dim: int = 9,
+                 split_rule: str = "competence-progress", lower=None, upper=None):
         if max_goals < 4 or window < 2:
             raise ValueError(f"RegionTree: need max_goals >= 4 and window >= 2, got {max_goals}, {window}")
+        if split_rule not in SPLIT_RULES:
+            raise ValueError(f"RegionTree: split_rule {split_rule!r}; known: {', '.join(SPLIT_RULES)}")
         self.dim, self.max_goals, self.window, self.cuts_per_dim = dim, max_goals, window, cuts_per_dim
-        self.root = Region(np.zeros(dim), np.ones(dim))
+        self.split_rule = split_rule
+        lower = np.zeros(dim) if lower is None else np.asarray(lower, dtype=float)
+        upper = np.ones(dim) if upper is None else np.asarray(upper, dtype=float)
+        if lower.shape != (dim,) or upper.shape != (dim,) or not np.all(upper > lower):
+            raise ValueError(f"RegionTree: need lower < upper of dimension {dim}, got {lower} and {upper}")
+        self.root = Region(lower, upper)
 
     def leaves(self) -> list[Region]:
         out, stack = [], [self.root]
@@ -122,6 +149,7 @@ class RegionTree:
 
     def _split(self, region: Region) -> None:
         goals = np.array([g for g, _, _ in region.goals])
+        quality = SPLIT_RULES[self.split_rule]
         best = None
         for axis in range(self.dim):
             for value in np.linspace(region.lower[axis], region.upper[axis], self.cuts_per_dim + 2)[1:-1]:
@@ -129,13 +157,8 @@ class RegionTree:
                 right = [entry for entry, g in zip(region.goals, goals) if g[axis] >= value]
                 if len(left) < 2 or len(right) < 2:
                     continue
-                difference = abs(
-                    progress([c for _, _, c in left], self.window) - progress([c for _, _, c in right], self.window)
-                )
-                # SAGG-RIAC's quality card(R1) card(R2) |interest(R1) - interest(R2)|: the
-                # cardinalities keep a handful of goals from deciding a cut.  Ties (no
-                # progress anywhere yet) go to the most balanced cut.
-                key = (len(left) * len(right) * difference, -abs(len(left) - len(right)))
+                # Ties (e.g. no progress anywhere yet) go to the most balanced cut.
+                key = (quality(left, right, self.window), -abs(len(left) - len(right)))
                 if best is None or key > best[0]:
                     best = (key, axis, value, left, right)
         if best is None:
@@ -159,11 +182,12 @@ class RegionTree:
             return node
 
         return {"dim": self.dim, "max_goals": self.max_goals, "window": self.window,
-                "cuts_per_dim": self.cuts_per_dim, "root": encode(self.root)}
+                "cuts_per_dim": self.cuts_per_dim, "split_rule": self.split_rule, "root": encode(self.root)}
 
     @staticmethod
     def from_json(data: dict) -> "RegionTree":
-        tree = RegionTree(data["dim"], data["max_goals"], data["window"], data["cuts_per_dim"])
+        tree = RegionTree(data["dim"], data["max_goals"], data["window"], data["cuts_per_dim"],
+                          data.get("split_rule", "competence-progress"))
 
         def decode(node) -> Region:
             region = Region(np.asarray(node["lower"]), np.asarray(node["upper"]))

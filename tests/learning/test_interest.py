@@ -51,3 +51,31 @@ def test_a_copied_tree_shares_goals_yet_grows_apart():
     for _ in range(40):
         twin.add(rng.uniform(size=2), "imitation", -rng.uniform())
     assert tree.to_json() == before and sum(len(r.goals) for r in twin.leaves()) == 70
+
+
+def test_the_split_rule_is_pluggable_and_the_tree_lives_in_its_own_bounds():
+    """A rule that rates only cuts of the second coordinate; the tree over
+    [-1, 1] x [0, 4] splits there and round-trips through JSON with its rule."""
+    import json
+
+    from drake_curio.learning.interest import SPLIT_RULES, RegionTree
+
+    def second_axis_only(left, right, window):
+        return float(np.ptp([g[1] for g, _, _ in left + right]) > 0 and all(g[1] < 2 for g, _, _ in left))
+
+    SPLIT_RULES["second-axis"] = second_axis_only
+    try:
+        tree = RegionTree(2, max_goals=8, split_rule="second-axis", lower=[-1, 0], upper=[1, 4])
+        rng = np.random.default_rng(0)
+        for goal in rng.uniform([-1, 0], [1, 4], size=(9, 2)):
+            tree.add(goal, "autonomous", -0.5)
+        assert tree.root.split[0] == 1 and len(tree.leaves()) == 2
+        np.testing.assert_array_equal(tree.root.lower, [-1, 0])
+        again = RegionTree.from_json(json.loads(json.dumps(tree.to_json())))
+        assert again.split_rule == "second-axis" and again.root.split == tree.root.split
+    finally:
+        del SPLIT_RULES["second-axis"]
+    with pytest.raises(ValueError, match="split_rule 'variance'; known: competence-progress"):
+        RegionTree(2, split_rule="variance")
+    with pytest.raises(ValueError, match="lower < upper"):
+        RegionTree(2, lower=[0, 0], upper=[1, 0])
