@@ -1,9 +1,11 @@
 """CuriosityController: a learner driving episodes from inside the Simulator.
 
 Ports
-  input  ``outcome``        what the sensor saw in the episode that just ended
-                            (an object with ``task(space)``, e.g.
-                            :class:`~drake_curio.experiments.poppy_tablet.tablet.Outcome`)
+  input  ``outcome``        what the world's sensor saw in the episode that just
+                            ended, any object; ``observe(outcome)`` (given by
+                            the experiment, e.g. its
+                            :meth:`~drake_curio.experiments.base.Experiment.task_values`)
+                            turns it into the learner's task-space values
   output ``theta``          the policy of the current episode
   output ``episode_start``  when the current episode's movement begins
   output ``decision``       the current episode's
@@ -36,12 +38,13 @@ Context is still an independent learner.
 
 from __future__ import annotations
 
+from typing import Callable
+
 import numpy as np
 from pydrake.common.value import AbstractValue, Value
 from pydrake.systems.framework import LeafSystem
 
 from drake_curio.learning.sgim import Decision, Learner
-from drake_curio.experiments.poppy_tablet.tablet import NO_TOUCH
 from drake_curio.systems.dmp_source import NO_EPISODE
 
 
@@ -59,15 +62,15 @@ class LearnerState:
 
 
 class CuriosityController(LeafSystem):
-    def __init__(self, learner: Learner, period: float, settle: float = 0.5):
+    def __init__(self, learner: Learner, period: float, observe: Callable[[object], dict], settle: float = 0.5):
         super().__init__()
         if not 0 <= settle < period:
             raise ValueError(f"CuriosityController: need 0 <= settle < period, got settle={settle}, period={period}")
-        self.period, self._settle, self._dim = period, settle, learner.policy_dim
-        self._spaces = tuple(learner.task_dims)
-        self._outcome_in = self.DeclareAbstractInputPort("outcome", AbstractValue.Make(NO_TOUCH))
+        self.period, self._settle, self._dim, self._observe = period, settle, learner.policy_dim, observe
+        self._outcome_in = self.DeclareAbstractInputPort("outcome", Value[object]())
         self._learner = self.DeclareAbstractState(Value[object](LearnerState(learner)))
-        self._command = self.DeclareDiscreteState(np.r_[np.full(self._dim, 0.5), NO_EPISODE])
+        centre = learner.policy_space.from_unit(np.full(self._dim, 0.5))
+        self._command = self.DeclareDiscreteState(np.r_[centre, NO_EPISODE])
         state_only = {self.xd_ticket()}
         self.DeclareVectorOutputPort("theta", self._dim, self._calc_theta, prerequisites_of_calc=state_only)
         self.DeclareVectorOutputPort("episode_start", 1, self._calc_start, prerequisites_of_calc=state_only)
@@ -81,8 +84,7 @@ class CuriosityController(LeafSystem):
     def _update(self, context, state) -> None:
         held: LearnerState = state.get_mutable_abstract_state(self._learner).get_mutable_value()
         if held.pending is not None:
-            outcome = self._outcome_in.Eval(context)
-            held.learner.absorb(held.pending, {space: outcome.task(space) for space in self._spaces})
+            held.learner.absorb(held.pending, self._observe(self._outcome_in.Eval(context)))
         held.pending = held.learner.choose()
         start = context.get_time() + self._settle
         state.get_mutable_discrete_state(self._command).SetFromVector(np.r_[held.pending.theta, start])

@@ -5,7 +5,7 @@ import pytest
 from pydrake.systems.analysis import Simulator
 
 from drake_curio.learning.sgim import Learner, LearnerConfig
-from drake_curio.experiments.poppy_tablet.tablet import NO_TOUCH, TASK_SPACES, ActiveArea, outcome_of
+from drake_curio.experiments.poppy_tablet.tablet import NO_TOUCH, TASK_SPACES, ActiveArea, outcome_of, task_values
 from drake_curio.systems.curiosity_controller import NO_DECISION, CuriosityController
 
 PERIOD, SETTLE = 2.5, 0.5
@@ -13,7 +13,7 @@ PERIOD, SETTLE = 2.5, 0.5
 
 def _controller(algorithm="random"):
     learner = Learner(LearnerConfig(algorithm=algorithm, executions_per_goal=2), 37, TASK_SPACES, seed=0)
-    controller = CuriosityController(learner, period=PERIOD, settle=SETTLE)
+    controller = CuriosityController(learner, period=PERIOD, observe=task_values, settle=SETTLE)
     simulator = Simulator(controller)
     context = simulator.get_mutable_context()
     return controller, simulator, context
@@ -51,7 +51,7 @@ def test_every_output_evaluates_before_the_first_event():
     before the first event ``decision`` is NO_DECISION, theta the centre of
     the policy space and no episode has begun."""
     learner = Learner(LearnerConfig(algorithm="random"), 37, TASK_SPACES, seed=0)
-    controller = CuriosityController(learner, period=PERIOD, settle=SETTLE)
+    controller = CuriosityController(learner, period=PERIOD, observe=task_values, settle=SETTLE)
     context = controller.CreateDefaultContext()
     assert controller.GetOutputPort("decision").Eval(context) is NO_DECISION
     assert NO_DECISION.execution == -1 and NO_DECISION.strategy == "none"
@@ -62,7 +62,7 @@ def test_every_output_evaluates_before_the_first_event():
 def test_bad_period_is_refused():
     learner = Learner(LearnerConfig(algorithm="random"), 37, TASK_SPACES)
     with pytest.raises(ValueError, match="settle"):
-        CuriosityController(learner, period=0.4, settle=0.5)
+        CuriosityController(learner, period=0.4, observe=task_values, settle=0.5)
 
 
 def test_the_learning_loop_runs_inside_the_simulator():
@@ -97,3 +97,24 @@ def test_a_cloned_context_holds_an_independent_learner():
     assert len(mine) == len(theirs) == 6
     assert len(mine.outcomes["omega1"]) == 0 and len(theirs.outcomes["omega1"]) == 3
     np.testing.assert_array_equal(mine.thetas[:3], theirs.thetas[:3])
+
+
+def test_the_in_simulator_loop_draws_the_tablet_noise_of_the_environment_loop():
+    """EpisodeNoise inside the Diagram: per episode the tip offset the
+    environment loop draws for the same seed (PoppyTablet's generator)."""
+    from drake_curio.experiments.poppy_tablet.tablet import TabletNoise
+    from drake_curio.experiments.poppy_tablet.world import PoppyTabletConfig, build_curious_poppy
+
+    config = PoppyTabletConfig(mode="dynamic", tau_max=0.5, seed=7)
+    learner = Learner(LearnerConfig(algorithm="random"), 37, TASK_SPACES, seed=1)
+    diagram, controller, world = build_curious_poppy(learner, config)
+    simulator = Simulator(diagram)
+    sensor_context = world.sensor.GetMyContextFromRoot(simulator.get_context())
+    rng, offsets = np.random.default_rng(7), []
+    period = controller.period
+    for episode in range(3):
+        simulator.AdvanceTo(episode * period + SETTLE + 0.05)  # the movement under way
+        offsets.append(world.sensor.tip_offset(sensor_context).copy())
+    expected = [TabletNoise().tip_offset(rng) for _ in range(3)]
+    np.testing.assert_allclose(offsets, expected, atol=0)
+    assert np.linalg.norm(offsets[0]) > 0 and not np.allclose(offsets[0], offsets[1])

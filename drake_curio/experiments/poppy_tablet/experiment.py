@@ -12,7 +12,7 @@ import numpy as np
 
 from drake_curio.experiments.base import Experiment
 from drake_curio.experiments.poppy_tablet import datasets
-from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES, ActiveArea, Outcome
+from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES, ActiveArea, Outcome, task_values
 from drake_curio.experiments.poppy_tablet.world import MODES, PoppyTabletConfig
 from drake_curio.learning.dmp import DmpConfig
 from drake_curio.learning.sgim import Demonstration, Teacher
@@ -40,7 +40,7 @@ class PoppyTabletExperiment(Experiment):
         return PoppyTablet(config)
 
     def task_values(self, outcome: Outcome):
-        return {space: outcome.task(space) for space in TASK_SPACES}
+        return task_values(outcome)
 
     def outcome_json(self, outcome: Outcome) -> dict:
         return outcome.to_json()

@@ -122,6 +122,11 @@ class Outcome:
         )
 
 
+def task_values(outcome: Outcome) -> dict:
+    """The outcome in each task space (None where the tablet was not touched)."""
+    return {space: outcome.task(space) for space in TASK_SPACES}
+
+
 NO_TOUCH = Outcome(points=np.zeros((0, 2)), strokes=np.zeros(0, dtype=int), length=0.0)
 
 

@@ -65,6 +65,7 @@ class TabletTouchSensor(LeafSystem):
         self._poses_in = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
         self._start_in = self.DeclareVectorInputPort("episode_start", 1)
         self._offset = self.DeclareNumericParameter(BasicVector(np.zeros(3)))
+        self._offset_in = self.DeclareVectorInputPort("tip_offset", 3)
         self._touches = self.DeclareDiscreteState(np.zeros(3 * capacity))
         self._count = self.DeclareDiscreteState(np.zeros(3))
         self._start = self.DeclareDiscreteState([NO_EPISODE])
@@ -83,10 +84,17 @@ class TabletTouchSensor(LeafSystem):
         """Set the execution-noise offset of the tip in ``context`` (this system's)."""
         context.get_mutable_numeric_parameter(self._offset).SetFromVector(np.asarray(offset, dtype=float))
 
+    def tip_offset(self, context) -> np.ndarray:
+        """The execution-noise offset: the ``tip_offset`` input where it is
+        connected (the in-simulator loop's EpisodeNoise), else the parameter."""
+        if self._offset_in.HasValue(context):
+            return self._offset_in.Eval(context)
+        return context.get_numeric_parameter(self._offset).value()
+
     def tip_in_area_frame(self, context) -> np.ndarray:
         """The sensed tip centre in the active-area frame (metres)."""
         X_WB = self._poses_in.Eval(context)[self._body_index]
-        p_W = X_WB.multiply(self._p_BT) + context.get_numeric_parameter(self._offset).value()
+        p_W = X_WB.multiply(self._p_BT) + self.tip_offset(context)
         return self._X_AW.multiply(p_W)
 
     def _update(self, context, state) -> None:

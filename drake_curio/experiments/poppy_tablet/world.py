@@ -38,7 +38,9 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from drake_curio.atomic import write_atomic
 from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
-from drake_curio.experiments.poppy_tablet.tablet import ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, touching
+from drake_curio.experiments.poppy_tablet.tablet import (
+    ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, task_values, touching,
+)
 from drake_curio.scenes.scenario import load_scenario
 from drake_curio.scenes.station import Station, build_station
 from drake_curio.systems.dmp_source import DmpTrajectorySource
@@ -154,6 +156,7 @@ def build_poppy_tablet_diagram(config: PoppyTabletConfig = PoppyTabletConfig(), 
     builder.ExportInput(source.GetInputPort("theta"), "theta")
     start = builder.ExportInput(source.GetInputPort("episode_start"), "episode_start")
     builder.ConnectInput(start, sensor.GetInputPort("episode_start"))
+    builder.ExportInput(sensor.GetInputPort("tip_offset"), "tip_offset")  # unconnected: the sensor's parameter
     builder.ExportOutput(sensor.GetOutputPort("observables"), "observables")
     builder.ExportOutput(sensor.GetOutputPort("outcome"), "outcome")
     builder.ExportOutput(plant_station.GetOutputPort(f"{station.robot_name}.state"), f"{station.robot_name}.state")
@@ -288,22 +291,34 @@ SETTLE = 0.5
 in-simulator learning loop."""
 
 
+
 def build_curious_poppy(learner, config: PoppyTabletConfig = PoppyTabletConfig(mode="dynamic"), meshcat=None):
     """The learning loop inside the Simulator: a
     :class:`~drake_curio.systems.curiosity_controller.CuriosityController`
     driving the poppy-tablet Diagram, one episode per period of SETTLE + the
-    longest movement (2 tau_max); with ``meshcat``, a MeshcatVisualizer of
-    the illustration geometry.  Returns (diagram, controller, world)."""
+    longest movement (2 tau_max); the tablet's noise, when ``config.noise``
+    is set, drawn per episode inside the Diagram by an
+    :class:`~drake_curio.systems.episode_noise.EpisodeNoise` seeded with
+    ``config.seed`` (the environment loop's generator and draws); with
+    ``meshcat``, a MeshcatVisualizer of the illustration geometry.  Returns
+    (diagram, controller, world)."""
     from drake_curio.systems.curiosity_controller import CuriosityController
+    from drake_curio.systems.episode_noise import EpisodeNoise
 
     world = build_poppy_tablet_diagram(config)
     builder = DiagramBuilder()
     poppy = builder.AddNamedSystem("poppy_tablet", world.diagram)
     period = SETTLE + MOVEMENT_DURATION_IN_TAU * config.tau_max
-    controller = builder.AddNamedSystem("curiosity", CuriosityController(learner, period=period, settle=SETTLE))
+    controller = builder.AddNamedSystem(
+        "curiosity", CuriosityController(learner, period=period, observe=task_values, settle=SETTLE))
     builder.Connect(controller.GetOutputPort("theta"), poppy.GetInputPort("theta"))
     builder.Connect(controller.GetOutputPort("episode_start"), poppy.GetInputPort("episode_start"))
     builder.Connect(poppy.GetOutputPort("outcome"), controller.GetInputPort("outcome"))
+    if config.noise is not None:
+        noise = builder.AddNamedSystem(
+            "tablet_noise", EpisodeNoise(config.noise.tip_offset, 3, config.seed, period=config.sample_period))
+        builder.Connect(controller.GetOutputPort("episode_start"), noise.GetInputPort("episode_start"))
+        builder.Connect(noise.GetOutputPort("value"), poppy.GetInputPort("tip_offset"))
     if meshcat is not None:
         MeshcatVisualizer.AddToBuilder(builder, poppy.GetOutputPort("query_object"), meshcat,
                                        MeshcatVisualizerParams(role=Role.kIllustration))
