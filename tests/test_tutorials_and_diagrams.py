@@ -12,13 +12,20 @@ ROOT = Path(__file__).resolve().parents[1]
 WRITES = {
     "01_load_look_picture.py": ("poppy-tablet.html", "poppy-tablet_tablet_camera.png"),
     "02_curious_poppy.py": ("curious_poppy.html",),
+    "03_bring_your_own_world.py": ("two-link/report/report.html", "two-link/saggriac/checkpoint.npz"),
+    "04_unit_test_a_system.py": (),
 }
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "tutorials").glob("*.py")), ids=lambda p: p.name)
 def test_tutorial_runs(path, tmp_path, monkeypatch):
+    from drake_curio import experiments
+
     monkeypatch.setenv("DRAKE_CURIO_OUT", str(tmp_path))
-    runpy.run_path(str(path), run_name="__main__")
+    try:
+        runpy.run_path(str(path), run_name="__main__")
+    finally:
+        experiments.unregister("two-link")  # tutorial 03 registers its own experiment
     for name in WRITES[path.name]:
         assert (tmp_path / name).stat().st_size > 10_000
 

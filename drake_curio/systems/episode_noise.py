@@ -38,6 +38,7 @@ class EpisodeNoise(LeafSystem):
         self._value = self.DeclareDiscreteState(np.r_[np.zeros(size), NO_EPISODE])
         self.DeclareVectorOutputPort("value", size, self._calc_value, prerequisites_of_calc={self.xd_ticket()})
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+        self.DeclareForcedUnrestrictedUpdateEvent(self._update)  # the same handler, on demand (tests)
 
     def generator(self, context) -> np.random.Generator:
         return context.get_abstract_state(self._rng).get_value()
