@@ -153,6 +153,9 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     compare.add_argument("--config", type=Path, default=None, help="JSON parameters for every run (see run --config)")
     compare.add_argument("--out", type=Path, default=None, help="default out/compare-<experiment>-<mode>")
     compare.add_argument("--plan", action="store_true", help="only write OUT/jobs.json (for another executor)")
+    compare.add_argument("--executor", default="local", help="local (processes here, default) or dask")
+    compare.add_argument("--scheduler", default=None, help="with --executor dask: the scheduler's address "
+                                                           "(default: a LocalCluster of --jobs workers)")
     _world_options(compare, experiment)
     compare.set_defaults(run=_compare)
 
@@ -178,6 +181,9 @@ def _compare(args) -> int:
     from drake_curio.runner import compare
 
     experiment = _experiment(args)
+    _choice("executor", args.executor, ("local", "dask"))
+    if args.scheduler and args.executor != "dask":
+        raise UsageError("--scheduler goes with --executor dask")
     algorithms = list(experiment.presets) if args.algorithms == "all" else args.algorithms.split(",")
     for algorithm in algorithms:
         _choice("algorithm", algorithm, experiment.presets)
@@ -200,7 +206,10 @@ def _compare(args) -> int:
         state = "done" if result.code == 0 else f"FAILED (exit {result.code}): {result.last_line}"
         print(f"[{finished}/{total}] {result.job.name} {state} in {result.seconds:.0f} s", flush=True)
 
-    results = compare.run_jobs(jobs, args.jobs, out / "logs", done)
+    if args.executor == "dask":
+        results = compare.run_jobs_dask(jobs, args.jobs, out / "logs", done, scheduler=args.scheduler)
+    else:
+        results = compare.run_jobs(jobs, args.jobs, out / "logs", done)
     finished = [Path(r.job.out) for r in results if r.code == 0]
     print(f"{len(finished)} of {len(jobs)} jobs finished in {time.perf_counter() - began:.0f} s with {args.jobs} processes")
     if finished:

@@ -7,7 +7,9 @@ again continues or leaves its run, whatever stopped it.  The list is written
 to ``OUT/jobs.json`` before anything runs (a grid with more seeds or
 algorithms may later extend it in place), so another executor (a cluster
 engine's array job) can take the same commands unchanged; here
-:func:`run_jobs` gives them to a :class:`concurrent.futures.ProcessPoolExecutor`.
+:func:`run_jobs` gives them to a :class:`concurrent.futures.ProcessPoolExecutor`,
+and :func:`run_jobs_dask` to a Dask cluster (a LocalCluster here, or any
+scheduler's address: docs/cluster.md).
 
 OUT/jobs.json          the job list (schema ``drake-curio-jobs/1``)
 OUT/<job>/             each job's run directory (:mod:`.learning_run`)
@@ -130,6 +132,47 @@ def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None) -> list[Jo
                 results.append(future.result())
             except Exception as error:  # a worker that died (killed, out of memory): its job failed
                 results.append(JobResult(pending[future], -1, 0.0, f"worker lost ({type(error).__name__}: {error})"))
+            if done:
+                done(results[-1], len(results), len(jobs))
+    order = {job.name: i for i, job in enumerate(jobs)}
+    return sorted(results, key=lambda r: order[r.job.name])
+
+
+class ExecutorUnavailable(RunFileError):
+    """The executor asked for is not installed or not reachable."""
+
+
+def run_jobs_dask(jobs: list[Job], workers: int, log_dir: Path, done=None, scheduler: str | None = None,
+                  retries: int = 3, preload=()) -> list[JobResult]:
+    """Every job on a Dask cluster: the scheduler at ``scheduler``, or a
+    LocalCluster of ``workers`` single-threaded worker processes.  A job
+    whose worker is lost is resubmitted (up to ``retries`` times) and, being
+    ``drake-curio run ... --resume``, continues from its checkpoint; the
+    files are those of the local executor.  The run directories and logs must
+    be on a file system every worker sees.  ``preload``: modules a
+    LocalCluster's workers import at start."""
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise ExecutorUnavailable("the dask executor needs dask.distributed: pip install 'drake-curio[cluster]'") from None
+    with contextlib.ExitStack() as stack:
+        if scheduler is None:
+            cluster = stack.enter_context(LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                                       dashboard_address=None, preload=list(preload)))
+            client = stack.enter_context(Client(cluster))
+        else:
+            try:
+                client = stack.enter_context(Client(scheduler, timeout="20s"))
+            except (OSError, TimeoutError) as error:
+                raise ExecutorUnavailable(f"no Dask scheduler at {scheduler} ({type(error).__name__}: {error})") from None
+        submitted = {client.submit(run_job, job, Path(log_dir).resolve(), key=f"drake-curio-{job.name}-{id(jobs)}",
+                                   pure=False, retries=retries): job for job in jobs}
+        results = []
+        for future in as_completed(submitted):
+            try:
+                results.append(future.result())
+            except Exception as error:  # lost more often than retries allow
+                results.append(JobResult(submitted[future], -1, 0.0, f"worker lost ({type(error).__name__}: {error})"))
             if done:
                 done(results[-1], len(results), len(jobs))
     order = {job.name: i for i, job in enumerate(jobs)}
