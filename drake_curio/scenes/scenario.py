@@ -22,10 +22,12 @@ ROBOT_KINDS = ("poppy", "icub", "arm")
 class RobotConfig:
     """The acting robot of a scene.
 
-    Every revolute joint of ``model_instance`` gets a PD-controlled actuator
-    (Drake's JointActuator gains, tracked by the plant's desired-state input).
-    ``controlled_joints`` are the joints an experiment drives; the others are
-    held at their ``home`` angle.  Joints absent from ``home`` are held at 0.
+    Every revolute and prismatic joint of ``model_instance`` gets a
+    PD-controlled actuator (Drake's JointActuator gains, tracked by the
+    plant's desired-state input), except the ``passive_joints``, which have
+    none.  ``controlled_joints`` are the joints an experiment drives; the
+    other actuated joints are held at their ``home`` position (angle or
+    translation).  Joints absent from ``home`` are held at 0.
     """
 
     kind: str = "poppy"
@@ -35,6 +37,7 @@ class RobotConfig:
     home: dict[str, float] = dc.field(default_factory=dict)
     kp: float = 100.0
     kd: float = 2.0
+    passive_joints: list[str] = dc.field(default_factory=list)
     gains: dict[str, list[float]] = dc.field(default_factory=dict)
     """Per-joint ``[kp, kd]`` overriding ``kp`` and ``kd``."""
 

@@ -32,7 +32,7 @@ from pydrake.multibody.plant import (
     MultibodyPlant,
     MultibodyPlantConfig,
 )
-from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains, RevoluteJoint
+from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains, PrismaticJoint, RevoluteJoint
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, ConstantVectorSource, MatrixGain
 from pydrake.systems.sensors import CameraConfig, RgbdSensor
@@ -50,7 +50,7 @@ class Station:
     scenario: Scenario
     robot: ModelInstanceIndex
     joint_names: list[str]
-    """The robot's revolute joints, in plant (state) order."""
+    """The robot's revolute and prismatic joints, in plant (state) order."""
     actuated_joints: list[str]
     """Joints with a PD actuator, in actuator order."""
     controlled_joints: list[str]
@@ -58,6 +58,8 @@ class Station:
     home_positions: np.ndarray
     """The full plant position vector of the home pose."""
     cameras: list[str]
+    passive_joints: list[str] = dc.field(default_factory=list)
+    """Joints without an actuator."""
 
     @property
     def robot_name(self) -> str:
@@ -75,10 +77,15 @@ class Station:
 def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> Station:
     """Build the station Diagram of ``scenario`` (a Scenario or a scene name).
 
-    ``weld_uncontrolled`` replaces every revolute joint that is not a
-    controlled joint by a weld at its home angle: the robot keeps its bodies
-    and masses but only the controlled joints remain degrees of freedom (the
-    Poppy learning runs: 6 of 13 joints move, seed 001 Sec. III-C.1).
+    The robot's revolute and prismatic joints get PD actuators, except its
+    ``passive_joints`` (a fishing line's links, a free wheel), which move
+    only as the dynamics move them.
+
+    ``weld_uncontrolled`` replaces every actuated joint that is not a
+    controlled joint by a weld at its home position: the robot keeps its
+    bodies and masses but only the controlled (and passive) joints remain
+    degrees of freedom (the Poppy learning runs: 6 of 13 joints move, seed
+    001 Sec. III-C.1).
     """
     if isinstance(scenario, str):
         scenario = load_scenario(scenario)
@@ -93,22 +100,28 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> 
     directives = LoadModelDirectives(str(models_dir() / scenario.directives.removeprefix("package://drake_curio/")))
     ProcessModelDirectives(directives, plant, parser)
     robot = plant.GetModelInstanceByName(robot_cfg.model_instance)
-    joint_names = _revolute_joint_names(plant, robot)
+    joint_names = _joint_names(plant, robot)
+    passive = list(robot_cfg.passive_joints)
     unknown = sorted(set(robot_cfg.home) - set(joint_names))
     unknown += sorted(set(robot_cfg.controlled_joints) - set(joint_names))
+    unknown += sorted(set(passive) - set(joint_names))
     if unknown:
         raise ValueError(f"scene {scenario.name}: joints not in {robot_cfg.model_instance}: {unknown}")
+    if both := sorted(set(passive) & set(robot_cfg.controlled_joints)):
+        raise ValueError(f"scene {scenario.name}: joints both passive and controlled: {both}")
     if weld_uncontrolled and robot_cfg.controlled_joints:
-        welded = [name for name in joint_names if name not in robot_cfg.controlled_joints]
+        welded = [n for n in joint_names if n not in robot_cfg.controlled_joints and n not in passive]
         for name in welded:
             _weld_at(plant, name, robot, robot_cfg.home.get(name, 0.0))
         joint_names = [name for name in joint_names if name not in welded]
     for name in joint_names:
         joint = plant.GetJointByName(name, robot)
+        _set_default_position(joint, robot_cfg.home.get(name, 0.0))
+        if name in passive:
+            continue
         kp, kd = robot_cfg.gains.get(name, [robot_cfg.kp, robot_cfg.kd])
         actuator = plant.AddJointActuator(name, joint, effort_limit=np.inf)
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
-        joint.set_default_angle(robot_cfg.home.get(name, 0.0))
     _exclude_self_collisions(plant, scene_graph, robot)
     plant.Finalize()
 
@@ -137,20 +150,33 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> 
         controlled_joints=controlled,
         home_positions=plant.GetPositions(plant.CreateDefaultContext()),
         cameras=[camera.name for camera in scenario.cameras],
+        passive_joints=passive,
     )
 
 
-def _revolute_joint_names(plant: MultibodyPlant, robot: ModelInstanceIndex) -> list[str]:
-    """The robot's revolute joints, by name, in plant order.  The type is read
-    on the C++ side (``type_name()``), never from the Python wrapper's class."""
+ONE_DOF_JOINTS = (RevoluteJoint.kTypeName, PrismaticJoint.kTypeName)
+
+
+def _joint_names(plant: MultibodyPlant, robot: ModelInstanceIndex) -> list[str]:
+    """The robot's revolute and prismatic joints, by name, in plant order.  The
+    type is read on the C++ side (``type_name()``), never from the Python
+    wrapper's class."""
     joints = (plant.get_joint(index) for index in plant.GetJointIndices(robot))
-    return [joint.name() for joint in joints if joint.type_name() == RevoluteJoint.kTypeName]
+    return [joint.name() for joint in joints if joint.type_name() in ONE_DOF_JOINTS]
 
 
-def _weld_at(plant: MultibodyPlant, name: str, robot: ModelInstanceIndex, angle: float) -> None:
-    """Replace the revolute joint ``name`` by a weld holding its child at
-    ``angle``: X_PC = X_PF R(axis, angle) X_MC^-1 (F, M: the joint's frames on
-    parent, child).
+def _set_default_position(joint, value: float) -> None:
+    if joint.type_name() == PrismaticJoint.kTypeName:
+        joint.set_default_translation(value)
+    else:
+        joint.set_default_angle(value)
+
+
+def _weld_at(plant: MultibodyPlant, name: str, robot: ModelInstanceIndex, position: float) -> None:
+    """Replace the joint ``name`` by a weld holding its child at ``position``:
+    X_PC = X_PF X_FM(position) X_MC^-1 (F, M: the joint's frames on parent,
+    child; X_FM a rotation about the revolute axis or a translation along
+    the prismatic one).
 
     Joints are looked up by name and no Python wrapper of the removed joint is
     kept: once ``RemoveJoint`` has freed it, the bindings may hand out an old
@@ -159,7 +185,10 @@ def _weld_at(plant: MultibodyPlant, name: str, robot: ModelInstanceIndex, angle:
     joint = plant.GetJointByName(name, robot)
     X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
     X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
-    X_FM = RigidTransform(RotationMatrix(AngleAxis(angle, joint.revolute_axis())))
+    if joint.type_name() == PrismaticJoint.kTypeName:
+        X_FM = RigidTransform(position * np.asarray(joint.translation_axis()))
+    else:
+        X_FM = RigidTransform(RotationMatrix(AngleAxis(position, joint.revolute_axis())))
     parent, child = joint.parent_body().body_frame(), joint.child_body().body_frame()
     plant.RemoveJoint(joint)
     del joint

@@ -221,3 +221,66 @@ def test_eyes_see_different_views(held_of):
     left, _, _ = _render(held, "left_eye")
     right, _, _ = _render(held, "right_eye")
     assert np.abs(left.astype(int) - right.astype(int)).mean() > 1
+
+
+SLIDER_ARM = """<?xml version="1.0"?>
+<robot name="slider_arm">
+  <link name="base"/>
+  <link name="carriage"><inertial><mass value="1.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="upper"><inertial><origin xyz="0 0 -0.2"/><mass value="0.5"/>
+    <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.001"/></inertial></link>
+  <link name="pendulum"><inertial><origin xyz="0 0 -0.3"/><mass value="0.2"/>
+    <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.0005"/></inertial></link>
+  <joint name="slide" type="prismatic"><parent link="base"/><child link="carriage"/><axis xyz="1 0 0"/>
+    <limit lower="-1" upper="1" effort="100" velocity="10"/></joint>
+  <joint name="shoulder" type="revolute"><parent link="carriage"/><child link="upper"/><axis xyz="0 1 0"/>
+    <limit lower="-2" upper="2" effort="100" velocity="10"/></joint>
+  <joint name="swing" type="revolute"><parent link="upper"/><child link="pendulum"/><origin xyz="0 0 -0.4"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="0" velocity="20"/></joint>
+</robot>
+"""
+
+
+def _slider_scenario(tmp_path, **robot):
+    from drake_curio.scenes.scenario import RobotConfig, Scenario
+
+    (tmp_path / "slider_arm.urdf").write_text(SLIDER_ARM)
+    (tmp_path / "slider.dmd.yaml").write_text(
+        "directives:\n"
+        f"- add_model: {{name: arm, file: 'file://{tmp_path}/slider_arm.urdf'}}\n"
+        "- add_weld: {parent: world, child: arm::base, X_PC: {translation: [0, 0, 1]}}\n")
+    config = RobotConfig(kind="arm", model_instance="arm", kp=200.0, kd=20.0, **robot)
+    return Scenario(name="slider", description="test", directives=str(tmp_path / "slider.dmd.yaml"), robot=config)
+
+
+def test_prismatic_joints_are_actuated_and_passive_joints_are_left_free(tmp_path):
+    """A slider, an arm joint and a pendulum at its end listed passive: the
+    first two are held (the slider at its home translation), the pendulum,
+    started off vertical, swings."""
+    from drake_curio.scenes.station import build_station
+
+    scenario = _slider_scenario(tmp_path, controlled_joints=["slide", "shoulder"], passive_joints=["swing"],
+                                home={"slide": 0.3, "swing": 0.8})
+    station = build_station(scenario)
+    assert station.joint_names == ["slide", "shoulder", "swing"]
+    assert station.actuated_joints == ["slide", "shoulder"] and station.passive_joints == ["swing"]
+    plant = station.plant
+    assert plant.num_actuated_dofs() == 2 and plant.num_velocities() == 3
+    simulator = Simulator(station.diagram)
+    context = simulator.get_mutable_context()
+    station.diagram.GetInputPort("arm.desired_state").FixValue(context, [0.3, 0.0, 0.0, 0.0])
+    plant_context = station.plant_context(context)
+    swings = []
+    for t in np.linspace(0.05, 1.0, 20):
+        simulator.AdvanceTo(t)
+        swings.append(plant.GetPositions(plant_context)[2])
+    slide, shoulder, _ = plant.GetPositions(plant_context)
+    assert abs(slide - 0.3) < 0.01 and abs(shoulder) < 0.05
+    assert np.ptp(swings) > 0.5  # the pendulum swings from 0.8 through the vertical
+    welded = build_station(_slider_scenario(tmp_path, controlled_joints=["shoulder"], passive_joints=["swing"],
+                                            home={"slide": 0.3}), weld_uncontrolled=True)
+    assert welded.joint_names == ["shoulder", "swing"] and welded.actuated_joints == ["shoulder"]
+    X = welded.plant.GetFrameByName("carriage").CalcPoseInWorld(welded.plant.CreateDefaultContext())
+    np.testing.assert_allclose(X.translation(), [0.3, 0.0, 1.0], atol=1e-12)  # welded at its home translation
+    with pytest.raises(ValueError, match="both passive and controlled: \\['swing'\\]"):
+        build_station(_slider_scenario(tmp_path, controlled_joints=["swing"], passive_joints=["swing"]))
