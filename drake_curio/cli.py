@@ -28,6 +28,8 @@ import time
 from pathlib import Path
 
 EXIT_USAGE = 2
+SIMULATION_MODULES = ("pydrake", "cv2", "icub_models")
+"""What ``pip install 'drake-curio[sim]'`` brings."""
 
 
 class UsageError(Exception):
@@ -54,6 +56,12 @@ def main(argv: list[str] | None = None) -> int:
         if error.filename is None:
             raise
         print(f"drake-curio: cannot use {error.filename}: {error.strerror}", file=sys.stderr)
+        return EXIT_USAGE
+    except ModuleNotFoundError as error:
+        if (error.name or "").split(".")[0] not in SIMULATION_MODULES:
+            raise
+        print(f"drake-curio: this needs the simulator ({error.name} is not installed): "
+              f"pip install 'drake-curio[sim]'", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130

@@ -36,3 +36,54 @@ def test_the_atomic_writer_stands_below_every_layer():
     assert not any(n.startswith("drake_curio") for n in _imports(PACKAGE / "atomic.py"))
     scenes = [n for f in (PACKAGE / "scenes").rglob("*.py") for n in _imports(f)]
     assert not any(n.startswith("drake_curio.runner") for n in scenes)
+
+
+def test_the_runner_and_the_cli_name_no_experiment():
+    """Every experiment is an addition: the runner and the CLI reach
+    experiments through the registry and the base interface only."""
+    files = list((PACKAGE / "runner").rglob("*.py")) + [PACKAGE / "cli.py"]
+    allowed = {"drake_curio.experiments", "drake_curio.experiments.base"}
+    offenders = {str(f): n for f in files for n in _imports(f) if n.startswith("drake_curio.experiments") and n not in allowed}
+    assert offenders == {}
+
+
+def test_learning_names_no_task_space_robot_or_tablet():
+    import re
+
+    words = re.compile(r"\b(omega[123]|tablet|poppy|icub|stylus)\b", re.IGNORECASE)
+    offenders = [f"{f.name}: {m.group(0)}" for f in (PACKAGE / "learning").rglob("*.py") for m in words.finditer(f.read_text())]
+    assert offenders == []
+
+
+BLOCK_PYDRAKE = """
+import sys
+class Block:
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in ("pydrake", "cv2", "icub_models"):
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+sys.meta_path.insert(0, Block())
+"""
+
+
+def test_the_learners_and_the_closed_form_arm_run_without_drake(tmp_path):
+    """In a fresh interpreter where pydrake cannot be imported (as after
+    ``pip install drake-curio`` without the sim extra): the learning layer
+    imports, a planar-arm run in kinematic mode works end to end, and a
+    command that needs the simulator says so in one line."""
+    import subprocess
+    import sys
+
+    script = BLOCK_PYDRAKE + f"""
+import drake_curio.learning.sgim, drake_curio.learning.strategies, drake_curio.learning.spaces
+from drake_curio.cli import main
+code = main(["run", "planar-arm", "--algorithm", "saggriac", "--episodes", "30", "--out", {str(tmp_path / "run")!r}])
+assert code == 0, code
+assert not any(m.split(".")[0] == "pydrake" for m in sys.modules), "pydrake was imported"
+sys.exit(main(["run", "planar-arm", "--algorithm", "saggriac", "--mode", "dynamic", "--episodes", "3",
+               "--out", {str(tmp_path / "dynamic")!r}]))
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 2, done.stderr[-2000:]
+    assert done.stderr.strip().splitlines() == [
+        "drake-curio: this needs the simulator (pydrake is not installed): pip install 'drake-curio[sim]'"]
+    assert (tmp_path / "run" / "checkpoint.npz").exists()

@@ -3,7 +3,7 @@
 * Competence of reaching goal omega_g with outcome omega: the negative
   normalised Euclidean distance (seed 001 Sec. II-A), -||omega_g - omega|| /
   sqrt(dim) in the unit hypercube of the task space, so in [-1, 0]; an
-  episode that reached nothing in the space (a missed tablet) has the worst
+  episode that reached nothing in the space has the worst
   competence, -1.
 * Interest of a region for a strategy: competence progress over a sliding
   window of the zeta most recent goals attempted in it (seed 003 eq. 1, seed
