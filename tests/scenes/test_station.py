@@ -226,7 +226,8 @@ def test_eyes_see_different_views(held_of):
 SLIDER_ARM = """<?xml version="1.0"?>
 <robot name="slider_arm">
   <link name="base"/>
-  <link name="carriage"><inertial><mass value="1.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="carriage"><inertial><mass value="1.0"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
   <link name="upper"><inertial><origin xyz="0 0 -0.2"/><mass value="0.5"/>
     <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.001"/></inertial></link>
   <link name="pendulum"><inertial><origin xyz="0 0 -0.3"/><mass value="0.2"/>
