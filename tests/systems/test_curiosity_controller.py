@@ -118,3 +118,30 @@ def test_the_in_simulator_loop_draws_the_tablet_noise_of_the_environment_loop():
     expected = [TabletNoise().tip_offset(rng) for _ in range(3)]
     np.testing.assert_allclose(offsets, expected, atol=0)
     assert np.linalg.norm(offsets[0]) > 0 and not np.allclose(offsets[0], offsets[1])
+
+
+def test_the_in_simulator_loop_and_the_environment_loop_make_the_same_run():
+    """SGIM-ACTSCL in dynamic mode, seed 3: the CuriosityController driving the
+    Diagram (home reset as a world event at each movement's start, noise from
+    EpisodeNoise) and the environment loop (PoppyTablet.execute) give the same
+    decisions and the same outcomes, exactly."""
+    from drake_curio.experiments.poppy_tablet.experiment import load_teacher
+    from drake_curio.experiments.poppy_tablet.tablet import task_values
+    from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig, run_curious_poppy
+
+    config, episodes = PoppyTabletConfig(mode="dynamic", tau_max=0.5, seed=3), 6
+    learner_config = LearnerConfig(algorithm="sgim-actscl", executions_per_goal=2, p_random=0.5)
+    inside = Learner(learner_config, 37, TASK_SPACES, load_teacher(), seed=(3, 1))
+    _, controller, simulator = run_curious_poppy(inside, config, episodes)
+    memory = controller.learner_state(controller.GetMyContextFromRoot(simulator.get_context())).learner.memory
+    world, outside = PoppyTablet(config), Learner(learner_config, 37, TASK_SPACES, load_teacher(), seed=(3, 1))
+    for _ in range(episodes):
+        decision = outside.choose()
+        outside.absorb(decision, task_values(world.execute(decision.theta)))
+    assert len(memory) == len(outside.memory) == episodes
+    np.testing.assert_array_equal(memory.thetas, outside.memory.thetas)
+    touched = 0
+    for space in TASK_SPACES:
+        np.testing.assert_array_equal(memory.outcomes[space].points, outside.memory.outcomes[space].points)
+        touched += len(outside.memory.outcomes[space].points)
+    assert touched > 0  # the comparison saw touches, not only misses

@@ -325,3 +325,22 @@ def build_curious_poppy(learner, config: PoppyTabletConfig = PoppyTabletConfig(m
     diagram = builder.Build()
     diagram.set_name("curious_poppy")
     return diagram, controller, world
+
+
+def run_curious_poppy(learner, config: PoppyTabletConfig = PoppyTabletConfig(mode="dynamic"), episodes: int = 1,
+                      meshcat=None):
+    """The in-simulator learning loop for ``episodes`` episodes: each movement
+    starts from the exact home pose at rest (a world event at the movement's
+    start, :mod:`drake_curio.systems.world_events`), as each execution of the
+    environment loop (:class:`PoppyTablet`) does; with the same seeds the two
+    loops make the same run (tested).  Returns (diagram, controller,
+    simulator) after the last episode's outcome has been absorbed."""
+    from drake_curio.systems.world_events import run_episodes, set_positions
+
+    diagram, controller, world = build_curious_poppy(learner, config, meshcat)
+    simulator = Simulator(diagram)
+    plant = world.station.plant
+    home = plant.GetPositions(plant.CreateDefaultContext())
+    run_episodes(simulator, controller.period, episodes, [set_positions(plant, home)], at=SETTLE)
+    simulator.AdvanceTo(episodes * controller.period + 0.5 * config.sample_period)  # the last outcome absorbed
+    return diagram, controller, simulator
