@@ -127,3 +127,38 @@ def _imwrite(path: Path, image: np.ndarray) -> None:
     if not cv2.imwrite(str(tmp), image):
         raise OSError(f"could not write image {path}")
     tmp.replace(path)
+
+
+def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | None = None) -> None:
+    """A self-contained Meshcat page (StaticHtml) of ``station`` shown in the
+    poses ``frames``: (time, {joint name: position}) pairs, the other joints
+    at their default positions.  Kinematic playback: nothing is simulated."""
+    from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
+    from pydrake.systems.framework import DiagramBuilder
+
+    meshcat = meshcat or Meshcat()
+    builder = DiagramBuilder()
+    plant_station = builder.AddNamedSystem("station", station.diagram)
+    visualizer = MeshcatVisualizer.AddToBuilder(
+        builder, plant_station.GetOutputPort("query_object"), meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
+    )
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    plant = station.plant
+    plant_context = plant.GetMyMutableContextFromRoot(context)
+    visualizer_context = visualizer.GetMyContextFromRoot(context)
+    default = plant.GetPositions(plant_context)
+    starts: dict[str, int] = {}
+    visualizer.StartRecording(set_transforms_while_recording=False)
+    for moment, pose in frames:
+        positions = default.copy()
+        for name, value in pose.items():
+            if name not in starts:
+                starts[name] = plant.GetJointByName(name, station.robot).position_start()
+            positions[starts[name]] = value
+        plant.SetPositions(plant_context, positions)
+        context.SetTime(moment)
+        visualizer.ForcedPublish(visualizer_context)
+    visualizer.StopRecording()
+    visualizer.PublishRecording()
+    write_atomic(Path(html), meshcat.StaticHtml())

@@ -28,31 +28,14 @@ def reached_figure(hands: np.ndarray, goals: np.ndarray, title: str):
 def write_replay(thetas, html: Path, seconds_each: float = 0.6) -> None:
     """A self-contained Meshcat page moving the arm from zero to each policy's
     angles in turn (linear in joint space)."""
-    from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
-    from pydrake.systems.framework import DiagramBuilder
-
-    from drake_curio.atomic import write_atomic
     from drake_curio.scenes.station import build_station
+    from drake_curio.scenes.viewing import write_pose_replay
 
-    meshcat = Meshcat()
     station = build_station(SCENE)
-    builder = DiagramBuilder()
-    plant_station = builder.AddNamedSystem("station", station.diagram)
-    visualizer = MeshcatVisualizer.AddToBuilder(
-        builder, plant_station.GetOutputPort("query_object"), meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
-    )
-    diagram = builder.Build()
-    context = diagram.CreateDefaultContext()
-    plant_context = station.plant.GetMyMutableContextFromRoot(context)
-    visualizer_context = visualizer.GetMyContextFromRoot(context)
-    visualizer.StartRecording(set_transforms_while_recording=False)
-    clock = 0.0
+    frames, clock = [], 0.0
     for theta in thetas:
         for s in np.linspace(0.0, 1.0, 16):
-            station.plant.SetPositions(plant_context, s * np.asarray(theta, dtype=float)[:N_JOINTS])
-            context.SetTime(clock + s * seconds_each)
-            visualizer.ForcedPublish(visualizer_context)
+            angles = s * np.asarray(theta, dtype=float)[:N_JOINTS]
+            frames.append((clock + s * seconds_each, dict(zip(station.controlled_joints, angles))))
         clock += seconds_each + 0.2
-    visualizer.StopRecording()
-    visualizer.PublishRecording()
-    write_atomic(Path(html), meshcat.StaticHtml())
+    write_pose_replay(station, frames, html)

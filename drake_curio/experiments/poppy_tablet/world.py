@@ -28,15 +28,13 @@ modes, so equal seeds give equal runs.
 from __future__ import annotations
 
 import dataclasses as dc
-from pathlib import Path
 
 import numpy as np
-from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
+from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
 from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
-from drake_curio.atomic import write_atomic
 from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
 from drake_curio.experiments.poppy_tablet.tablet import (
     ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, task_values, touching,
@@ -257,33 +255,15 @@ def write_replay(world: PoppyTablet, thetas, html, meshcat=None) -> None:
     """A self-contained Meshcat page replaying the movements of ``thetas``
     one after the other (the kinematic mode's joint samples, so a dynamic
     run's replay shows the commanded movement)."""
-    meshcat = meshcat or Meshcat()
+    from drake_curio.scenes.viewing import write_pose_replay
+
     station = build_learning_station()
-    builder = DiagramBuilder()
-    plant_station = builder.AddNamedSystem("station", station.diagram)
-    visualizer = MeshcatVisualizer.AddToBuilder(
-        builder, plant_station.GetOutputPort("query_object"), meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
-    )
-    diagram = builder.Build()
-    context = diagram.CreateDefaultContext()
-    plant = station.plant
-    plant_context = plant.GetMyMutableContextFromRoot(context)
-    visualizer_context = visualizer.GetMyContextFromRoot(context)
-    index = [plant.GetJointByName(name, station.robot).position_start() for name in station.controlled_joints]
-    positions = plant.GetPositions(plant_context)
-    visualizer.StartRecording(set_transforms_while_recording=False)
-    clock = 0.0
+    frames, clock = [], 0.0
     for theta in thetas:
         times, q = world.joint_trajectory(theta)
-        for t, qk in zip(times, q):
-            positions[index] = qk
-            plant.SetPositions(plant_context, positions)
-            context.SetTime(clock + t)
-            visualizer.ForcedPublish(visualizer_context)
+        frames += [(clock + t, dict(zip(station.controlled_joints, qk))) for t, qk in zip(times, q)]
         clock += times[-1] + 0.5
-    visualizer.StopRecording()
-    visualizer.PublishRecording()
-    write_atomic(Path(html), meshcat.StaticHtml())
+    write_pose_replay(station, frames, html, meshcat)
 
 
 SETTLE = 0.5

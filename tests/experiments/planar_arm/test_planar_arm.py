@@ -86,3 +86,14 @@ def test_the_test_goals_cover_the_reachable_crescent():
     hands = hand_position(np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, 3))
     assert np.min(np.linalg.norm(hands[:, None] - goals[None], axis=2), axis=0).max() < 0.02
     assert goals[:, 0].min() < 0.2 and goals[:, 1].min() < -0.7 and goals[:, 1].max() > 0.7
+
+
+def test_a_random_run_writes_its_figure_and_a_replay_of_the_arm(tmp_path, capsys):
+    from drake_curio.cli import main
+
+    out = tmp_path / "run"
+    assert main(["run", "planar-arm", "--policy", "random", "--episodes", "4", "--html", "--out", str(out)]) == 0
+    page = (out / "replay.html").read_text()
+    assert len(page) > 100_000 and "segment3" in page and "animation" in page.lower()
+    assert (out / "reached.png").stat().st_size > 10_000
+    assert "4 episodes" in capsys.readouterr().out
