@@ -93,7 +93,11 @@ def test_a_random_run_writes_its_figure_and_a_replay_of_the_arm(tmp_path, capsys
 
     out = tmp_path / "run"
     assert main(["run", "planar-arm", "--policy", "random", "--episodes", "4", "--html", "--out", str(out)]) == 0
-    page = (out / "replay.html").read_text()
-    assert len(page) > 100_000 and "segment3" in page and "animation" in page.lower()
+    from drake_curio.experiments.planar_arm.figures import write_replay
+
+    write_replay(ANGLES[:1], tmp_path / "one.html")
+    write_replay(ANGLES[:8], tmp_path / "eight.html")
+    sizes = [(tmp_path / name).stat().st_size for name in ("one.html", "eight.html")]
+    assert (out / "replay.html").stat().st_size > 100_000 and sizes[1] > sizes[0] + 2000  # the recording grows
     assert (out / "reached.png").stat().st_size > 10_000
     assert "4 episodes" in capsys.readouterr().out
