@@ -334,7 +334,6 @@ def _run(args) -> int:
 
 def _configs(experiment, args):
     """The world and learner configurations of the flags and ``--config``."""
-    from drake_curio.learning.sgim import LearnerConfig
     from drake_curio.runner.config import ConfigError, from_mapping, read_json
 
     extra = read_json(args.config, "--config file") if args.config else {}
@@ -351,7 +350,8 @@ def _configs(experiment, args):
             raise ConfigError(f"--config file {args.config}: set {section}.{flag} with --{flag.replace('_', '-')}")
     world = from_mapping(experiment.config_type, {**extra["world"], **flags, "mode": args.mode, "seed": args.seed},
                          "world")
-    learner = from_mapping(LearnerConfig, {**extra["learner"], "algorithm": args.algorithm or "random"}, "learner")
+    learner = from_mapping(experiment.learner_config_type,
+                           {**extra["learner"], "algorithm": args.algorithm or experiment.presets[0]}, "learner")
     return world, learner
 
 

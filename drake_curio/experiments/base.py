@@ -22,7 +22,19 @@ registered by name (:mod:`drake_curio.experiments`).  It declares
   :meth:`evaluate` (extra evaluation columns, e.g. exploit-mode error);
 * :meth:`run_figures`, :meth:`report_figures` and :meth:`write_replay`.
 
-This interaction style is episodic (policy -> outcome: seeds 000, 001, 003).
+Two interaction styles (``style``) share the runner:
+
+``episodic``  (seeds 000, 001, 003) policy -> outcome: the learner
+              (:meth:`make_learner`, by default the SGIM
+              :class:`~drake_curio.learning.sgim.Learner` over the
+              experiment's spaces and teacher) chooses a policy, the world's
+              ``execute(theta)`` returns the outcome;
+``stepwise``  (seeds 002, 004) an action per step: :meth:`make_learner`
+              returns a stepwise agent (act / observe,
+              :mod:`drake_curio.learning.agents`), the world has ``sense()``,
+              ``act(m)`` and a ``state`` property (JSON values, settable: its
+              physical state and its noise, for checkpoints), and
+              :meth:`evaluate` gives every evaluation column.
 """
 
 from __future__ import annotations
@@ -33,16 +45,25 @@ from typing import Any
 
 import numpy as np
 
-from drake_curio.learning.sgim import Learner, Teacher
+from drake_curio.learning.sgim import Learner, LearnerConfig, Teacher
 from drake_curio.learning.spaces import Space
 
 
 class Experiment:
     name: str = ""
     description: str = ""
+    style: str = "episodic"
     config_type: type = type(None)
+    learner_config_type: type = LearnerConfig
+    """The learner's configuration (``--config``'s learner section); its
+    ``algorithm`` field names one of ``presets``."""
     modes: tuple[str, ...] = ()
     presets: tuple[str, ...] = ()
+
+    def make_learner(self, config, learner_config, seed):
+        """The agent of a run, its generator seeded with ``seed``."""
+        policy_space, task_spaces = self.spaces(config)
+        return Learner(learner_config, policy_space, task_spaces, self.teacher(config), seed=seed)
 
     # -- the world ---------------------------------------------------------------
     def spaces(self, config) -> tuple[Space, dict[str, Space]]:

@@ -39,7 +39,7 @@ import numpy as np
 
 import drake_curio
 from drake_curio.experiments.base import Experiment
-from drake_curio.learning.sgim import Learner, LearnerConfig
+from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner import seeds
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
 from drake_curio.runner.config import ConfigError, read_json
@@ -143,17 +143,13 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
     elif not resume:
         raise RunDirectoryInUse(f"{out} already holds this run; add --resume to continue it, or choose another --out")
 
-    world = experiment.make_world(world_config)
-    policy_space, task_spaces = experiment.spaces(world_config)
-    learner = Learner(learner_config, policy_space, task_spaces, experiment.teacher(world_config),
-                      seed=seeds.learner(world_config.seed))
+    run = (Stepwise if experiment.style == "stepwise" else Episodic)(experiment, world_config, learner_config)
     key = fingerprint(config)
     done, reached, rows = 0, 0, []
     if stored is not None and checkpoint_path.exists():
         meta, arrays = read_checkpoint(checkpoint_path, key)
         try:
-            learner.restore(meta["learner"], arrays)
-            world.noise_state = meta["world_noise"]
+            run.restore(meta, arrays)
             done, reached, rows = int(meta["episodes_done"]), int(meta["reached"]), list(meta["evaluation"])
         except (KeyError, TypeError, ValueError) as error:
             raise CheckpointError(f"{checkpoint_path} does not fit this run ({type(error).__name__}: {error})") from None
@@ -164,13 +160,10 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
         provenance = {"version": getattr(drake_curio, "__version__", None), "commit": COMMIT}
         write_atomic(out / CONFIG_FILE, json.dumps({**config, **provenance}, indent=1) + "\n")
 
-    sets = experiment.evaluation_sets(world_config)
-    columns = ["episode", *task_spaces, "overall"]
-    columns += sorted(experiment.evaluate(learner, world_config, seeds.evaluation(world_config.seed, 0)))
+    columns = ["episode", *run.columns]
 
     def evaluate(n):
-        errors = learner.evaluate(sets)
-        errors.update(experiment.evaluate(learner, world_config, seeds.evaluation(world_config.seed, n)))
+        errors = run.evaluate(n)
         rows.append([n] + [errors[c] for c in columns[1:]])
 
     def write_evaluation():
@@ -178,9 +171,8 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
         write_atomic(out / EVALUATION_FILE, "\n".join(lines) + "\n")
 
     def checkpoint(n):
-        values, arrays = learner.state()
-        meta = {"fingerprint": key, "episodes_done": n, "reached": reached, "evaluation": rows,
-                "world_noise": world.noise_state, "learner": values}
+        values, arrays = run.state()
+        meta = {"fingerprint": key, "episodes_done": n, "reached": reached, "evaluation": rows, **values}
         write_checkpoint(checkpoint_path, meta, arrays)
 
     # Executions already in the log are executed again and checked, and nothing
@@ -196,7 +188,7 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
     start = time.perf_counter()
     with EpisodeLog(log_path) as log:
         for episode in range(done, episodes):
-            record = _execute(experiment, learner, world, episode)
+            record = run.execute(episode)
             reached += record["reached"]
             records.append(record)
             new = episode >= replay_until
@@ -221,32 +213,103 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
     files = [out / CONFIG_FILE, log_path, out / EVALUATION_FILE, checkpoint_path, *figures]
     final = dict(zip(columns[1:], rows[-1][1:]))
     return LearningRunSummary(episodes, reached, seconds, final, files,
-                              dict(Counter(r["strategy"] for r in records)),
-                              dict(Counter(str(r["task_space"]) for r in records)),
+                              dict(Counter(str(r.get("strategy")) for r in records)),
+                              dict(Counter(str(r.get("task_space")) for r in records)),
                               resumed_at=done if stored is not None else None)
 
 
-def _execute(experiment: Experiment, learner: Learner, world, episode: int) -> dict:
-    """One execution: choose, execute, absorb; its episodes.jsonl record."""
-    began = time.perf_counter()
-    decision = learner.choose()
-    outcome = world.execute(decision.theta)
-    values = experiment.task_values(outcome)
-    value = learner.absorb(decision, values)
-    return {
-        "episode": episode,
-        "goal_episode": decision.goal_episode,
-        "execution": decision.execution,
-        "strategy": decision.strategy,
-        "task_space": decision.space,
-        "goal": _json_value(decision.goal, 6),
-        "demonstration": decision.demonstration,
-        "theta": np.round(decision.theta, 9).tolist(),
-        "outcome": experiment.outcome_json(outcome),
-        "reached": any(v is not None for v in values.values()),
-        "competence": None if value is None else round(value, 6),
-        "wall_seconds": round(time.perf_counter() - began, 6),
-    }
+class Episodic:
+    """An episodic experiment's run: the learner chooses a policy, the world
+    executes it, the learner absorbs the outcome (one log line per execution)."""
+
+    def __init__(self, experiment: Experiment, world_config, learner_config: LearnerConfig):
+        self.experiment, self.config = experiment, world_config
+        self.world = experiment.make_world(world_config)
+        self.learner = experiment.make_learner(world_config, learner_config, seeds.learner(world_config.seed))
+        self.sets = experiment.evaluation_sets(world_config)
+        extra = experiment.evaluate(self.learner, world_config, seeds.evaluation(world_config.seed, 0))
+        self.columns = [*self.learner.task_dims, "overall", *sorted(extra)]
+
+    def execute(self, episode: int) -> dict:
+        """One execution: choose, execute, absorb; its episodes.jsonl record."""
+        began = time.perf_counter()
+        decision = self.learner.choose()
+        outcome = self.world.execute(decision.theta)
+        values = self.experiment.task_values(outcome)
+        value = self.learner.absorb(decision, values)
+        return {
+            "episode": episode,
+            "goal_episode": decision.goal_episode,
+            "execution": decision.execution,
+            "strategy": decision.strategy,
+            "task_space": decision.space,
+            "goal": _json_value(decision.goal, 6),
+            "demonstration": decision.demonstration,
+            "theta": np.round(decision.theta, 9).tolist(),
+            "outcome": self.experiment.outcome_json(outcome),
+            "reached": any(v is not None for v in values.values()),
+            "competence": None if value is None else round(value, 6),
+            "wall_seconds": round(time.perf_counter() - began, 6),
+        }
+
+    def evaluate(self, n: int) -> dict[str, float]:
+        errors = self.learner.evaluate(self.sets)
+        errors.update(self.experiment.evaluate(self.learner, self.config, seeds.evaluation(self.config.seed, n)))
+        return errors
+
+    def state(self) -> tuple[dict, dict]:
+        values, arrays = self.learner.state()
+        return {"world_noise": self.world.noise_state, "learner": values}, arrays
+
+    def restore(self, meta: dict, arrays) -> None:
+        self.learner.restore(meta["learner"], arrays)
+        self.world.noise_state = meta["world_noise"]
+
+
+class Stepwise:
+    """A stepwise experiment's run (seed 004 Fig. 3.7): at every step the agent
+    acts on what it senses and observes what follows (one log line per step:
+    s, m, the prediction, the observation).  The world's ``state`` (JSON
+    values: its physical state and its noise) and the agent's go into the
+    checkpoint."""
+
+    def __init__(self, experiment: Experiment, world_config, learner_config):
+        self.experiment, self.config = experiment, world_config
+        self.world = experiment.make_world(world_config)
+        self.agent = experiment.make_learner(world_config, learner_config, seeds.learner(world_config.seed))
+        self.s = np.asarray(self.world.sense(), dtype=float)
+        self.columns = sorted(experiment.evaluate(self.agent, world_config, seeds.evaluation(world_config.seed, 0)))
+
+    def execute(self, step: int) -> dict:
+        began = time.perf_counter()
+        s = self.s
+        m, predicted = self.agent.act(s)
+        self.world.act(m)
+        observed = np.asarray(self.world.sense(), dtype=float)
+        self.agent.observe(s, m, predicted, observed)
+        self.s = observed
+        return {
+            "episode": step,
+            "s": np.round(s, 9).tolist(),
+            "m": np.round(np.asarray(m, dtype=float), 9).tolist(),
+            "predicted": np.round(np.asarray(predicted, dtype=float), 9).tolist(),
+            "observed": np.round(observed, 9).tolist(),
+            "error": round(float(np.linalg.norm(np.asarray(predicted) - observed)), 9),
+            "reached": True,
+            "wall_seconds": round(time.perf_counter() - began, 6),
+        }
+
+    def evaluate(self, n: int) -> dict[str, float]:
+        return self.experiment.evaluate(self.agent, self.config, seeds.evaluation(self.config.seed, n))
+
+    def state(self) -> tuple[dict, dict]:
+        values, arrays = self.agent.state()
+        return {"world": self.world.state, "sensation": self.s.tolist(), "learner": values}, arrays
+
+    def restore(self, meta: dict, arrays) -> None:
+        self.agent.restore(meta["learner"], arrays)
+        self.world.state = meta["world"]
+        self.s = np.asarray(meta["sensation"], dtype=float)
 
 
 def _json_value(value, digits: int):

@@ -41,7 +41,7 @@ def load_run(directory: Path) -> dict:
         evaluation = {key: np.array([float(row[key]) for row in rows]) for key in rows[0]}
         records = read_episodes(directory / EPISODES_FILE)
         learner = config["learner"]
-        window, costs = int(learner["window"]), dict(map(tuple, learner["costs"]))
+        window, costs = int(learner.get("window", 0)), dict(map(tuple, learner.get("costs", ())))
         key = fingerprint({k: config[k] for k in RUN_KEYS})
     except (ConfigError, OSError, KeyError, TypeError, ValueError, IndexError) as error:
         raise RunFileError(f"{directory} is not a readable run directory ({type(error).__name__}: {error})") from None
@@ -53,7 +53,7 @@ def load_run(directory: Path) -> dict:
         raise RunFileError(f"{directory} is not a finished run (checkpoint at execution {meta.get('episodes_done')} "
                            f"of {episodes}); continue it with --resume")
     return {"dir": directory, "config": config, "evaluation": evaluation, "episodes": records,
-            "experiment": config["experiment"], "algorithm": algorithm, "trees": meta["learner"]["trees"],
+            "experiment": config["experiment"], "algorithm": algorithm, "trees": meta["learner"].get("trees", {}),
             "window": window, "costs": costs}
 
 
@@ -151,28 +151,30 @@ def summary_table(runs) -> list[dict]:
     """Per algorithm: the final evaluation columns and the share of
     executions reaching a task space, mean ± standard deviation over runs
     (ddof 1), and Welch's t-test p-value of the final overall distance
-    against the algorithm lowest on it."""
+    against the algorithm lowest on it (the first column where there is no
+    overall one)."""
     from scipy.stats import ttest_ind
 
     groups = by_algorithm(runs)
     columns = [k for k in next(iter(groups.values()))[0]["evaluation"] if k != "episode"]
     finals = {a: {k: np.array([run["evaluation"][k][-1] for run in group]) for k in columns}
               for a, group in groups.items()}
-    lowest = min(finals, key=lambda a: finals[a]["overall"].mean())
+    main = "overall" if "overall" in columns else columns[0]  # the column the learners are ranked by
+    lowest = min(finals, key=lambda a: finals[a][main].mean())
     rows = []
     for algorithm, group in groups.items():
         final = finals[algorithm]
         reached = np.array([np.mean([e["reached"] for e in run["episodes"]]) for run in group])
         if algorithm == lowest:
             p = "lowest"
-        elif min(len(final["overall"]), len(finals[lowest]["overall"])) < 2:
+        elif min(len(final[main]), len(finals[lowest][main])) < 2:
             p = "-"
         else:
-            p = f"{ttest_ind(final['overall'], finals[lowest]['overall'], equal_var=False).pvalue:.3f}"
+            p = f"{ttest_ind(final[main], finals[lowest][main], equal_var=False).pvalue:.3f}"
         rows.append({"algorithm": algorithm, "runs": len(group),
                      **{k: f"{v.mean():.4f} ± {_std(v):.4f}" for k, v in final.items()},
                      "reached": f"{100 * reached.mean():.1f} % ± {100 * _std(reached):.1f}",
-                     "overall vs lowest (Welch p)": p})
+                     f"{main} vs lowest (Welch p)": p})
     return rows
 
 

@@ -12,23 +12,29 @@ import numpy as np
 import pytest
 
 from drake_curio import experiments
-from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner.checkpoint import SCHEMA, CheckpointError, write_checkpoint
 from drake_curio.runner.config import ConfigError
 from drake_curio.runner.learning_run import run_learner
 from drake_curio.runner.files import RunDirectoryInUse, RunFileError, locked
 
 EPISODES = 150
-EXPERIMENTS = ["poppy-tablet", "planar-arm"]
-LEARNERS = {"poppy-tablet": ("sgim-actscl", "saggriac"), "planar-arm": ("saggriac", "random-goal")}
-"""Per experiment: the learner that runs, and another of its algorithms (refused in its directory)."""
+EXPERIMENTS = ["poppy-tablet", "planar-arm", "drift-line"]
+LEARNERS = {"poppy-tablet": ("sgim-actscl", "saggriac"), "planar-arm": ("saggriac", "random-goal"),
+            "drift-line": ("estimate-drift", "ignore-drift")}
+"""Per experiment: the learner that runs, and another of its algorithms (refused in its directory).
+drift-line is a stepwise experiment defined in the tests (stepwise_toy.py)."""
 
 
 @pytest.fixture(scope="module", params=EXPERIMENTS)
 def case(request):
+    if request.param == "drift-line" and "drift-line" not in experiments.names():
+        from stepwise_toy import EXPERIMENT
+
+        experiments.register(EXPERIMENT)
+        request.addfinalizer(lambda: experiments.unregister("drift-line"))
     experiment = experiments.get(request.param)
     mine, other = LEARNERS[request.param]
-    return experiment, LearnerConfig(algorithm=mine), LearnerConfig(algorithm=other)
+    return experiment, experiment.learner_config_type(algorithm=mine), experiment.learner_config_type(algorithm=other)
 
 
 def run(case, out, resume=False, kill_at=None, world=None, learner=None):
@@ -79,7 +85,7 @@ def test_resume_on_an_empty_directory_starts_the_run_and_on_a_finished_one_chang
     assert records(out) == records(whole)
     before = snapshot(out)
     summary = run(case, out, resume=True)
-    assert summary.resumed_at == EPISODES and summary.final_errors["overall"] > 0
+    assert summary.resumed_at == EPISODES and max(summary.final_errors.values()) > 0
     after = snapshot(out)
     assert {k: v for k, v in after.items() if not k.endswith(".png")} == \
            {k: v for k, v in before.items() if not k.endswith(".png")}
@@ -108,7 +114,7 @@ def copy_run(source, target):
 def test_a_corrupt_or_foreign_checkpoint_is_refused_and_nothing_is_written(case, whole, tmp_path):
     out = copy_run(whole, tmp_path / "run")
     checkpoint = out / "checkpoint.npz"
-    checkpoint.write_bytes(checkpoint.read_bytes()[:5000])  # a truncated file
+    checkpoint.write_bytes(checkpoint.read_bytes()[: checkpoint.stat().st_size // 2])  # a truncated file
     before = snapshot(out)
     with pytest.raises(CheckpointError, match="checkpoint.npz is not a readable checkpoint"):
         run(case, out, resume=True)
@@ -127,11 +133,12 @@ def test_a_log_that_does_not_replay_or_is_damaged_is_refused(case, whole, tmp_pa
     (out / "checkpoint.npz").unlink()  # continue from the start: every logged line is replayed
     lines = (out / "episodes.jsonl").read_text().splitlines()
     tampered = json.loads(lines[10])
-    tampered["theta"][0] = 0.123
+    field = "theta" if "theta" in tampered else "m"  # the policy (episodic) or the action (stepwise)
+    tampered[field][0] = 0.123
     lines[10] = json.dumps(tampered)
     (out / "episodes.jsonl").write_text("\n".join(lines) + "\n")
     before = snapshot(out)
-    with pytest.raises(CheckpointError, match=r"line 11 \(theta\) differs from its execution again from the start"):
+    with pytest.raises(CheckpointError, match=rf"line 11 \({field}\) differs from its execution again from the start"):
         run(case, out, resume=True)
     assert snapshot(out) == before  # refused with the directory as it was
     lines[10] = "{not json"
@@ -163,10 +170,18 @@ def test_a_refused_replay_after_a_checkpoint_writes_nothing(case, whole, tmp_pat
     (out / "checkpoint.npz").unlink()
     lines = (out / "episodes.jsonl").read_text().splitlines()
     tampered = json.loads(lines[130])  # after evaluation and checkpoint points of the replay
-    tampered["outcome"] = {"tampered": True}
+    field = "outcome" if "outcome" in tampered else "observed"  # what the world returned
+    tampered[field] = {"tampered": True}
     lines[130] = json.dumps(tampered)
     (out / "episodes.jsonl").write_text("\n".join(lines) + "\n")
     before = snapshot(out)
-    with pytest.raises(CheckpointError, match=r"line 131 \(outcome\)"):
+    with pytest.raises(CheckpointError, match=rf"line 131 \({field}\)"):
         run(case, out, resume=True)
     assert snapshot(out) == before
+
+
+def test_the_report_reads_runs_of_the_experiment(case, whole, tmp_path):
+    from drake_curio.runner.report import load_run, write_report
+
+    page = write_report([load_run(whole)], tmp_path / "report").read_text()
+    assert case[0].name in page and page.count("data:image/png;base64") >= 1
