@@ -3,6 +3,7 @@ near miss: a non-zero minimum interest, nonlinear data, goals outside the
 trust radius, a best goal away from the worst one."""
 
 import numpy as np
+import pytest
 
 from drake_curio.learning.memory import EpisodicMemory
 from drake_curio.learning.models import LocalLinearModel, optimise_towards
@@ -131,3 +132,88 @@ def test_an_imitation_goal_is_the_demonstrated_outcome_not_the_requested_goal():
             np.testing.assert_array_equal(decision.goal, demos[decision.demonstration].outcome["y"])
         learner.absorb(decision, {"y": decision.theta.copy()})
     assert seen > 20
+
+
+def test_nelder_mead_finds_the_optimum_of_its_objective_in_the_trust_region():
+    """The optimum of ||A (theta - c) + b - goal||^2 + 10 (|theta - c| - r)_+^2
+    + 10 (box excess)^2, found here by a quasi-Newton method to 1e-10 on the
+    same objective written independently: Nelder-Mead's answer has its value
+    (the policy need not be unique: more policy dimensions than outcome
+    dimensions) and predicts its outcome, for goals inside and outside the
+    trust radius, in 3 and 6 dimensions."""
+    from scipy.optimize import minimize
+
+    rng = np.random.default_rng(4)
+    for dim, goal_step in [(3, 0.02), (3, 0.5), (6, 0.3)]:
+        memory = EpisodicMemory(dim, {"y": 2})
+        A = rng.normal(size=(2, dim))
+        for theta in rng.uniform(0.3, 0.7, size=(300, dim)):
+            memory.add(theta, {"y": A @ theta})
+        centre = np.full(dim, 0.5)
+        model = LocalLinearModel(memory, "y", centre)
+        goal = model.predict(centre) + goal_step * np.array([1.0, -0.5])
+        slope, offset = model.coefficients[:-1], model.coefficients[-1]
+
+        def reference(theta, r=0.05):
+            step = theta - centre
+            value = float(np.sum((step @ slope + offset - goal) ** 2))
+            value += 10 * max(np.linalg.norm(step) - r, 0.0) ** 2
+            return value + 10 * float(np.sum(np.clip(np.abs(theta - 0.5) - 0.5, 0, None))) ** 2
+
+        best = minimize(reference, centre + 1e-3, method="BFGS", options={"gtol": 1e-10}).x
+        found = optimise_towards(model, goal, radius=0.05, maxfev=2000)
+        assert abs(reference(found) - reference(best)) < 1e-6 * max(1.0, reference(best)), (dim, goal_step)
+        np.testing.assert_allclose(model.predict(found), model.predict(best), atol=1e-3)
+
+
+def test_a_region_splits_at_the_cut_of_best_quality_among_its_candidates():
+    """SAGG-RIAC's rule computed here for every candidate cut (9 per axis,
+    both sides with at least 2 goals): the tree takes the best one."""
+    from drake_curio.learning.interest import RegionTree, progress
+
+    rng = np.random.default_rng(6)
+    goals = rng.uniform(size=(41, 2))
+    competences = np.where(goals[:, 0] < 0.37, np.linspace(-1, 0, 41), -0.5)  # progress only on the left
+    tree = RegionTree(2, max_goals=40, window=20)
+    for goal, value in zip(goals, competences):
+        tree.add(goal, "autonomous", value)
+    best = None
+    for axis in range(2):
+        for cut in np.linspace(0, 1, 11)[1:-1]:
+            left = [c for g, c in zip(goals, competences) if g[axis] < cut]
+            right = [c for g, c in zip(goals, competences) if g[axis] >= cut]
+            if len(left) < 2 or len(right) < 2:
+                continue
+            quality = len(left) * len(right) * abs(progress(left, 20) - progress(right, 20))
+            key = (quality, -abs(len(left) - len(right)))
+            if best is None or key > best[0]:
+                best = (key, axis, cut)
+    assert tree.root.split == (best[1], pytest.approx(best[2]))
+    assert best[1] == 0  # the cut separates the progressing side
+
+
+def test_nelder_mead_trades_the_box_penalty_against_the_goal():
+    """Against the policy box: centre (0.97, 0.3), y = theta_0 + 0.2 theta_1,
+    a goal far above and a trust radius of 0.5.  The soft box penalty
+    10 * excess^2 holds theta_0 near 1 and theta_1 rises instead; the
+    optimum of the objective written here (found by BFGS) is matched:
+    theta_1 within 2e-4."""
+    from scipy.optimize import minimize
+
+    memory = EpisodicMemory(2, {"y": 1})
+    for theta in np.random.default_rng(8).uniform([0.9, 0.2], [1.0, 0.4], size=(200, 2)):
+        memory.add(theta, {"y": np.array([theta[0] + 0.2 * theta[1]])})
+    centre, goal, radius = np.array([0.97, 0.3]), np.array([1.6]), 0.5
+    model = LocalLinearModel(memory, "y", centre)
+    slope, offset = model.coefficients[:-1], model.coefficients[-1]
+
+    def reference(theta):
+        step = theta - centre
+        value = float(np.sum((step @ slope + offset - goal) ** 2)) + 10 * max(np.linalg.norm(step) - radius, 0.0) ** 2
+        return value + 10 * float(np.sum(np.clip(np.abs(theta - 0.5) - 0.5, 0, None))) ** 2
+
+    best = minimize(reference, centre, method="BFGS", options={"gtol": 1e-12}).x
+    assert best[0] > 1.0 and best[1] > 0.6  # the penalty is soft; theta_1 does the rest
+    found = optimise_towards(model, goal, radius=radius, maxfev=3000)
+    assert found[0] == 1.0  # clipped into the policy space
+    assert abs(found[1] - best[1]) < 2e-4, (found, best)  # a 10 % change of the penalty weight moves it 5e-4
