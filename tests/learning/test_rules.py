@@ -154,7 +154,7 @@ def test_nelder_mead_finds_the_optimum_of_its_objective_in_the_trust_region():
         goal = model.predict(centre) + goal_step * np.array([1.0, -0.5])
         slope, offset = model.coefficients[:-1], model.coefficients[-1]
 
-        def reference(theta, r=0.05):
+        def reference(theta, r=0.05, centre=centre, slope=slope, offset=offset, goal=goal):
             step = theta - centre
             value = float(np.sum((step @ slope + offset - goal) ** 2))
             value += 10 * max(np.linalg.norm(step) - r, 0.0) ** 2
