@@ -396,7 +396,7 @@ def _scenes(args) -> int:
 
     for name in scene_names():
         scenario = load_scenario(name)
-        cameras = ", ".join(camera.name for camera in scenario.cameras)
+        cameras = ", ".join(camera.name for camera in scenario.cameras) or "none"
         print(f"{name:14s} {scenario.description}  [cameras: {cameras}]")
     return 0
 
