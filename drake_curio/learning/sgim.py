@@ -103,14 +103,25 @@ class Demonstration:
 class Teacher:
     """A demonstrator with a set of (theta_d, omega_d), in the spaces' own
     units, and a domain of expertise: the task spaces its demonstrations are
-    meant for (the first is where the Imitation learner measures them)."""
+    meant for (the first is where its demonstrations are measured when the
+    learner did not ask for a space).
 
-    def __init__(self, name: str, demonstrations: list[Demonstration], domain: tuple[str, ...]):
+    A teacher answers requests (seeds 000, 001: the imitation strategy asks
+    for the demonstration closest to a goal) and, with ``schedule`` = N,
+    also demonstrates on its own every N executions (seed 003: SGIM-D sees a
+    demonstration every 30 actions), its demonstrations in turn: the
+    learner's next goal episode at or after each N-th execution imitates
+    it."""
+
+    def __init__(self, name: str, demonstrations: list[Demonstration], domain: tuple[str, ...],
+                 schedule: int | None = None):
         if not demonstrations:
             raise ValueError(f"Teacher {name!r} has no demonstrations")
         if not domain:
             raise ValueError(f"Teacher {name!r} has an empty domain")
-        self.name, self.demonstrations, self.domain = name, demonstrations, tuple(domain)
+        if schedule is not None and schedule < 1:
+            raise ValueError(f"Teacher {name!r}: schedule={schedule}; must be >= 1 (executions between demonstrations)")
+        self.name, self.demonstrations, self.domain, self.schedule = name, demonstrations, tuple(domain), schedule
 
 
 @dc.dataclass
@@ -162,7 +173,9 @@ class Learner:
             raise ValueError(f"teacher {teacher.name!r}: domain names unknown task spaces {unknown}")
         self.policy_dim = self.policy_space.dim
         self.task_dims = {name: space.dim for name, space in self.task_spaces.items()}
-        self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in config.strategies}
+        scheduled = teacher is not None and teacher.schedule is not None
+        names = config.strategies + (("imitation",) if scheduled and "imitation" not in config.strategies else ())
+        self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in names}
         self.rng = np.random.default_rng(seed)
         self.memory = EpisodicMemory(self.policy_dim, self.task_dims)
         self.trees = {space: RegionTree(dim, config.max_goals, config.window) for space, dim in self.task_dims.items()}
@@ -170,6 +183,8 @@ class Learner:
         self.demonstration_counts = np.zeros(len(self._demonstrations), dtype=int)
         self.goal_episodes = 0
         self._current: dict | None = None
+        self._scheduled = {"given": 0, "next": teacher.schedule} if teacher and teacher.schedule else None
+        """The teacher's own demonstrations: how many given, at which execution the next is due."""
 
     # -- units -------------------------------------------------------------------
     def _to_unit_demonstration(self, demo: Demonstration):
@@ -213,6 +228,8 @@ class Learner:
 
     def _new_goal_episode(self) -> dict:
         self.goal_episodes += 1
+        if self._scheduled is not None and len(self.memory) >= self._scheduled["next"]:
+            return self._demonstrated_episode()
         preset, spaces = self.config.preset, list(self.task_dims)
         strategies = preset.strategies
         if preset.choice == "none":
@@ -220,12 +237,7 @@ class Learner:
         if preset.choice == "least-demonstrated":
             counts = self.demonstration_counts
             least = np.flatnonzero(counts == counts.min())
-            demo = int(self.rng.choice(least))
-            space = self.teacher.domain[0]
-            episode = self._episode(strategies[0], space, None, **Imitation.demonstrate(self, space, demo))
-            if episode["goal"] is None:  # a demonstration that reached nothing in the domain: no goal to measure
-                episode["space"] = None
-            return episode
+            return self._imitation_of(int(self.rng.choice(least)))
         if preset.choice == "random-goal" or self.rng.random() < self.config.p_random:
             space = spaces[self.rng.integers(len(spaces))]
             strategy = strategies[self.rng.integers(len(strategies))]
@@ -234,6 +246,22 @@ class Learner:
             space, region, strategy = self._draw_by_interest(spaces, strategies)
             goal = self._goal_in(region)
         return self._episode(strategy, space, goal, **self.strategies[strategy].begin(self, space, goal))
+
+    def _demonstrated_episode(self) -> dict:
+        """The teacher demonstrates on its schedule, its demonstrations in turn."""
+        demo = self._scheduled["given"] % len(self._demonstrations)
+        self._scheduled["given"] += 1
+        self._scheduled["next"] += self.teacher.schedule
+        return self._imitation_of(demo)
+
+    def _imitation_of(self, demo: int) -> dict:
+        """A goal episode imitating demonstration ``demo``, measured in the
+        teacher's domain (no goal where the demonstration reached nothing there)."""
+        space = self.teacher.domain[0]
+        episode = self._episode("imitation", space, None, **Imitation.demonstrate(self, space, demo))
+        if episode["goal"] is None:
+            episode["space"] = None
+        return episode
 
     def _episode(self, strategy, space, requested, **begun) -> dict:
         """A goal episode; ``begun`` is what the strategy's ``begin`` said (a
@@ -315,6 +343,8 @@ class Learner:
             "current": current,
             "trees": {space: tree.to_json() for space, tree in self.trees.items()},
         }
+        if self._scheduled is not None:
+            values["scheduled"] = dict(self._scheduled)
         return values, self.memory.to_arrays()
 
     def restore(self, values: dict, arrays) -> None:
@@ -334,6 +364,8 @@ class Learner:
         if current is not None:
             current = {**current, "goal": None if current["goal"] is None else np.asarray(current["goal"], dtype=float)}
         self._current = current
+        if self._scheduled is not None:
+            self._scheduled = {key: int(value) for key, value in values["scheduled"].items()}
         self.trees = {space: RegionTree.from_json(values["trees"][space]) for space in self.task_dims}
         self.memory = EpisodicMemory.from_arrays(self.policy_dim, self.task_dims, arrays)
 

@@ -217,3 +217,33 @@ def test_nelder_mead_trades_the_box_penalty_against_the_goal():
     found = optimise_towards(model, goal, radius=radius, maxfev=3000)
     assert found[0] == 1.0  # clipped into the policy space
     assert abs(found[1] - best[1]) < 2e-4, (found, best)  # a 10 % change of the penalty weight moves it 5e-4
+
+
+def test_a_scheduled_teacher_demonstrates_every_n_executions_its_demonstrations_in_turn():
+    """Seed 003: a demonstration every 30 actions.  SAGG-RIAC with
+    executions_per_goal 5 and a teacher on a schedule of 30: the goal
+    episodes starting at executions 30, 60, 90 imitate demonstrations 0, 1,
+    0 (in turn), every other one is autonomous; the schedule survives a
+    state round trip."""
+    import json
+
+    demos = [Demonstration(np.full(2, x), {"y": np.array([x, 1 - x])}) for x in (0.2, 0.8)]
+    teacher = Teacher("t", demos, ("y",), schedule=30)
+    learner = Learner(LearnerConfig(algorithm="saggriac"), 2, {"y": 2}, teacher, seed=2)
+    decisions = []
+    for n in range(100):
+        if n == 47:
+            values, arrays = learner.state()
+            restored = Learner(LearnerConfig(algorithm="saggriac"), 2, {"y": 2}, teacher, seed=9)
+            restored.restore(json.loads(json.dumps(values)), arrays)
+            learner = restored
+        decision = learner.choose()
+        learner.absorb(decision, {"y": decision.theta.copy()})
+        decisions.append(decision)
+    imitated = [n for n, d in enumerate(decisions) if d.strategy == "imitation"]
+    assert imitated == [*range(30, 35), *range(60, 65), *range(90, 95)]
+    assert [decisions[n].demonstration for n in (30, 60, 90)] == [0, 1, 0]
+    np.testing.assert_allclose(decisions[60].goal, [0.8, 0.2])
+    assert {d.strategy for n, d in enumerate(decisions) if n not in imitated} == {"autonomous"}
+    with pytest.raises(ValueError, match="schedule=0; must be >= 1"):
+        Teacher("t", demos, ("y",), schedule=0)
