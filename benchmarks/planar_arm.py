@@ -4,7 +4,10 @@
    and random goal babbling with 1k, 5k and 50k executions stored, beside a
    plain numpy nearest-neighbour query over the same number of points;
 2. the dynamic mode (Drake plant, PD, 1 ms) against the closed form on the
-   same 50 joint configurations: hand distance, and executions per second.
+   same 50 joint configurations: hand distance, and executions per second;
+3. Nelder-Mead as the learner runs it (learning.models.nelder_mead) against
+   scipy.optimize.minimize on the same SAGG-RIAC problems: time per call
+   (interleaved, so load on the machine affects both) and equal results.
 
     python benchmarks/planar_arm.py
 """
@@ -74,6 +77,44 @@ def dynamic_against_closed_form() -> None:
     print(f"   executions/s: dynamic {dynamic_rate:.1f}, kinematic {closed_rate:.0f}")
 
 
+def nelder_mead_against_scipy() -> None:
+    from scipy.optimize import minimize
+
+    from drake_curio.learning import models
+
+    learner, _ = filled("saggriac", 2000)
+    rng = np.random.default_rng(3)
+    problems = []
+    for _ in range(200):
+        goal = learner.task_spaces["hand"].to_unit(rng.uniform((0.2, -0.8), (1.0, 0.8)))
+        guess = models.inverse_nearest(learner.memory, "hand", goal)[0]
+        problems.append((models.LocalLinearModel(learner.memory, "hand", guess), goal))
+    captured = {}
+
+    def scipy_nelder_mead(objective, simplex, maxfev, xatol, fatol):
+        captured["objective"] = objective
+        return minimize(objective, simplex[0], method="Nelder-Mead", options={
+            "maxfev": maxfev, "initial_simplex": simplex, "xatol": xatol, "fatol": fatol}).x
+
+    ours = theirs = 0.0
+    same = 0
+    for model, goal in problems:
+        start = time.perf_counter()
+        a = models.optimise_towards(model, goal)
+        ours += time.perf_counter() - start
+        real, models.nelder_mead = models.nelder_mead, scipy_nelder_mead
+        try:
+            start = time.perf_counter()
+            b = models.optimise_towards(model, goal)
+            theirs += time.perf_counter() - start
+        finally:
+            models.nelder_mead = real
+        same += bool(np.array_equal(a, b))
+    print(f"3. Nelder-Mead per call: ours {1000 * ours / len(problems):.3f} ms, scipy {1000 * theirs / len(problems):.3f} ms "
+          f"(ratio {theirs / ours:.2f}); identical results on {same} of {len(problems)} problems")
+
+
 if __name__ == "__main__":
     learner_cost()
     dynamic_against_closed_form()
+    nelder_mead_against_scipy()

@@ -9,8 +9,13 @@ optimisation (seed 003 Sec. III-B.2, used by seed 001's SAGG-RIAC strategy).
   omega ~ A (theta - theta_c) + b on the k nearest stored policies with
   weights exp(-d^2 / 2 h^2), h the median neighbour distance, with a small
   ridge term so fewer neighbours than dimensions still give a model.
-* :func:`optimise_towards`: Nelder-Mead (scipy) on the forward model inside a
-  trust region of radius ``radius`` around the start policy.
+* :func:`optimise_towards`: Nelder-Mead on the forward model inside a trust
+  region of radius ``radius`` around the start policy.
+* :func:`nelder_mead`: the simplex method of Nelder and Mead (1965) with the
+  standard coefficients (reflection 1, expansion 2, contraction 1/2, shrink
+  1/2), step for step the algorithm of scipy.optimize's "Nelder-Mead" with
+  its xatol / fatol / maxfev stopping rules, without its per-evaluation
+  wrapping: the same iterates to the last bit (tested), in less time.
 """
 
 from __future__ import annotations
@@ -18,8 +23,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import minimize
-
 from drake_curio.learning.memory import EpisodicMemory
 
 
@@ -75,6 +78,72 @@ def optimise_towards(model: LocalLinearModel, goal, radius: float = 0.05, maxfev
         return value
 
     simplex = np.vstack([centre, centre + np.eye(len(centre)) * radius / 2])
-    result = minimize(objective, centre, method="Nelder-Mead",
-                      options={"maxfev": maxfev, "initial_simplex": simplex, "xatol": 1e-4, "fatol": 1e-8})
-    return np.clip(result.x, 0.0, 1.0)
+    return np.clip(nelder_mead(objective, simplex, maxfev, xatol=1e-4, fatol=1e-8), 0.0, 1.0)
+
+
+def nelder_mead(objective, simplex, maxfev: int, xatol: float = 1e-4, fatol: float = 1e-4) -> np.ndarray:
+    """Minimise ``objective`` from the ``simplex`` (N + 1, N) by at most
+    ``maxfev`` evaluations; stops when every vertex lies within ``xatol``
+    (each coordinate) of the best and every value within ``fatol`` of its
+    value.  Returns the best vertex (module docstring)."""
+    sim = np.array(simplex, dtype=float)
+    n = sim.shape[1]
+    fsim = np.full(n + 1, np.inf)
+    calls = 0
+
+    def f(x):
+        nonlocal calls
+        if calls >= maxfev:
+            raise _OutOfEvaluations
+        calls += 1
+        return objective(x)
+
+    try:
+        for k in range(n + 1):
+            fsim[k] = f(sim[k])
+    except _OutOfEvaluations:
+        pass
+    order = np.argsort(fsim)
+    sim, fsim = sim[order], fsim[order]
+    while calls < maxfev:
+        try:
+            if np.max(np.abs(sim[1:] - sim[0])) <= xatol and np.max(np.abs(fsim[0] - fsim[1:])) <= fatol:
+                break
+            xbar = np.add.reduce(sim[:-1], 0) / n
+            xr = 2.0 * xbar - 1.0 * sim[-1]  # reflection
+            fxr = f(xr)
+            if fxr < fsim[0]:
+                xe = 3.0 * xbar - 2.0 * sim[-1]  # expansion
+                fxe = f(xe)
+                sim[-1], fsim[-1] = (xe, fxe) if fxe < fxr else (xr, fxr)
+            elif fxr < fsim[-2]:
+                sim[-1], fsim[-1] = xr, fxr
+            else:
+                shrink = False
+                if fxr < fsim[-1]:
+                    xc = 1.5 * xbar - 0.5 * sim[-1]  # outside contraction
+                    fxc = f(xc)
+                    if fxc <= fxr:
+                        sim[-1], fsim[-1] = xc, fxc
+                    else:
+                        shrink = True
+                else:
+                    xcc = 0.5 * xbar + 0.5 * sim[-1]  # inside contraction
+                    fxcc = f(xcc)
+                    if fxcc < fsim[-1]:
+                        sim[-1], fsim[-1] = xcc, fxcc
+                    else:
+                        shrink = True
+                if shrink:
+                    for j in range(1, n + 1):
+                        sim[j] = sim[0] + 0.5 * (sim[j] - sim[0])
+                        fsim[j] = f(sim[j])
+        except _OutOfEvaluations:
+            pass
+        order = np.argsort(fsim)
+        sim, fsim = sim[order], fsim[order]
+    return sim[0]
+
+
+class _OutOfEvaluations(Exception):
+    """The evaluation budget is spent (inside :func:`nelder_mead`)."""

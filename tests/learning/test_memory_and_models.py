@@ -81,3 +81,29 @@ def test_copies_of_a_memory_share_storage_yet_diverge_independently():
     assert not np.array_equal(original.thetas[100:], twin.thetas[100:])
     with pytest.raises(ValueError):
         original.thetas[0, 0] = 5.0  # stored rows are read-only
+
+
+def test_nelder_mead_makes_scipys_iterates_exactly():
+    """The same result as scipy.optimize.minimize(method="Nelder-Mead") to
+    the last bit, with scipy's initial-simplex, xatol, fatol and maxfev
+    options, on smooth, kinked and flat objectives in 2 to 37 dimensions,
+    budgets that stop it early included."""
+    from scipy.optimize import minimize
+
+    from drake_curio.learning.models import nelder_mead
+
+    rng = np.random.default_rng(12)
+    objectives = [
+        lambda x: float(np.sum((x - 0.3) ** 2)),
+        lambda x: float(np.sum(np.abs(x - 0.6)) + 10 * max(np.linalg.norm(x) - 0.2, 0) ** 2),
+        lambda x: float((1 - x[0]) ** 2 + 100 * (x[1] - x[0] ** 2) ** 2 + np.sum(x[2:] ** 2)),
+        lambda x: 1.0,
+    ]
+    for dim in (2, 3, 6, 37):
+        for objective in objectives:
+            for maxfev, xatol, fatol in ((150, 1e-4, 1e-8), (25, 1e-4, 1e-8), (400, 1e-6, 1e-12)):
+                start = rng.uniform(size=dim)
+                simplex = np.vstack([start, start + np.eye(dim) * 0.025])
+                expected = minimize(objective, start, method="Nelder-Mead", options={
+                    "maxfev": maxfev, "initial_simplex": simplex, "xatol": xatol, "fatol": fatol}).x
+                np.testing.assert_array_equal(nelder_mead(objective, simplex, maxfev, xatol, fatol), expected)
