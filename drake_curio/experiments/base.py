@@ -120,3 +120,19 @@ class Experiment:
         """The config fields offered as command-line options: scalars other than mode and seed."""
         return [f for f in dc.fields(self.config_type)
                 if f.name not in ("mode", "seed") and f.type in (int, float, str, bool, "int", "float", "str", "bool")]
+
+
+class SeededNoise:
+    """A world's noise generator, seeded from its configuration, and its state
+    as the JSON values a checkpoint saves (``noise_state``)."""
+
+    def __init__(self, seed):
+        self._rng = np.random.default_rng(seed)
+
+    @property
+    def noise_state(self) -> dict:
+        return self._rng.bit_generator.state
+
+    @noise_state.setter
+    def noise_state(self, state: dict) -> None:
+        self._rng.bit_generator.state = state

@@ -23,6 +23,8 @@ import dataclasses as dc
 
 import numpy as np
 
+from drake_curio.experiments.base import SeededNoise
+
 MODES = ("kinematic", "dynamic")
 SCENE = "planar-arm"
 
@@ -70,23 +72,15 @@ def hand_position(angles, lengths=LENGTHS) -> np.ndarray:
     return np.stack([np.cos(cumulative) @ lengths, np.sin(cumulative) @ lengths], axis=-1)
 
 
-class PlanarArm:
+class PlanarArm(SeededNoise):
     """The environment: ``execute(angles) -> hand (x, y)``, noisy."""
 
     def __init__(self, config: PlanarArmConfig = PlanarArmConfig(), seed=None):
+        super().__init__(config.seed if seed is None else seed)
         self.config = config
-        self._rng = np.random.default_rng(config.seed if seed is None else seed)
         self._plant = None
         if config.mode == "dynamic":
             self._plant = _DynamicArm(config.settle)
-
-    @property
-    def noise_state(self) -> dict:
-        return self._rng.bit_generator.state
-
-    @noise_state.setter
-    def noise_state(self, state: dict) -> None:
-        self._rng.bit_generator.state = state
 
     def reach(self, angles) -> np.ndarray:
         """Where the hand ends for joint angles (clipped to the limits), without noise."""

@@ -35,6 +35,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
+from drake_curio.experiments.base import SeededNoise
 from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
 from drake_curio.experiments.poppy_tablet.tablet import (
     ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, task_values, touching,
@@ -164,15 +165,15 @@ def build_poppy_tablet_diagram(config: PoppyTabletConfig = PoppyTabletConfig(), 
     return PoppyTabletDiagram(diagram, station, source, sensor, space, X_WA)
 
 
-class PoppyTablet:
+class PoppyTablet(SeededNoise):
     """The environment: ``execute(theta) -> Outcome`` (module docstring)."""
 
     def __init__(self, config: PoppyTabletConfig = PoppyTabletConfig()):
+        super().__init__(config.seed)
         self.config = config
         self.world = build_poppy_tablet_diagram(config)
         self.space = self.world.space
         self.area: ActiveArea = self.world.sensor.area
-        self._rng = np.random.default_rng(config.seed)
         station = self.world.station
         plant = station.plant
         self._x0 = station.home_controlled_state()[: len(station.controlled_joints)]
@@ -190,15 +191,6 @@ class PoppyTablet:
     @property
     def home(self) -> np.ndarray:
         return self._x0.copy()
-
-    @property
-    def noise_state(self) -> dict:
-        """The state of the tablet-noise generator (JSON values, for checkpoints)."""
-        return self._rng.bit_generator.state
-
-    @noise_state.setter
-    def noise_state(self, state: dict) -> None:
-        self._rng.bit_generator.state = state
 
     def episode_duration(self, theta) -> float:
         return MOVEMENT_DURATION_IN_TAU * self.space.to_parameters(theta).tau
