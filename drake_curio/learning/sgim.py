@@ -1,6 +1,6 @@
-"""Strategic learners: Random, SAGG-RIAC, Imitation and SGIM-ACTSCL as four
-configurations of one :class:`Learner` (seed 001 Sec. II-B and III-E.2; the
-strategy layer of seed 000 Alg. IV.1-IV.3).
+"""Strategic learners: Random, SAGG-RIAC, random goal babbling, Imitation and
+SGIM-ACTSCL as configurations of one :class:`Learner` (seed 001 Sec. II-B
+and III-E.2; the strategy layer of seed 000 Alg. IV.1-IV.3).
 
 A learner works in *goal episodes*: it chooses a task space, a strategy and
 a goal (Alg. IV.3, Select Label and Strategy), makes ``executions_per_goal``
@@ -20,10 +20,12 @@ interest (interest = competence progress / cost, :mod:`.interest`), the goal
 uniform in the region, or with probability ``p_lowest`` near the region's
 lowest-competence goal.
 
-Configurations: ``random`` (strategy random only), ``saggriac`` (autonomous
-only), ``imitation`` (imitation only, always of one of the least chosen
-demonstrations, seed 001 Sec. III-E.2), ``sgim-actscl`` (autonomous and
-imitation, chosen by interest).  Values the seeds do not give
+Configurations (presets): ``random`` (strategy random only), ``saggriac``
+(autonomous only), ``random-goal`` (autonomous towards uniform goals: random
+goal babbling), ``imitation`` (imitation only, always of one of the least
+chosen demonstrations, seed 001 Sec. III-E.2), ``sgim-actscl`` (autonomous
+and imitation, chosen by interest).  A teacher with a schedule adds its own
+demonstrations to any of them (seed 003).  Values the seeds do not give
 (executions_per_goal, p_random, p_lowest, p_global, window, max_goals,
 imitation_std) are ours and documented on :class:`LearnerConfig`.
 """
