@@ -107,3 +107,22 @@ def test_nelder_mead_makes_scipys_iterates_exactly():
                 expected = minimize(objective, start, method="Nelder-Mead", options={
                     "maxfev": maxfev, "initial_simplex": simplex, "xatol": xatol, "fatol": fatol}).x
                 np.testing.assert_array_equal(nelder_mead(objective, simplex, maxfev, xatol, fatol), expected)
+
+
+def test_the_k_nearest_come_nearest_first_across_the_tree_and_its_tail():
+    """k-nearest queries against brute force with a k larger than the tree
+    part, smaller than the whole, and larger than the whole (all points)."""
+    from drake_curio.learning.memory import IncrementalIndex
+
+    rng = np.random.default_rng(21)
+    index = IncrementalIndex(3, min_tail=8, rebuild_fraction=0.05)
+    points = rng.uniform(size=(300, 3))
+    for i, point in enumerate(points):
+        index.add(point, 1000 + i)
+    for k in (1, 7, 40, 1000):
+        query = rng.uniform(size=3)
+        distances, ids = index.nearest(query, k=k)
+        brute = np.linalg.norm(points - query, axis=1)
+        order = np.argsort(brute, kind="stable")[:k]
+        np.testing.assert_allclose(distances, brute[order])
+        np.testing.assert_array_equal(ids, 1000 + order)

@@ -165,3 +165,19 @@ def test_evaluation_never_changes_the_learner():
         evaluated.absorb(a, toy(a.theta))
         plain.absorb(b, toy(b.theta))
     assert evaluated.interest_map() == plain.interest_map()
+
+
+def test_the_interest_map_lists_every_region_with_its_interest_per_strategy():
+    learner, _ = run("sgim-actscl", 600, seed=4, executions_per_goal=2)
+    mapped = learner.interest_map()
+    assert set(mapped) == set(SPACES)
+    for space, regions in mapped.items():
+        leaves = learner.trees[space].leaves()
+        assert len(regions) == len(leaves)
+        for entry, region in zip(regions, leaves):
+            assert entry["lower"] == region.lower.tolist() and entry["upper"] == region.upper.tolist()
+            assert entry["goals"] == len(region.goals)
+            for strategy in ("autonomous", "imitation"):
+                assert entry[strategy] == region.interest(strategy, learner.config.window, learner.config.cost(strategy))
+    assert sum(entry["goals"] for regions in mapped.values() for entry in regions) == 300  # one goal per goal episode
+    assert any(entry["autonomous"] > 0 for regions in mapped.values() for entry in regions)
