@@ -247,3 +247,37 @@ def test_a_scheduled_teacher_demonstrates_every_n_executions_its_demonstrations_
     assert {d.strategy for n, d in enumerate(decisions) if n not in imitated} == {"autonomous"}
     with pytest.raises(ValueError, match="schedule=0; must be >= 1"):
         Teacher("t", demos, ("y",), schedule=0)
+
+
+def test_goal_episodes_are_counted_one_by_one():
+    learner = Learner(LearnerConfig(algorithm="saggriac", executions_per_goal=3), 2, {"y": 2}, seed=1)
+    episodes = []
+    for _ in range(9):
+        decision = learner.choose()
+        learner.absorb(decision, {"y": decision.theta.copy()})
+        episodes.append((decision.goal_episode, decision.execution))
+    assert episodes == [(g, e) for g in (1, 2, 3) for e in range(3)]
+
+
+def test_random_goal_babbling_never_consults_interest_and_saggriac_does(monkeypatch):
+    def consulted(self, *args):
+        raise AssertionError("interest consulted")
+
+    monkeypatch.setattr(Learner, "_draw_by_interest", consulted)
+    learner = Learner(LearnerConfig(algorithm="random-goal", p_random=0.0), 2, {"y": 2}, seed=1)
+    goals = []
+    for _ in range(300):
+        decision = learner.choose()
+        goals.append(decision.goal)
+        learner.absorb(decision, {"y": decision.theta.copy()})
+    assert np.std(goals, axis=0).min() > 0.25  # uniform goals: std 0.29
+    with pytest.raises(AssertionError, match="interest consulted"):
+        Learner(LearnerConfig(algorithm="saggriac", p_random=0.0), 2, {"y": 2}, seed=1).choose()
+
+
+def test_a_demonstration_that_reached_nothing_in_the_domain_gives_an_episode_without_goal():
+    demos = [Demonstration(np.full(2, 0.3), {"y": None})]
+    learner = Learner(LearnerConfig(algorithm="imitation"), 2, {"y": 2}, Teacher("t", demos, ("y",)), seed=0)
+    decision = learner.choose()
+    assert decision.strategy == "imitation" and decision.space is None and decision.goal is None
+    assert learner.absorb(decision, {"y": np.array([0.5, 0.5])}) is None and len(learner.memory) == 1
