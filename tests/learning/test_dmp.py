@@ -118,6 +118,18 @@ def test_fit_recovers_a_dmp_trajectory(method, tolerance):
         assert np.abs(x_refit - x).max() < tolerance
 
 
+@pytest.mark.parametrize("method", ["lwr", "least_squares"])
+def test_a_demonstration_recorded_later_gives_the_same_dmp(method):
+    """Only elapsed time matters: the same samples with times shifted by 0.7 s
+    give the same tau, goal and weights."""
+    p = _random_parameters(6, n=1)[0]
+    t, x, _ = rollout(CONFIG, p, X0, MOVEMENT_DURATION_IN_TAU * p.tau, DT)
+    q, later = fit(CONFIG, t, x, method=method), fit(CONFIG, t + 0.7, x, method=method)
+    assert later.tau == q.tau
+    np.testing.assert_array_equal(later.goal, x[-1])
+    np.testing.assert_allclose(later.weights, q.weights, atol=1e-9)
+
+
 def test_fit_reproduces_a_hand_made_smooth_trajectory():
     t = np.linspace(0.0, 1.6, 1601)
     r = t / t[-1]
