@@ -89,3 +89,25 @@ def test_region_tree_checks():
         RegionTree(2, max_goals=3, window=2)
     with pytest.raises(ValueError, match=re.escape("RegionTree: need max_goals >= 4 and window >= 2, got 4, 1")):
         RegionTree(2, max_goals=4, window=1)
+
+
+def test_preset_and_registry_checks():
+    from drake_curio.learning.spaces import Box
+    from drake_curio.learning.strategies import PRESETS, Preset, RandomPolicy, register_preset, register_strategy
+
+    Preset("mine", ("random",), "none")
+    with pytest.raises(ValueError, match=re.escape("Preset mine: choice 'greedy'; allowed: interest, random-goal, none, "
+                                                   "least-demonstrated")):
+        Preset("mine", ("random",), "greedy")
+    with pytest.raises(ValueError, match=re.escape("Preset mine: unknown strategies ['dance']; registered: random, ")):
+        Preset("mine", ("random", "dance"))
+    with pytest.raises(ValueError, match="unknown strategies"):
+        Preset("mine", ())
+    with pytest.raises(ValueError, match=re.escape("register_preset: 'saggriac' is already registered")):
+        register_preset(PRESETS["saggriac"])
+    with pytest.raises(ValueError, match=re.escape("register_strategy: 'random' is empty or already registered")):
+        register_strategy(RandomPolicy)
+    with pytest.raises(ValueError, match=re.escape("strategy random: cost 0.0; every cost must be > 0")):
+        RandomPolicy(0.0)
+    with pytest.raises(ValueError, match=re.escape("Box: 1 names for 2 coordinates")):
+        Box((0.0, 0.0), (1.0, 1.0), ("x",))
