@@ -215,3 +215,12 @@ def test_report_refuses_a_run_killed_before_its_final_checkpoint(tmp_path, capsy
                                  tmp_path / "run", eval_every=10, checkpoint_every=10)
     assert main(["report", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 2
     assert "checkpoint at execution 20 of 30" in capsys.readouterr().err
+
+
+def test_a_snapshot_onto_a_directory_is_refused_in_one_line_and_leaves_nothing(tmp_path, capsys):
+    target = tmp_path / "shots"
+    target.mkdir()
+    assert main(["snapshot", "poppy-tablet", "--camera", "tablet_camera", "--out", str(target)]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "cannot use" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["shots"] and list(target.iterdir()) == []

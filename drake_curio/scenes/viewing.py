@@ -123,10 +123,12 @@ def write_snapshot(shot: Snapshot, out: Path) -> tuple[Path, Path]:
 
 
 def _imwrite(path: Path, image: np.ndarray) -> None:
-    tmp = path.with_name(path.name + ".tmp.png")
-    if not cv2.imwrite(str(tmp), image):
-        raise OSError(f"could not write image {path}")
-    tmp.replace(path)
+    """PNG-encode in memory, then write through the one atomic writer: no
+    temporary is left when the path cannot be written."""
+    ok, encoded = cv2.imencode(".png", image)
+    if not ok:
+        raise OSError(f"could not encode image {path}")
+    write_atomic(Path(path), encoded.tobytes())
 
 
 def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | None = None) -> None:
