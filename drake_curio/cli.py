@@ -105,7 +105,7 @@ def _boolean(text: str) -> bool:
 
 
 def _parser(experiment=None) -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="drake-curio", description=__doc__.split("\n\n")[0])
+    parser = _Parser(prog="drake-curio", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command")
 
     listing = sub.add_parser("experiments", help="list the experiments")
@@ -117,18 +117,18 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     view = sub.add_parser("view", help="open a scene in Meshcat holding the home pose")
     view.add_argument("scene")
     view.add_argument("--seconds", type=_positive_float, default=2.0, help="simulated seconds (default 2)")
-    view.add_argument("--html", type=Path, help="write a self-contained Meshcat replay here")
+    view.add_argument("--html", type=_path, help="write a self-contained Meshcat replay here")
     view.add_argument("--wait", action="store_true", help="keep Meshcat open until Ctrl-C")
     view.set_defaults(run=_view)
 
     snap = sub.add_parser("snapshot", help="render one camera of a scene to PNG (RGB, and 16-bit depth beside)")
     snap.add_argument("scene")
     snap.add_argument("--camera", required=True)
-    snap.add_argument("--out", type=Path, required=True)
+    snap.add_argument("--out", type=_path, required=True)
     snap.set_defaults(run=_snapshot)
 
     demo = sub.add_parser("demo", help="write a Meshcat replay and camera pictures of the scenes")
-    demo.add_argument("--out", type=Path, default=Path("out/demo"))
+    demo.add_argument("--out", type=_path, default=Path("out/demo"))
     demo.set_defaults(run=_demo)
 
     run = sub.add_parser("run", help="run an experiment into a directory of logs and figures")
@@ -139,13 +139,13 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     run.add_argument("--episodes", type=_positive_int, required=True)
     run.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     run.add_argument("--seed", type=_nonnegative_int, default=0)
-    run.add_argument("--out", type=Path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
+    run.add_argument("--out", type=_path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
     run.add_argument("--html", action="store_true", help="also write a Meshcat replay of the first episodes")
     run.add_argument("--resume", action="store_true",
                      help="continue the run in --out from its checkpoint (start it if there is none)")
     run.add_argument("--checkpoint-every", type=_positive_int, default=100,
                      help="write the checkpoint every K episodes (default 100)")
-    run.add_argument("--config", type=Path, default=None,
+    run.add_argument("--config", type=_path, default=None,
                      help='JSON file {"learner": {...}, "world": {...}} of parameters beyond the flags')
     _world_options(run, experiment)
     run.set_defaults(run=_run)
@@ -153,13 +153,14 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     compare = sub.add_parser("compare", help="run algorithms x seeds in parallel processes, then one report")
     compare.add_argument("experiment", help="an experiment (drake-curio experiments lists them)")
     compare.add_argument("--algorithms", default="all", help="comma-separated, or all (default)")
-    compare.add_argument("--seeds", type=_positive_int, default=2, help="seeds 0 .. K-1 (default 2)")
+    compare.add_argument("--seeds", type=_integer(1, MAX_SEEDS), default=2, help="seeds 0 .. K-1 (default 2)")
     compare.add_argument("--episodes", type=_positive_int, required=True)
-    compare.add_argument("--jobs", type=_positive_int, default=1, help="parallel processes (default 1)")
+    compare.add_argument("--jobs", type=_integer(1, MAX_JOBS), default=1,
+                         help=f"parallel processes (default 1, at most {MAX_JOBS}; never more than the jobs)")
     compare.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     compare.add_argument("--eval-every", type=_positive_int, default=100)
-    compare.add_argument("--config", type=Path, default=None, help="JSON parameters for every run (see run --config)")
-    compare.add_argument("--out", type=Path, default=None, help="default out/compare-<experiment>-<mode>")
+    compare.add_argument("--config", type=_path, default=None, help="JSON parameters for every run (see run --config)")
+    compare.add_argument("--out", type=_path, default=None, help="default out/compare-<experiment>-<mode>")
     compare.add_argument("--plan", action="store_true", help="only write OUT/jobs.json (for another executor)")
     compare.add_argument("--executor", default="local", help="local (processes here, default) or dask")
     compare.add_argument("--scheduler", default=None, help="with --executor dask: the scheduler's address "
@@ -168,8 +169,8 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     compare.set_defaults(run=_compare)
 
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
-    report.add_argument("dirs", nargs="+", type=Path, help="run directories, or compare directories (their jobs)")
-    report.add_argument("--out", type=Path, default=Path("out/report"))
+    report.add_argument("dirs", nargs="+", type=_path, help="run directories, or compare directories (their jobs)")
+    report.add_argument("--out", type=_path, default=Path("out/report"))
     report.set_defaults(run=_report)
     return parser
 
@@ -214,12 +215,13 @@ def _compare(args) -> int:
         state = "done" if result.code == 0 else f"FAILED (exit {result.code}): {result.last_line}"
         print(f"[{finished}/{total}] {result.job.name} {state} in {result.seconds:.0f} s", flush=True)
 
+    workers = min(args.jobs, len(jobs))
     if args.executor == "dask":
-        results = compare.run_jobs_dask(jobs, args.jobs, out / "logs", done, scheduler=args.scheduler)
+        results = compare.run_jobs_dask(jobs, workers, out / "logs", done, scheduler=args.scheduler)
     else:
-        results = compare.run_jobs(jobs, args.jobs, out / "logs", done)
+        results = compare.run_jobs(jobs, workers, out / "logs", done)
     finished = [Path(r.job.out) for r in results if r.code == 0]
-    print(f"{len(finished)} of {len(jobs)} jobs finished in {time.perf_counter() - began:.0f} s with {args.jobs} processes")
+    print(f"{len(finished)} of {len(jobs)} jobs finished in {time.perf_counter() - began:.0f} s with {workers} processes")
     if finished:
         from drake_curio.runner.report import load_run, summary_table, write_report
 
@@ -262,22 +264,42 @@ def _table(rows: list[dict]) -> str:
 POLICIES = ("random",)
 
 
-def _integer(minimum: int):
-    """An argparse type: an integer >= ``minimum``."""
+def _integer(minimum: int, maximum: int | None = None):
+    """An argparse type: an integer in [``minimum``, ``maximum``]."""
 
     def parse(text: str) -> int:
+        if len(text) > 30:
+            raise argparse.ArgumentTypeError(f"not a usable integer: {text[:30]!r}...")
         try:
             value = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
         if value < minimum:
             raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {text}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"must be <= {maximum}, got {text}")
         return value
 
     return parse
 
 
+MAX_JOBS, MAX_SEEDS = 256, 10_000
+"""Parallel processes and seeds a comparison may ask for."""
 _positive_int, _nonnegative_int = _integer(1), _integer(0)
+
+
+def _path(text: str) -> Path:
+    """An argparse type: a non-empty path."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("an empty path; name a file or directory")
+    return Path(text)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with every refusal on one line (``--help`` prints the usage)."""
+
+    def error(self, message: str):
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
 class _Progress:
@@ -371,13 +393,18 @@ def _print_learning_summary(summary, out: Path) -> None:
 
 
 def _positive_float(text: str) -> float:
+    """An argparse type: a finite number in (0, MAX_SECONDS]."""
     try:
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+    if not 0 < value <= MAX_SECONDS:
+        raise argparse.ArgumentTypeError(f"must be > 0 and <= {MAX_SECONDS:g}, got {text}")
     return value
+
+
+MAX_SECONDS = 3600.0
+"""The longest simulation ``view`` runs."""
 
 
 def _check_scene(scene: str, camera: str | None = None) -> None:

@@ -224,3 +224,21 @@ def test_a_snapshot_onto_a_directory_is_refused_in_one_line_and_leaves_nothing(t
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and "cannot use" in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["shots"] and list(target.iterdir()) == []
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["compare", "planar-arm", "--episodes", "5", "--jobs", str(2**31)], "--jobs: must be <= 256"),
+    (["compare", "planar-arm", "--episodes", "5", "--plan", "--seeds", str(10**18)], "--seeds: must be <= 10000"),
+    (["run", "planar-arm", "--algorithm", "saggriac", "--episodes", "5", "--out", ""], "--out: an empty path"),
+    (["run", "planar-arm", "--episodes", "9" * 5000], "--episodes: not a usable integer"),
+    (["view", "poppy-tablet", "--seconds", "inf"], "--seconds: must be > 0 and <= 3600"),
+    (["view", "poppy-tablet", "--seconds", "1e18"], "--seconds: must be > 0 and <= 3600"),
+    (["run", "planar-arm", "--algorithm", "saggriac"], "the following arguments are required: --episodes"),
+])
+def test_bad_options_are_refused_in_one_line(argv, message, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as exit_:
+        main(argv)
+    err = capsys.readouterr().err
+    assert exit_.value.code == 2 and message in err and len(err.strip().splitlines()) == 1, err
+    assert list(tmp_path.iterdir()) == []  # nothing written, not even into the current directory
