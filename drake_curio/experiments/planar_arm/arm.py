@@ -44,10 +44,10 @@ class PlanarArmConfig:
             raise ValueError(f"PlanarArmConfig.mode={self.mode!r}; allowed: {', '.join(MODES)}")
         if self.seed < 0:
             raise ValueError(f"PlanarArmConfig.seed={self.seed}; must be >= 0")
-        if not self.noise >= 0:
-            raise ValueError(f"PlanarArmConfig.noise={self.noise}; must be >= 0")
-        if not self.settle > 0:
-            raise ValueError(f"PlanarArmConfig.settle={self.settle}; must be > 0")
+        if not 0 <= self.noise <= 1.0:
+            raise ValueError(f"PlanarArmConfig.noise={self.noise}; must be in [0, 1] (world units)")
+        if not 0 < self.settle <= 60.0:
+            raise ValueError(f"PlanarArmConfig.settle={self.settle}; must be in (0, 60] seconds")
 
 
 N_JOINTS = 3

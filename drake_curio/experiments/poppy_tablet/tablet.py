@@ -164,8 +164,8 @@ class TabletNoise:
     execution_std: float = 0.003
 
     def __post_init__(self):
-        if not self.execution_std >= 0:
-            raise ValueError(f"TabletNoise.execution_std={self.execution_std}; must be >= 0 (metres)")
+        if not 0 <= self.execution_std <= 0.1:
+            raise ValueError(f"TabletNoise.execution_std={self.execution_std}; must be in [0, 0.1] (metres)")
 
     def tip_offset(self, rng: np.random.Generator) -> np.ndarray:
         return rng.normal(0.0, self.execution_std, size=3) if self.execution_std > 0 else np.zeros(3)

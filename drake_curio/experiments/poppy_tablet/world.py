@@ -51,6 +51,11 @@ TIP_FRAME, TIP_RADIUS = "stylus_tip", 0.004
 """The stylus ends in a 4 mm ball centred on this frame (models/poppy_torso)."""
 
 
+LIMITS = {"sample_period": (1e-4, 1.0), "dmp_dt": (1e-5, 0.1), "tau_min": (0.0, 10.0), "tau_max": (0.0, 10.0),
+          "weight_max": (0.0, 100.0)}
+"""Sane ranges: beyond them an execution takes hours, exhausts memory or never touches."""
+
+
 @dc.dataclass(frozen=True)
 class PoppyTabletConfig:
     """The world's parameters.  ``sample_period``: the tablet's sampling
@@ -77,6 +82,15 @@ class PoppyTabletConfig:
     base_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def __post_init__(self):
+        numbers = {"sample_period": self.sample_period, "dmp_dt": self.dmp_dt, "tau_min": self.tau_min,
+                   "tau_max": self.tau_max, "weight_max": self.weight_max}
+        for name, value in [*numbers.items(), *(("joint_offsets", v) for v in self.joint_offsets),
+                            *(("base_offset", v) for v in self.base_offset)]:
+            if not np.isfinite(value):
+                raise ValueError(f"PoppyTabletConfig.{name}={value}; must be finite")
+        for name, (low, high) in LIMITS.items():
+            if not low <= numbers[name] <= high:
+                raise ValueError(f"PoppyTabletConfig.{name}={numbers[name]}; must be in [{low:g}, {high:g}]")
         if len(self.joint_offsets) != 6 or len(self.base_offset) != 3:
             raise ValueError("PoppyTabletConfig: joint_offsets needs 6 values and base_offset 3")
         if self.mode == "dynamic" and (any(self.joint_offsets) or any(self.base_offset)):

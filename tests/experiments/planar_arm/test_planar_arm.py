@@ -53,7 +53,8 @@ def test_the_noise_is_seeded_gaussian_of_the_configured_spread():
     np.testing.assert_allclose(first.reach([2.0, -2.0, 0.0]), hand_position([MAX_ANGLE, -MAX_ANGLE, 0.0]))
 
 
-@pytest.mark.parametrize("field, value", [("mode", "fast"), ("noise", -0.1), ("settle", 0.0), ("seed", -1)])
+@pytest.mark.parametrize("field, value", [("mode", "fast"), ("noise", -0.1), ("noise", float("inf")), ("settle", 0.0),
+                                          ("settle", float("inf")), ("seed", -1)])
 def test_bad_configurations_are_refused(field, value):
     with pytest.raises(ValueError, match=f"PlanarArmConfig.{field}"):
         PlanarArmConfig(**{field: value})

@@ -1,5 +1,7 @@
 """The poppy-tablet environment of seed 001: both fidelity modes, noise, validation."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -64,3 +66,22 @@ def test_bad_theta_and_config_are_refused(worlds):
         kinematic.execute(np.full(36, 0.5))
     with pytest.raises(ValueError, match="mode"):
         PoppyTabletConfig(mode="fast")
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("tau_max", float("inf"), "tau_max=inf; must be finite"),
+    ("tau_max", 1e300, "tau_max=1e+300; must be in [0, 10]"),
+    ("sample_period", float("inf"), "sample_period=inf; must be finite"),
+    ("dmp_dt", 1e-9, "dmp_dt=1e-09; must be in [1e-05, 0.1]"),
+    ("weight_max", float("inf"), "weight_max=inf; must be finite"),
+    ("joint_offsets", (float("nan"),) * 6, "joint_offsets=nan; must be finite"),
+    ("base_offset", (0.0, float("inf"), 0.0), "base_offset=inf; must be finite"),
+])
+def test_world_parameters_must_be_finite_and_sane(field, value, message):
+    with pytest.raises(ValueError, match=re.escape(f"PoppyTabletConfig.{message}")):
+        PoppyTabletConfig(**{field: value})
+
+
+def test_the_tablet_noise_must_be_sane():
+    with pytest.raises(ValueError, match=re.escape("TabletNoise.execution_std=inf; must be in [0, 0.1]")):
+        TabletNoise(float("inf"))
