@@ -123,7 +123,7 @@ def test_run_algorithm_writes_config_log_and_evaluation_and_report_reads_them(tm
     ('{"learner": {"p_rando": 0.1}}', "learner: unknown parameter 'p_rando'; valid: algorithm, executions_per_goal"),
     ('{"learner": {"window": 2.5}}', "learner.window must be an integer, not 2.5"),
     ('{"learner": {"p_random": 3}}', "learner: LearnerConfig.p_random=3.0; must be in [0, 1]"),
-    ('{"world": {"noise": {"execution_std": -1}}}', "world.noise: TabletNoise.execution_std=-1.0; must be >= 0"),
+    ('{"world": {"noise": {"execution_std": -1}}}', "world.noise: TabletNoise.execution_std=-1.0; must be in [0, 0.1]"),
     ('{"world": {"seed": 3}}', "set world.seed with --seed"),
     ('{"teacher": {}}', "unknown section 'teacher'; valid: learner, world"),
     ('[1, 2]', "must hold a JSON object, not list"),
