@@ -59,17 +59,24 @@ class StepwiseEnvironment(Protocol):
     def act(self, m: np.ndarray) -> None: ...
 
 
+def step(agent: StepwiseAgent, environment: StepwiseEnvironment, s: np.ndarray):
+    """One step of seed 004 Fig. 3.7 from sensation ``s``: act, sense again,
+    observe.  Returns (m, s_predicted, s_observed)."""
+    m, s_predicted = agent.act(s)
+    environment.act(m)
+    s_observed = np.asarray(environment.sense(), dtype=float)
+    agent.observe(s, m, s_predicted, s_observed)
+    return m, s_predicted, s_observed
+
+
 def run_stepwise(agent: StepwiseAgent, environment: StepwiseEnvironment, steps: int, record=None) -> np.ndarray:
-    """Seed 004 Fig. 3.7: sense, act, sense again, observe; ``record(step, s,
-    m, s_predicted, s_observed)`` is called after each step.  Returns the
-    last sensation."""
+    """Seed 004 Fig. 3.7: sense, then :func:`step` ``steps`` times;
+    ``record(step, s, m, s_predicted, s_observed)`` is called after each.
+    Returns the last sensation."""
     s = np.asarray(environment.sense(), dtype=float)
-    for step in range(steps):
-        m, s_predicted = agent.act(s)
-        environment.act(m)
-        s_observed = np.asarray(environment.sense(), dtype=float)
-        agent.observe(s, m, s_predicted, s_observed)
+    for index in range(steps):
+        m, s_predicted, s_observed = step(agent, environment, s)
         if record is not None:
-            record(step, s, m, s_predicted, s_observed)
+            record(index, s, m, s_predicted, s_observed)
         s = s_observed
     return s

@@ -123,17 +123,25 @@ def run_job(job: Job, log_dir: Path) -> JobResult:
 def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None) -> list[JobResult]:
     """Every job in ``workers`` processes (spawned, each imports Drake once);
     ``done(result, finished, total)`` is called as each ends."""
-    results = []
     context = multiprocessing.get_context("spawn")
     with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
         pending = {pool.submit(run_job, job, Path(log_dir)): job for job in jobs}
-        for future in futures.as_completed(pending):
-            try:
-                results.append(future.result())
-            except Exception as error:  # a worker that died (killed, out of memory): its job failed
-                results.append(JobResult(pending[future], -1, 0.0, f"worker lost ({type(error).__name__}: {error})"))
-            if done:
-                done(results[-1], len(results), len(jobs))
+        return _gather(futures.as_completed(pending), pending, jobs, done)
+
+
+def _gather(completed, pending: dict, jobs: list[Job], done) -> list[JobResult]:
+    """The results of ``pending`` futures (future -> job) as ``completed``
+    yields them, ``done`` called as each ends, in the order of ``jobs``.  A
+    future whose worker died (killed, out of memory, lost more often than
+    retried) fails its job, not the grid."""
+    results = []
+    for future in completed:
+        try:
+            results.append(future.result())
+        except Exception as error:
+            results.append(JobResult(pending[future], -1, 0.0, f"worker lost ({type(error).__name__}: {error})"))
+        if done:
+            done(results[-1], len(results), len(jobs))
     order = {job.name: i for i, job in enumerate(jobs)}
     return sorted(results, key=lambda r: order[r.job.name])
 
@@ -167,13 +175,4 @@ def run_jobs_dask(jobs: list[Job], workers: int, log_dir: Path, done=None, sched
                 raise ExecutorUnavailable(f"no Dask scheduler at {scheduler} ({type(error).__name__}: {error})") from None
         submitted = {client.submit(run_job, job, Path(log_dir).resolve(), key=f"drake-curio-{job.name}-{id(jobs)}",
                                    pure=False, retries=retries): job for job in jobs}
-        results = []
-        for future in as_completed(submitted):
-            try:
-                results.append(future.result())
-            except Exception as error:  # lost more often than retries allow
-                results.append(JobResult(submitted[future], -1, 0.0, f"worker lost ({type(error).__name__}: {error})"))
-            if done:
-                done(results[-1], len(results), len(jobs))
-    order = {job.name: i for i, job in enumerate(jobs)}
-    return sorted(results, key=lambda r: order[r.job.name])
+        return _gather(as_completed(submitted), submitted, jobs, done)

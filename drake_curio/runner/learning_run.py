@@ -39,6 +39,7 @@ import numpy as np
 
 import drake_curio
 from drake_curio.experiments.base import Experiment
+from drake_curio.learning import agents
 from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner import seeds
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
@@ -283,10 +284,7 @@ class Stepwise:
     def execute(self, step: int) -> dict:
         began = time.perf_counter()
         s = self.s
-        m, predicted = self.agent.act(s)
-        self.world.act(m)
-        observed = np.asarray(self.world.sense(), dtype=float)
-        self.agent.observe(s, m, predicted, observed)
+        m, predicted, observed = agents.step(self.agent, self.world, s)
         self.s = observed
         return {
             "episode": step,
