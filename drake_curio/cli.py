@@ -50,13 +50,12 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.run(args)
     except (UsageError, ConfigError, RunFileError, UnknownExperiment) as error:
-        print(f"drake-curio: {error}", file=sys.stderr)
-        return EXIT_USAGE
-    except OSError as error:  # a path that cannot be read or written: the user's to fix
-        if error.filename is None:
+        return _refuse(str(error))
+    except OSError as error:  # a path that cannot be read or written, a full disk: the user's to fix
+        if error.filename is None and error.errno is None:
             raise
-        print(f"drake-curio: cannot use {error.filename}: {error.strerror}", file=sys.stderr)
-        return EXIT_USAGE
+        where = f"cannot use {error.filename}" if error.filename is not None else "a file operation failed"
+        return _refuse(f"{where}: {error.strerror or error}")
     except ModuleNotFoundError as error:
         if (error.name or "").split(".")[0] not in SIMULATION_MODULES:
             raise
@@ -65,6 +64,12 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
+
+
+def _refuse(message: str) -> int:
+    """Print a refusal as one line on stderr; the usage exit status."""
+    print(f"drake-curio: {' '.join(message.split())}", file=sys.stderr)
+    return EXIT_USAGE
 
 
 def _named_experiment(argv: list[str]):
@@ -135,7 +140,7 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     run.add_argument("experiment", help="an experiment (drake-curio experiments lists them)")
     run.add_argument("--policy", default=None, help="random: uniform policies, no learner")
     run.add_argument("--algorithm", default=None, help="one of the experiment's algorithms (drake-curio experiments)")
-    run.add_argument("--eval-every", type=_positive_int, default=100, help="evaluate every K episodes (default 100)")
+    run.add_argument("--eval-every", type=_positive_int, default=None, help="evaluate every K episodes (default 100)")
     run.add_argument("--episodes", type=_positive_int, required=True)
     run.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     run.add_argument("--seed", type=_nonnegative_int, default=0)
@@ -143,7 +148,7 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     run.add_argument("--html", action="store_true", help="also write a Meshcat replay of the first episodes")
     run.add_argument("--resume", action="store_true",
                      help="continue the run in --out from its checkpoint (start it if there is none)")
-    run.add_argument("--checkpoint-every", type=_positive_int, default=100,
+    run.add_argument("--checkpoint-every", type=_positive_int, default=None,
                      help="write the checkpoint every K episodes (default 100)")
     run.add_argument("--config", type=_path, default=None,
                      help='JSON file {"learner": {...}, "world": {...}} of parameters beyond the flags')
@@ -155,14 +160,14 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     compare.add_argument("--algorithms", default="all", help="comma-separated, or all (default)")
     compare.add_argument("--seeds", type=_integer(1, MAX_SEEDS), default=2, help="seeds 0 .. K-1 (default 2)")
     compare.add_argument("--episodes", type=_positive_int, required=True)
-    compare.add_argument("--jobs", type=_integer(1, MAX_JOBS), default=1,
+    compare.add_argument("--jobs", type=_integer(1, MAX_JOBS), default=None,
                          help=f"parallel processes (default 1, at most {MAX_JOBS}; never more than the jobs)")
     compare.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     compare.add_argument("--eval-every", type=_positive_int, default=100)
     compare.add_argument("--config", type=_path, default=None, help="JSON parameters for every run (see run --config)")
     compare.add_argument("--out", type=_path, default=None, help="default out/compare-<experiment>-<mode>")
     compare.add_argument("--plan", action="store_true", help="only write OUT/jobs.json (for another executor)")
-    compare.add_argument("--executor", default="local", help="local (processes here, default) or dask")
+    compare.add_argument("--executor", default=None, help="local (processes here, default) or dask")
     compare.add_argument("--scheduler", default=None, help="with --executor dask: the scheduler's address "
                                                            "(default: a LocalCluster of --jobs workers)")
     _world_options(compare, experiment)
@@ -190,6 +195,9 @@ def _compare(args) -> int:
     from drake_curio.runner import compare
 
     experiment = _experiment(args)
+    if args.plan:
+        _refuse_with("--plan", args, ("jobs", "executor", "scheduler"))
+    args.executor = args.executor or "local"
     _choice("executor", args.executor, ("local", "dask"))
     if args.scheduler and args.executor != "dask":
         raise UsageError("--scheduler goes with --executor dask")
@@ -205,31 +213,45 @@ def _compare(args) -> int:
                   for item in (f"--{key.replace('_', '-')}", str(value).lower() if isinstance(value, bool) else str(value))]
     jobs = compare.job_list(args.experiment, algorithms, range(args.seeds), args.episodes, out, args.mode,
                             args.eval_every, args.config, world_argv)
-    plan = compare.write_jobs(out, jobs)
-    print(f"{len(jobs)} jobs in {plan}")
-    if args.plan:
-        return 0
+    with compare.comparing(out):
+        plan = compare.write_jobs(out, jobs)
+        print(f"{len(jobs)} jobs in {plan}")
+        return 0 if args.plan else _run_grid(args, jobs, out)
+
+
+def _run_grid(args, jobs, out: Path) -> int:
+    """Run a compare's jobs, print each as it ends, then report the finished ones."""
+    from drake_curio.runner import compare
+
     began = time.perf_counter()
 
     def done(result, finished, total):
-        state = "done" if result.code == 0 else f"FAILED (exit {result.code}): {result.last_line}"
-        print(f"[{finished}/{total}] {result.job.name} {state} in {result.seconds:.0f} s", flush=True)
+        print(f"[{finished}/{total}] {result.job.name} {result.state} in {result.seconds:.0f} s", flush=True)
 
-    workers = min(args.jobs, len(jobs))
+    workers = min(args.jobs or 1, len(jobs))
     if args.executor == "dask":
         results = compare.run_jobs_dask(jobs, workers, out / "logs", done, scheduler=args.scheduler)
     else:
         results = compare.run_jobs(jobs, workers, out / "logs", done)
     finished = [Path(r.job.out) for r in results if r.code == 0]
-    print(f"{len(finished)} of {len(jobs)} jobs finished in {time.perf_counter() - began:.0f} s with {workers} processes")
+    failed = [r for r in results if r.code != 0]
+    print(f"{len(finished)} of {len(jobs)} jobs finished in {time.perf_counter() - began:.0f} s with {workers} processes"
+          + (f"; failed: {', '.join(r.job.name for r in failed)} (their logs are in {out / 'logs'})" if failed else ""))
     if finished:
         from drake_curio.runner.report import load_run, summary_table, write_report
 
         runs = [load_run(d) for d in finished]
         page = write_report(runs, out / "report")
         print(_table(summary_table(runs)))
-        print(f"report: {page}")
-    return 0 if len(finished) == len(jobs) else 1
+        print(f"report: {page}" + (f" (over the {len(finished)} finished jobs)" if failed else ""))
+    return 0 if not failed else 1
+
+
+def _refuse_with(option: str, args, names) -> None:
+    """Refuse options that would do nothing with ``option`` (left at None when not given)."""
+    given = [f"--{name.replace('_', '-')}" for name in names if getattr(args, name) is not None]
+    if given:
+        raise UsageError(f"{', '.join(given)} {'does' if len(given) == 1 else 'do'} nothing with {option}")
 
 
 def _experiment(args):
@@ -333,14 +355,20 @@ def _run(args) -> int:
         raise UsageError("give --policy or --algorithm, not both")
     if args.algorithm is not None:
         _choice("algorithm", args.algorithm, experiment.presets)
+        if args.html:
+            raise UsageError("--html goes with --policy random (a learning run writes no replay)")
         world, learner = _configs(experiment, args)
         out = args.out or Path("out") / f"{args.experiment}-{args.algorithm}-{args.mode}-s{args.seed}"
-        summary = run_learner(experiment, world, learner, args.episodes, out, eval_every=args.eval_every,
-                              progress=_Progress(), resume=args.resume, checkpoint_every=args.checkpoint_every)
+        summary = run_learner(experiment, world, learner, args.episodes, out, eval_every=args.eval_every or 100,
+                              progress=_Progress(), resume=args.resume,
+                              checkpoint_every=args.checkpoint_every or 100)
         _print_learning_summary(summary, out)
         return 0
-    if args.resume or args.config:
-        raise UsageError("--resume and --config go with --algorithm")
+    given = [flag for flag, value in (("--resume", args.resume or None), ("--config", args.config),
+                                      ("--eval-every", args.eval_every), ("--checkpoint-every", args.checkpoint_every))
+             if value is not None]
+    if given:
+        raise UsageError(f"{', '.join(given)} {'goes' if len(given) == 1 else 'go'} with --algorithm, not --policy random")
     policy = args.policy or "random"
     _choice("policy", policy, POLICIES)
     world, _ = _configs(experiment, args)

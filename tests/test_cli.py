@@ -157,7 +157,7 @@ def test_a_config_file_sets_learner_and_world_parameters_and_resume_is_for_learn
     assert stored["world"]["noise"] is None
     assert "final evaluation" in capsys.readouterr().out
     assert main(["run", "poppy-tablet", "--policy", "random", "--episodes", "5", "--resume", "--out", str(out)]) == 2
-    assert "--resume and --config go with --algorithm" in capsys.readouterr().err
+    assert "--resume goes with --algorithm, not --policy random" in capsys.readouterr().err
 
 
 def test_paths_and_seeds_the_user_gave_wrong_are_one_line(tmp_path, capsys):
@@ -214,7 +214,7 @@ def test_report_refuses_a_run_killed_before_its_final_checkpoint(tmp_path, capsy
         learning_run.run_learner(EXPERIMENT, PoppyTabletConfig(), LearnerConfig(algorithm="sgim-actscl"), 30,
                                  tmp_path / "run", eval_every=10, checkpoint_every=10)
     assert main(["report", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 2
-    assert "checkpoint at execution 20 of 30" in capsys.readouterr().err
+    assert "30 of 30 executions logged, checkpoint at execution 20" in capsys.readouterr().err
 
 
 def test_a_snapshot_onto_a_directory_is_refused_in_one_line_and_leaves_nothing(tmp_path, capsys):

@@ -7,9 +7,11 @@ again continues or leaves its run, whatever stopped it.  The list is written
 to ``OUT/jobs.json`` before anything runs (a grid with more seeds or
 algorithms may later extend it in place), so another executor (a cluster
 engine's array job) can take the same commands unchanged; here
-:func:`run_jobs` gives them to a :class:`concurrent.futures.ProcessPoolExecutor`,
-and :func:`run_jobs_dask` to a Dask cluster (a LocalCluster here, or any
-scheduler's address: docs/cluster.md).
+:func:`run_jobs` runs each as a process of its own (at most ``workers`` at a
+time, each dying with the compare: :mod:`.child`), so a job that crashes,
+even inside Drake, fails alone; :func:`run_jobs_dask` gives them to a Dask
+cluster (a LocalCluster here, or any scheduler's address: docs/cluster.md).
+One compare at a time writes OUT (its lock is held while the grid runs).
 
 OUT/jobs.json          the job list (schema ``drake-curio-jobs/1``)
 OUT/<job>/             each job's run directory (:mod:`.learning_run`)
@@ -19,15 +21,17 @@ OUT/report/            the report over every finished job (:mod:`.report`)
 
 from __future__ import annotations
 
-import concurrent.futures as futures
 import contextlib
 import dataclasses as dc
 import json
-import multiprocessing
+import os
+import signal
+import subprocess
+import sys
 import time
 from pathlib import Path
 
-from drake_curio.runner.files import RunFileError, locked, write_atomic
+from drake_curio.runner.files import RunFileError, locked, parse_json, write_atomic
 
 JOBS_SCHEMA = "drake-curio-jobs/1"
 JOBS_FILE = "jobs.json"
@@ -67,29 +71,35 @@ def job_list(experiment: str, algorithms, seeds, episodes: int, out: Path, mode:
 def write_jobs(out: Path, jobs: list[Job]) -> Path:
     """``OUT/jobs.json``.  A list that extends the stored one (more seeds or
     algorithms, every stored job unchanged) replaces it; a directory holding
-    any other list is refused.  OUT is locked while the list is checked and
-    written."""
+    any other list is refused.  The caller holds OUT's lock (:func:`comparing`)."""
     path = Path(out) / JOBS_FILE
-    with locked(out):
-        if path.exists():
-            stored = read_jobs(path)
-            dropped = [job.name for job in stored if job not in jobs]
-            if dropped:
-                raise ComparisonInUse(f"{out} holds a comparison with jobs this one would drop or change "
-                                      f"({', '.join(dropped[:3])}{', ...' if len(dropped) > 3 else ''}); "
-                                      f"ask for the same grid or a larger one, or choose another --out")
-            if stored == jobs:
-                return path
-        document = {"schema": JOBS_SCHEMA, "jobs": [dc.asdict(job) | {"argv": list(job.argv)} for job in jobs]}
-        write_atomic(path, json.dumps(document, indent=1) + "\n")
+    if path.exists():
+        stored = read_jobs(path)
+        dropped = [job.name for job in stored if job not in jobs]
+        if dropped:
+            raise ComparisonInUse(f"{out} holds a comparison with jobs this one would drop or change "
+                                  f"({', '.join(dropped[:3])}{', ...' if len(dropped) > 3 else ''}); "
+                                  f"ask for the same grid or a larger one, or choose another --out")
+        if stored == jobs:
+            return path
+    document = {"schema": JOBS_SCHEMA, "jobs": [dc.asdict(job) | {"argv": list(job.argv)} for job in jobs]}
+    write_atomic(path, json.dumps(document, indent=1) + "\n")
     return path
+
+
+def comparing(out: Path):
+    """OUT's lock, held by one compare while it plans, runs and reports; a
+    second compare into OUT is refused at once (RunDirectoryInUse)."""
+    return locked(out, busy=f"{out} is being written by another compare; wait for it to end, or choose another --out")
 
 
 def read_jobs(path: Path) -> list[Job]:
     try:
-        document = json.loads(Path(path).read_text())
+        document = parse_json(Path(path).read_text(encoding="utf-8"))
         assert document["schema"] == JOBS_SCHEMA
-        return [Job(j["name"], tuple(j["argv"]), j["out"]) for j in document["jobs"]]
+        jobs = [Job(j["name"], tuple(j["argv"]), j["out"]) for j in document["jobs"]]
+        assert all(isinstance(a, str) for job in jobs for a in (job.name, job.out, *job.argv)) and all(j.argv for j in jobs)
+        return jobs
     except (OSError, ValueError, KeyError, TypeError, AssertionError):
         raise RunFileError(f"{path} is not a job list of this version ({JOBS_SCHEMA})") from None
 
@@ -98,13 +108,27 @@ def read_jobs(path: Path) -> list[Job]:
 class JobResult:
     job: Job
     code: int
+    """The job's exit status; negative: the signal that ended it."""
     seconds: float
     last_line: str
+    log: Path | None = None
+    """The job's terminal output."""
+
+    @property
+    def state(self) -> str:
+        if self.code == 0:
+            return "done"
+        how = f"signal {signal.Signals(-self.code).name}" if self.code < 0 and -self.code in _SIGNALS else f"exit {self.code}"
+        return f"FAILED ({how}): {self.last_line} [log: {self.log}]"
+
+
+_SIGNALS = {s.value for s in signal.Signals}
 
 
 def run_job(job: Job, log_dir: Path) -> JobResult:
-    """Run one job's command in this process, its output appended to
-    ``log_dir/<name>.txt``."""
+    """Run one job's command in this process (a Dask worker's), its output
+    appended to ``log_dir/<name>.txt``; any exception or exit of the job,
+    SystemExit included, is its result, not the worker's."""
     from drake_curio.cli import main
 
     log_dir.mkdir(parents=True, exist_ok=True)
@@ -113,23 +137,64 @@ def run_job(job: Job, log_dir: Path) -> JobResult:
     with open(log, "a", encoding="utf-8") as file, contextlib.redirect_stdout(file), contextlib.redirect_stderr(file):
         try:
             code = main(list(job.argv[1:]))
+        except SystemExit as exit:
+            code = exit.code if isinstance(exit.code, int) else 1
+            print(f"SystemExit: {exit.code}")
         except Exception as error:  # a failed job is reported, the others go on
             print(f"{type(error).__name__}: {error}")
             code = 1
-    lines = log.read_text(encoding="utf-8").strip().splitlines()
-    return JobResult(job, code, time.perf_counter() - began, lines[-1] if lines else "")
+    return JobResult(job, code, time.perf_counter() - began, _last_line(log), log)
 
 
-def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None) -> list[JobResult]:
-    """Every job in ``workers`` processes (spawned, each imports Drake once);
-    ``done(result, finished, total)`` is called as each ends."""
-    context = multiprocessing.get_context("spawn")
-    with futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        pending = {pool.submit(run_job, job, Path(log_dir)): job for job in jobs}
-        return _gather(futures.as_completed(pending), pending, jobs, done)
+def _last_line(log: Path) -> str:
+    lines = log.read_text(encoding="utf-8", errors="replace").strip().splitlines()
+    return lines[-1][:300] if lines else ""
 
 
-def _gather(completed, pending: dict, jobs: list[Job], done) -> list[JobResult]:
+def command(argv) -> list[str]:
+    """A job's command as this machine runs it: ``drake-curio`` is this
+    interpreter's (the installed script need not be on the PATH)."""
+    argv = list(argv)
+    return [sys.executable, "-m", "drake_curio.cli", *argv[1:]] if argv[0] == "drake-curio" else argv
+
+
+def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None, poll: float = 0.05) -> list[JobResult]:
+    """Every job as a process of its own, at most ``workers`` at a time,
+    its output appended to ``log_dir/<name>.txt``; ``done(result, finished,
+    total)`` is called as each ends.  A job that fails or crashes (a signal)
+    is its result; the others go on.  Each job dies with this process
+    (:mod:`.child`), and jobs still running when this returns early (an
+    interrupt) are killed."""
+    log_dir = Path(log_dir)
+    log_dir.mkdir(parents=True, exist_ok=True)
+    waiting, running, results = list(jobs), {}, []
+    try:
+        while waiting or running:
+            while waiting and len(running) < workers:
+                job = waiting.pop(0)
+                log = log_dir / f"{job.name}.txt"
+                with open(log, "ab") as output:  # the child holds its own descriptor
+                    process = subprocess.Popen([sys.executable, "-m", "drake_curio.runner.child", str(os.getpid()),
+                                                *command(job.argv)], stdout=output, stderr=subprocess.STDOUT,
+                                               stdin=subprocess.DEVNULL)
+                running[process] = (job, time.perf_counter(), log)
+            ended = [process for process in running if process.poll() is not None]
+            if not ended:
+                time.sleep(poll)
+            for process in ended:
+                job, began, log = running.pop(process)
+                results.append(JobResult(job, process.returncode, time.perf_counter() - began, _last_line(log), log))
+                if done:
+                    done(results[-1], len(results), len(jobs))
+    finally:
+        for process in running:
+            process.kill()
+            process.wait()
+    order = {job.name: i for i, job in enumerate(jobs)}
+    return sorted(results, key=lambda r: order[r.job.name])
+
+
+def _gather(completed, pending: dict, jobs: list[Job], done, log_dir: Path) -> list[JobResult]:
     """The results of ``pending`` futures (future -> job) as ``completed``
     yields them, ``done`` called as each ends, in the order of ``jobs``.  A
     future whose worker died (killed, out of memory, lost more often than
@@ -139,7 +204,9 @@ def _gather(completed, pending: dict, jobs: list[Job], done) -> list[JobResult]:
         try:
             results.append(future.result())
         except Exception as error:
-            results.append(JobResult(pending[future], -1, 0.0, f"worker lost ({type(error).__name__}: {error})"))
+            job = pending[future]
+            results.append(JobResult(job, 1, 0.0, f"worker lost ({type(error).__name__}: {error})",
+                                     Path(log_dir) / f"{job.name}.txt"))
         if done:
             done(results[-1], len(results), len(jobs))
     order = {job.name: i for i, job in enumerate(jobs)}
@@ -175,4 +242,4 @@ def run_jobs_dask(jobs: list[Job], workers: int, log_dir: Path, done=None, sched
                 raise ExecutorUnavailable(f"no Dask scheduler at {scheduler} ({type(error).__name__}: {error})") from None
         submitted = {client.submit(run_job, job, Path(log_dir).resolve(), key=f"drake-curio-{job.name}-{id(jobs)}",
                                    pure=False, retries=retries): job for job in jobs}
-        return _gather(as_completed(submitted), submitted, jobs, done)
+        return _gather(as_completed(submitted), submitted, jobs, done, log_dir)

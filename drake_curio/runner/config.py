@@ -9,8 +9,10 @@ ranges.  Any mistake is a :class:`ConfigError` with one line naming the key.
 from __future__ import annotations
 
 import dataclasses as dc
-import json
+import math
 from pathlib import Path
+
+from drake_curio.runner.files import parse_json
 
 
 class ConfigError(ValueError):
@@ -42,34 +44,50 @@ def _like(default, value, where: str):
         return from_mapping(type(default), value, where)
     if isinstance(default, bool):
         if not isinstance(value, bool):
-            raise ConfigError(f"{where} must be true or false, not {value!r}")
+            raise ConfigError(f"{where} must be true or false, not {_short(value)}")
         return value
     if isinstance(default, int):
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"{where} must be an integer, not {value!r}")
+            raise ConfigError(f"{where} must be an integer, not {_short(value)}")
+        if abs(value) > MAX_INTEGER:
+            raise ConfigError(f"{where} must be at most {MAX_INTEGER} in size, not {_short(value)}")
         return value
     if isinstance(default, float):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"{where} must be a number, not {value!r}")
+            raise ConfigError(f"{where} must be a number, not {_short(value)}")
+        if isinstance(value, int) and abs(value) > MAX_INTEGER or not math.isfinite(value):
+            raise ConfigError(f"{where} must be a finite number, not {_short(value)}")
         return float(value)
     if isinstance(default, str):
         if not isinstance(value, str):
-            raise ConfigError(f"{where} must be a string, not {value!r}")
+            raise ConfigError(f"{where} must be a string, not {_short(value)}")
         return value
     if isinstance(default, tuple):
         if isinstance(value, dict) and default and isinstance(default[0], tuple):
             value = list(value.items())  # {"name": x} for a tuple of (name, x) pairs
         if not isinstance(value, (list, tuple)):
-            raise ConfigError(f"{where} must be a list, not {value!r}")
+            raise ConfigError(f"{where} must be a list, not {_short(value)}")
         if default and isinstance(default[0], tuple):
             return tuple(tuple(_like(d, v, where) for d, v in zip(default[0], _pair(item, where))) for item in value)
         return tuple(_like(default[0] if default else value_item, value_item, where) for value_item in value)
     return value
 
 
+MAX_INTEGER = 2**63 - 1
+"""No parameter is a number beyond a 64-bit integer, and none is infinite or
+NaN: such values overflow, allocate without end, or make every comparison
+false (each configuration's own ranges come after)."""
+
+
+def _short(value) -> str:
+    """A value for a one-line message: at most 60 characters of its repr."""
+    text = repr(value) if not isinstance(value, int) or abs(value) < 10**50 else f"an integer of {len(str(abs(value)))} digits"
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
 def _pair(item, where):
     if not isinstance(item, (list, tuple)) or len(item) != 2:
-        raise ConfigError(f"{where}: every entry must be a [name, value] pair, not {item!r}")
+        raise ConfigError(f"{where}: every entry must be a [name, value] pair, not {_short(item)}")
     return item
 
 
@@ -77,10 +95,10 @@ def read_json(path: Path, what: str) -> dict:
     """A JSON object from ``path``; a ConfigError if it is not one."""
     path = Path(path)
     try:
-        value = json.loads(path.read_text(encoding="utf-8"))
+        value = parse_json(path.read_text(encoding="utf-8"))
     except OSError as error:
         raise ConfigError(f"cannot read {what} {path}: {error.strerror}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+    except ValueError as error:  # bad syntax or encoding, an integer of thousands of digits, deep nesting
         raise ConfigError(f"{what} {path} is not valid JSON ({error})") from None
     if not isinstance(value, dict):
         raise ConfigError(f"{what} {path} must hold a JSON object, not {type(value).__name__}")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import dataclasses as dc
 import fcntl
 import json
 import os
@@ -25,37 +26,59 @@ class RunDirectoryInUse(RunFileError):
 
 
 @contextlib.contextmanager
-def locked(directory: Path):
+def locked(directory: Path, busy: str | None = None):
     """Hold an exclusive advisory lock (flock) on ``directory``/.lock while
     writing a run, so two processes never write one directory; the second
-    gets :class:`RunDirectoryInUse` at once.  The lock goes with the process."""
+    gets :class:`RunDirectoryInUse` at once (``busy``: its message).  The
+    lock goes with the process."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     with open(directory / LOCK_FILE, "a") as handle:
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise RunDirectoryInUse(f"{directory} is being written by another process") from None
+            raise RunDirectoryInUse(busy or f"{directory} is being written by another process") from None
         try:
             yield
         finally:
             fcntl.flock(handle, fcntl.LOCK_UN)
 
 
+def parse_json(text: str | bytes):
+    """``json.loads``, with every unreadable document a ValueError: a syntax
+    error, an integer of more digits than Python converts, and a document
+    nested too deeply to parse (a RecursionError otherwise)."""
+    try:
+        return json.loads(text)
+    except RecursionError:
+        raise ValueError("nested too deeply to read") from None
+
+
 class EpisodeLog:
     """``episodes.jsonl``: one JSON object per line, appended and flushed (and
     fsynced) as each episode ends, so a killed run loses at most the episode
-    in flight.  Opening never truncates."""
+    in flight.  Opening never truncates; :meth:`cut` does, when a run that
+    is known to continue drops the torn line of a kill."""
 
     def __init__(self, path: Path):
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._file = open(self.path, "a", encoding="utf-8")
+        self._file = open(self.path, "ab")
 
-    def append(self, record: dict) -> None:
-        self._file.write(json.dumps(record, separators=(",", ":")) + "\n")
-        self._file.flush()
-        os.fsync(self._file.fileno())
+    def append(self, record: dict) -> bytes:
+        """Append one record; the bytes written (its line)."""
+        line = (json.dumps(record, separators=(",", ":")) + "\n").encode()
+        try:
+            self._file.write(line)
+            self._file.flush()
+            os.fsync(self._file.fileno())
+        except OSError as error:  # a full disk: name the file
+            raise OSError(error.errno, error.strerror, str(self.path)) from None
+        return line
+
+    def cut(self, size: int) -> None:
+        """Truncate the file to ``size`` bytes (appending goes on there)."""
+        os.ftruncate(self._file.fileno(), size)
 
     def close(self) -> None:
         self._file.close()
@@ -67,39 +90,55 @@ class EpisodeLog:
         self.close()
 
 
-def read_episodes(path: Path) -> list[dict]:
-    """The records of an episode log; a torn last line (a run killed while
-    writing) is ignored."""
-    records = []
-    with open(path, encoding="utf-8") as file:
-        for line in file:
-            try:
-                records.append(json.loads(line))
-            except json.JSONDecodeError:
-                break
-    return records
+@dc.dataclass
+class LogContents:
+    """An episode log as read, nothing changed: its complete records, the byte
+    offset where each record's line ends, and the file's bytes (beyond
+    ``ends[-1]``: a torn last line, the execution in flight at a kill)."""
+
+    records: list[dict]
+    ends: list[int]
+    data: bytes
+
+    def covered(self, lines: int) -> bytes:
+        """The bytes of the first ``lines`` lines."""
+        return self.data[:self.ends[lines - 1]] if lines else b""
+
+    def line(self, index: int) -> bytes:
+        return self.data[(self.ends[index - 1] if index else 0):self.ends[index]]
+
+    @property
+    def complete(self) -> int:
+        """The bytes of the complete lines."""
+        return self.ends[-1] if self.ends else 0
 
 
-def repair_log(path: Path) -> list[dict]:
-    """The records of an episode log about to be continued, with a torn last
-    line (the episode in flight when a run was killed) cut off the file, so
-    appending goes on at a line boundary.  A bad line before the last is not
-    a kill but damage: a RunFileError names it and the file is left as it is."""
+def scan_log(path: Path) -> LogContents:
+    """The episode log at ``path``, read and checked, changing nothing.  A
+    last line without its line end or not JSON is the torn line of a kill
+    (left out); a bad line before the last is damage: a RunFileError names
+    it."""
     path = Path(path)
-    records, good_bytes = [], 0
-    with open(path, "rb") as file:
-        lines = file.readlines()
+    data = path.read_bytes()
+    records, ends, offset = [], [], 0
+    lines = data.splitlines(keepends=True)
     for number, line in enumerate(lines, start=1):
         try:
             if not line.endswith(b"\n"):
                 raise ValueError("no line end")
-            records.append(json.loads(line))
+            record = parse_json(line)
+            if not isinstance(record, dict):
+                raise ValueError("not a record")
         except ValueError:
             if number < len(lines):
                 raise RunFileError(f"{path} line {number} is damaged (not a JSON record)") from None
             break
-        good_bytes += len(line)
-    if good_bytes < path.stat().st_size:
-        with open(path, "r+b") as file:
-            file.truncate(good_bytes)
-    return records
+        offset += len(line)
+        records.append(record)
+        ends.append(offset)
+    return LogContents(records, ends, data)
+
+
+def read_episodes(path: Path) -> list[dict]:
+    """The complete records of an episode log (a torn last line ignored)."""
+    return scan_log(path).records

@@ -29,6 +29,7 @@ carry it.
 from __future__ import annotations
 
 import dataclasses as dc
+import hashlib
 import json
 import subprocess
 import time
@@ -44,7 +45,8 @@ from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner import seeds
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
 from drake_curio.runner.config import ConfigError, read_json
-from drake_curio.runner.files import EPISODES_FILE, EpisodeLog, RunDirectoryInUse, locked, repair_log, write_atomic
+from drake_curio.runner.files import (EPISODES_FILE, EpisodeLog, LogContents, RunDirectoryInUse, RunFileError, locked,
+                                      parse_json, scan_log, write_atomic)
 
 CONFIG_FILE = "config.json"
 EVALUATION_FILE = "evaluation.csv"
@@ -145,47 +147,54 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
         raise RunDirectoryInUse(f"{out} already holds this run; add --resume to continue it, or choose another --out")
 
     run = (Stepwise if experiment.style == "stepwise" else Episodic)(experiment, world_config, learner_config)
+    columns = ["episode", *run.columns]
     key = fingerprint(config)
     done, reached, rows = 0, 0, []
+    logged = scan_log(log_path) if stored is not None and log_path.exists() else LogContents([], [], b"")
+    _check_length(logged, episodes, log_path)
     if stored is not None and checkpoint_path.exists():
         meta, arrays = read_checkpoint(checkpoint_path, key)
         try:
             run.restore(meta, arrays)
             done, reached, rows = int(meta["episodes_done"]), int(meta["reached"]), list(meta["evaluation"])
-        except (KeyError, TypeError, ValueError) as error:
+            if meta["evaluation_columns"] != columns:
+                raise ValueError(f"its evaluation has the columns {meta['evaluation_columns']}, this run {columns}")
+        except (KeyError, TypeError, ValueError, IndexError, AttributeError) as error:
             raise CheckpointError(f"{checkpoint_path} does not fit this run ({type(error).__name__}: {error})") from None
-    logged = repair_log(log_path) if stored is not None and log_path.exists() else []
-    if len(logged) < done:
-        raise CheckpointError(f"{checkpoint_path} is at execution {done} but {log_path} holds {len(logged)}")
+        check_covered(logged, meta, log_path, checkpoint_path)
     if stored is None:
         provenance = {"version": getattr(drake_curio, "__version__", None), "commit": COMMIT}
         write_atomic(out / CONFIG_FILE, json.dumps({**config, **provenance}, indent=1) + "\n")
-
-    columns = ["episode", *run.columns]
 
     def evaluate(n):
         errors = run.evaluate(n)
         rows.append([n] + [errors[c] for c in columns[1:]])
 
     def write_evaluation():
-        lines = [",".join(columns)] + [",".join([str(r[0])] + [f"{v:.6f}" for v in r[1:]]) for r in rows]
-        write_atomic(out / EVALUATION_FILE, "\n".join(lines) + "\n")
+        write_atomic(out / EVALUATION_FILE, evaluation_text(columns, rows))
+
+    # The log up to here is the checkpoint's (checked); its digest goes on
+    # with every line, so each checkpoint covers the lines before it.
+    covered = log_digest(logged.records[:done])
+    size = len(logged.covered(done))
 
     def checkpoint(n):
         values, arrays = run.state()
-        meta = {"fingerprint": key, "episodes_done": n, "reached": reached, "evaluation": rows, **values}
+        meta = {"fingerprint": key, "episodes_done": n, "reached": reached, "evaluation": rows,
+                "evaluation_columns": columns, "log_sha256": covered.hexdigest(), **values}
         write_checkpoint(checkpoint_path, meta, arrays)
 
     # Executions already in the log are executed again and checked, and nothing
-    # is written until the first new one: a log that does not replay is
-    # refused with the directory as it was.
-    replay_until = min(len(logged), episodes)
+    # is written (nor the torn line of a kill cut) until the first new one: a
+    # log that does not replay is refused with the directory as it was.
+    replay_until = min(len(logged.records), episodes)
     origin = f"the checkpoint at execution {done}" if done else "the start (no checkpoint yet)"
     if done == 0:
         evaluate(0)
         if replay_until == 0:
             write_evaluation()
-    records = list(logged[:done])
+    records = list(logged.records[:done])
+    torn = len(logged.data) > logged.complete  # the line in flight at a kill, cut once the run is known to go on
     start = time.perf_counter()
     with EpisodeLog(log_path) as log:
         for episode in range(done, episodes):
@@ -194,9 +203,16 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
             records.append(record)
             new = episode >= replay_until
             if new:
-                log.append(record)
+                if torn:
+                    log.cut(size)
+                    torn = False
+                line = log.append(record)
+                covered.update(_digested(parse_json(line)))
             else:
-                _check_replay(logged[episode], record, log_path, episode, origin)
+                _check_replay(logged.records[episode], record, log_path, episode, origin)
+                line = logged.line(episode)
+                covered.update(_digested(logged.records[episode]))
+            size += len(line)
             n = episode + 1
             if n % eval_every == 0 or n == episodes:
                 evaluate(n)
@@ -206,9 +222,13 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
                 checkpoint(n)
             if progress:
                 progress(n, episodes)
+        if torn:
+            log.cut(size)
     if done < replay_until == episodes:  # the whole rest was replayed: its files are written now
         write_evaluation()
         checkpoint(episodes)
+    if _text(out / EVALUATION_FILE) != evaluation_text(columns, rows):  # deleted or edited: restored
+        write_evaluation()
     seconds = time.perf_counter() - start
     figures = experiment.run_figures(records, world_config, out, learner_config.algorithm)
     files = [out / CONFIG_FILE, log_path, out / EVALUATION_FILE, checkpoint_path, *figures]
@@ -217,6 +237,100 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
                               dict(Counter(str(r.get("strategy")) for r in records)),
                               dict(Counter(str(r.get("task_space")) for r in records)),
                               resumed_at=done if stored is not None else None)
+
+
+def evaluation_text(columns: list[str], rows: list[list]) -> str:
+    """evaluation.csv of ``rows`` (the checkpoint holds the rows, so a
+    finished run's file is restored from it and checked against it)."""
+    lines = [",".join(columns)] + [",".join([str(r[0])] + [f"{v:.6f}" for v in r[1:]]) for r in rows]
+    return "\n".join(lines) + "\n"
+
+
+def _text(path: Path) -> str | None:
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
+def _check_length(logged: LogContents, episodes: int, log_path: Path) -> None:
+    if len(logged.records) > episodes:
+        raise RunFileError(f"{log_path} holds {len(logged.records)} executions but the run has {episodes}; "
+                           f"lines after {episodes} do not belong to it")
+
+
+def _digested(record: dict) -> bytes:
+    """A log record as its digest reads it: compact JSON without the
+    wall-clock seconds, so equal runs have equal checkpoints."""
+    return json.dumps({k: v for k, v in record.items() if k != "wall_seconds"}, separators=(",", ":")).encode() + b"\n"
+
+
+def log_digest(records: list[dict]):
+    """The SHA-256 (a running ``hashlib`` object) of ``records`` as the checkpoint covers them."""
+    digest = hashlib.sha256()
+    for record in records:
+        digest.update(_digested(record))
+    return digest
+
+
+def check_covered(logged: LogContents, meta: dict, log_path: Path, checkpoint_path: Path) -> None:
+    """Refuse a log whose lines before the checkpoint are not those the
+    checkpoint was written after (their SHA-256 is in it)."""
+    lines = int(meta["episodes_done"])
+    digest = meta.get("log_sha256")
+    if not isinstance(digest, str):
+        raise CheckpointError(f"{checkpoint_path} does not record the log it covers")
+    if len(logged.records) < lines or log_digest(logged.records[:lines]).hexdigest() != digest:
+        raise CheckpointError(f"{log_path} lines 1-{lines} are not the executions {checkpoint_path} was written "
+                              f"after (edited, cut, or another run's log)")
+
+
+@dc.dataclass
+class FinishedRun:
+    """A finished run directory as :func:`read_finished_run` checked it."""
+
+    config: dict
+    """config.json, provenance included."""
+    records: list[dict]
+    evaluation: dict[str, np.ndarray]
+    """evaluation.csv by column."""
+    meta: dict
+    """The final checkpoint's values (the learner's state among them)."""
+
+
+def read_finished_run(directory: Path) -> FinishedRun:
+    """A run directory whose every execution is logged and evaluated, with
+    each file what the final checkpoint says it is: the log's SHA-256 and
+    evaluation.csv's rows.  Anything else is a RunFileError (one line)."""
+    directory = Path(directory)
+    log_path, checkpoint_path = directory / EPISODES_FILE, directory / CHECKPOINT_FILE
+    config = read_json(directory / CONFIG_FILE, "run configuration")
+    try:
+        episodes = int(config["episodes"])
+        key = fingerprint({k: config[k] for k in RUN_KEYS})
+    except (KeyError, TypeError, ValueError) as error:
+        raise RunFileError(f"{directory / CONFIG_FILE} is not a run configuration ({type(error).__name__}: {error})") from None
+    try:
+        logged = scan_log(log_path)
+    except OSError as error:
+        raise RunFileError(f"{log_path} cannot be read ({error.strerror})") from None
+    _check_length(logged, episodes, log_path)
+    meta = read_checkpoint(checkpoint_path, key)[0] if checkpoint_path.exists() else {}
+    if meta.get("episodes_done") != episodes:
+        at = f"checkpoint at execution {meta['episodes_done']}" if meta else "no checkpoint yet"
+        raise RunFileError(f"{directory} is not a finished run ({len(logged.records)} of {episodes} executions "
+                           f"logged, {at}); continue it with --resume")
+    check_covered(logged, meta, log_path, checkpoint_path)
+    if len(logged.data) > logged.complete:
+        raise RunFileError(f"{log_path} ends in a torn line after the run's last execution; "
+                           f"`drake-curio run ... --resume` on the run cuts it")
+    columns, rows = meta["evaluation_columns"], meta["evaluation"]
+    if _text(directory / EVALUATION_FILE) != evaluation_text(columns, rows):
+        raise RunFileError(f"{directory / EVALUATION_FILE} is not the evaluation its checkpoint holds (deleted or "
+                           f"edited); `drake-curio run ... --resume` on the run restores it")
+    evaluation = {column: np.array([float(f"{row[i]:.6f}") if i else row[i] for row in rows])
+                  for i, column in enumerate(columns)}
+    return FinishedRun(config, logged.records, evaluation, meta)
 
 
 class Episodic:

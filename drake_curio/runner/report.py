@@ -11,7 +11,6 @@ figures (:meth:`~drake_curio.experiments.base.Experiment.report_figures`)."""
 from __future__ import annotations
 
 import base64
-import csv
 import html
 from collections import defaultdict
 from pathlib import Path
@@ -19,41 +18,27 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.figures import plt, save
-from drake_curio.runner.config import ConfigError, read_json
-from drake_curio.runner.files import RunFileError, read_episodes, write_atomic
 from drake_curio.learning.interest import RegionTree
 from drake_curio.learning.strategies import PRESETS
-from drake_curio.runner.checkpoint import CHECKPOINT_FILE, fingerprint, read_checkpoint
-from drake_curio.runner.learning_run import CONFIG_FILE, EVALUATION_FILE, RUN_KEYS
-from drake_curio.runner.files import EPISODES_FILE
+from drake_curio.runner.files import RunFileError, write_atomic
+from drake_curio.runner.learning_run import read_finished_run
 
 
 def load_run(directory: Path) -> dict:
-    """A finished run directory of ``drake-curio run --algorithm`` (every
-    execution logged and evaluated, the checkpoint at the last execution);
-    a RunFileError (one line) for anything else."""
-    directory = Path(directory)
+    """A finished run directory of ``drake-curio run --algorithm``, each of its
+    files checked against its final checkpoint
+    (:func:`~drake_curio.runner.learning_run.read_finished_run`); a
+    RunFileError (one line) for anything else."""
+    run = read_finished_run(directory)
     try:
-        config = read_json(directory / CONFIG_FILE, "run configuration")
-        algorithm, episodes = config["learner"]["algorithm"], int(config["episodes"])
-        with open(directory / EVALUATION_FILE, encoding="utf-8") as file:
-            rows = list(csv.DictReader(file))
-        evaluation = {key: np.array([float(row[key]) for row in rows]) for key in rows[0]}
-        records = read_episodes(directory / EPISODES_FILE)
-        learner = config["learner"]
+        learner = run.config["learner"]
         window, costs = int(learner.get("window", 0)), dict(map(tuple, learner.get("costs", ())))
-        key = fingerprint({k: config[k] for k in RUN_KEYS})
-    except (ConfigError, OSError, KeyError, TypeError, ValueError, IndexError) as error:
+        trees = run.meta["learner"].get("trees", {})
+        algorithm = learner["algorithm"]
+    except (KeyError, TypeError, ValueError, AttributeError) as error:
         raise RunFileError(f"{directory} is not a readable run directory ({type(error).__name__}: {error})") from None
-    if len(records) != episodes or evaluation["episode"][-1] != episodes:
-        raise RunFileError(f"{directory} is not a finished run ({len(records)} of {episodes} executions logged, "
-                           f"evaluated up to {int(evaluation['episode'][-1])}); continue it with --resume")
-    meta, _ = read_checkpoint(directory / CHECKPOINT_FILE, key)
-    if meta.get("episodes_done") != episodes:
-        raise RunFileError(f"{directory} is not a finished run (checkpoint at execution {meta.get('episodes_done')} "
-                           f"of {episodes}); continue it with --resume")
-    return {"dir": directory, "config": config, "evaluation": evaluation, "episodes": records,
-            "experiment": config["experiment"], "algorithm": algorithm, "trees": meta["learner"].get("trees", {}),
+    return {"dir": Path(directory), "config": run.config, "evaluation": run.evaluation, "episodes": run.records,
+            "experiment": run.config["experiment"], "algorithm": algorithm, "trees": trees,
             "window": window, "costs": costs}
 
 

@@ -116,12 +116,12 @@ def test_a_corrupt_or_foreign_checkpoint_is_refused_and_nothing_is_written(case,
     checkpoint = out / "checkpoint.npz"
     checkpoint.write_bytes(checkpoint.read_bytes()[: checkpoint.stat().st_size // 2])  # a truncated file
     before = snapshot(out)
-    with pytest.raises(CheckpointError, match="checkpoint.npz is not a readable checkpoint"):
+    with pytest.raises(CheckpointError, match="checkpoint.npz is not a checkpoint of this version .no checksum"):
         run(case, out, resume=True)
     write_checkpoint(checkpoint, {"fingerprint": "0" * 64}, {"x": np.zeros(2)})
     with pytest.raises(CheckpointError, match="belongs to another configuration"):
         run(case, out, resume=True)
-    np.savez(checkpoint, meta=np.frombuffer(json.dumps({"schema": "other/9"}).encode(), dtype=np.uint8))
+    write_checkpoint(checkpoint, {"schema": "other/9"}, {})
     with pytest.raises(CheckpointError, match=f"schema 'other/9'; this version reads '{SCHEMA}'"):
         run(case, out, resume=True)
     assert {k: v for k, v in snapshot(out).items() if k != "checkpoint.npz"} == \
