@@ -139,7 +139,8 @@ def run_job(job: Job, log_dir: Path) -> JobResult:
             code = main(list(job.argv[1:]))
         except SystemExit as exit:
             code = exit.code if isinstance(exit.code, int) else 1
-            print(f"SystemExit: {exit.code}")
+            if not isinstance(exit.code, int):
+                print(exit.code)  # sys.exit("message")
         except Exception as error:  # a failed job is reported, the others go on
             print(f"{type(error).__name__}: {error}")
             code = 1
