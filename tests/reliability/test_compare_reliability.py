@@ -9,7 +9,6 @@ from pathlib import Path
 
 from drake_curio.cli import main
 from drake_curio.runner.compare import Job, run_job, run_jobs
-from arm_runs import one_line_refusal
 
 
 def compare_argv(out, episodes=4000):
