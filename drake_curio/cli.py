@@ -297,9 +297,9 @@ def _integer(minimum: int, maximum: int | None = None):
         except ValueError:
             raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
         if value < minimum:
-            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {text}")
+            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {text.strip()}")
         if maximum is not None and value > maximum:
-            raise argparse.ArgumentTypeError(f"must be <= {maximum}, got {text}")
+            raise argparse.ArgumentTypeError(f"must be <= {maximum}, got {text.strip()}")
         return value
 
     return parse
@@ -321,7 +321,7 @@ class _Parser(argparse.ArgumentParser):
     """argparse with every refusal on one line (``--help`` prints the usage)."""
 
     def error(self, message: str):
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {' '.join(message.split())}\n")
 
 
 class _Progress:
