@@ -7,6 +7,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 from drake_curio.cli import main
 from drake_curio.runner.compare import Job, run_job, run_jobs
 
@@ -45,9 +47,14 @@ def logged(out: Path, job: str) -> int:
     return path.read_bytes().count(b"\n") if path.exists() else 0
 
 
-def test_a_compare_killed_leaves_no_job_behind_and_runs_again_at_once(tmp_path):
+@pytest.mark.parametrize("executor", ["local", "dask"])
+def test_a_compare_killed_leaves_no_job_behind_and_runs_again_at_once(tmp_path, executor):
+    """Local jobs die with the compare at once (PR_SET_PDEATHSIG) and the
+    compare run again right away continues the grid; Dask's workers notice
+    their parent's end within seconds."""
     out = tmp_path / "grid"
-    parent = subprocess.Popen(compare_argv(out), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    argv = compare_argv(out) + ["--executor", executor]
+    parent = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 120
     while min(logged(out, "random-goal-s0"), logged(out, "saggriac-s0")) < 50 and time.time() < deadline:
         assert parent.poll() is None
@@ -56,9 +63,14 @@ def test_a_compare_killed_leaves_no_job_behind_and_runs_again_at_once(tmp_path):
     assert len(jobs) >= 2
     os.kill(parent.pid, signal.SIGKILL)
     parent.wait()
-    time.sleep(0.5)
+    if executor == "local":
+        again = subprocess.run(argv, capture_output=True, text=True)  # at once
+    deadline = time.time() + 20
+    while [pid for pid in jobs if alive(pid)] and time.time() < deadline:
+        time.sleep(0.1)
     assert [pid for pid in jobs if alive(pid)] == []  # the jobs died with their compare
-    again = subprocess.run(compare_argv(out), capture_output=True, text=True)  # at once
+    if executor == "dask":
+        again = subprocess.run(argv, capture_output=True, text=True)
     assert again.returncode == 0, again.stdout + again.stderr
     assert "2 of 2 jobs finished" in again.stdout and (out / "report" / "report.html").exists()
     assert "continued from execution" in (out / "logs" / "saggriac-s0.txt").read_text()
