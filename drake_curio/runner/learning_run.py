@@ -231,6 +231,8 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
         write_evaluation()
     seconds = time.perf_counter() - start
     figures = experiment.run_figures(records, world_config, out, learner_config.algorithm)
+    for stray in out.glob(".*.tmp"):  # the atomic writer's, left by a kill mid-write (the directory is ours: locked)
+        stray.unlink(missing_ok=True)
     files = [out / CONFIG_FILE, log_path, out / EVALUATION_FILE, checkpoint_path, *figures]
     final = dict(zip(columns[1:], rows[-1][1:]))
     return LearningRunSummary(episodes, reached, seconds, final, files,

@@ -126,3 +126,11 @@ def test_an_unfinished_run_with_an_edited_covered_line_is_refused_and_left_as_it
     assert files(damaged) == before  # nor the torn line cut
     assert main(run_argv(killed) + ["--resume"]) == 0  # undamaged, the same run continues
     assert records(killed) == records(finished)
+
+
+def test_a_temporary_left_by_a_kill_mid_write_is_removed_when_the_run_continues(finished, tmp_path):
+    killed = killed_at(tmp_path / "killed", 45)
+    stray = killed / ".evaluation.csv.k1ll3d.tmp"  # a SIGKILL between the temporary's creation and its rename
+    stray.write_text("episode,half written")
+    assert main(run_argv(killed) + ["--resume"]) == 0
+    assert not stray.exists() and records(killed) == records(finished)
