@@ -8,14 +8,21 @@
 * Interest of a region for a strategy: competence progress over a sliding
   window of the zeta most recent goals attempted in it (seed 003 eq. 1, seed
   000 eq. 2 with the strategy cost kappa):
-  |sum of the older half - sum of the newer half| / (zeta kappa).
+  |sum of the older half - sum of the newer half| / (zeta kappa), divided by
+  zeta also while the region holds fewer than zeta goals, as eq. 1 is
+  written (a young region is not worth more for being young).  The interest
+  of a whole task space for a strategy (:meth:`RegionTree.interest`) is the
+  same over the space's most recent goals of that strategy.
 * :class:`RegionTree`: a partition of a space into regions that split when
   they hold more than ``max_goals`` entries, along the cut of best quality
   under a split rule (:data:`SPLIT_RULES`).  SAGG-RIAC's rule (seed 003 Sec.
   III-A.1, after Baranes and Oudeyer, its ref. [25]) is the default: the cut
   maximising the difference in interest between the two children, weighted
   by their sizes.  Another rule (IAC's variance split, seed 004) is a
-  function of the same signature added to :data:`SPLIT_RULES`.
+  function of the same signature added to :data:`SPLIT_RULES`.  No cut
+  makes a region narrower than ``min_width`` of the space along its axis
+  (the sources give no minimum; without one, leaves a few ten-thousandths
+  wide appear where goals cluster).
 """
 
 from __future__ import annotations
@@ -37,14 +44,14 @@ def competence(goal, reached) -> float:
 
 
 def progress(competences, window: int, cost: float = 1.0) -> float:
-    """Competence progress of the last ``window`` competences (seed 003 eq. 1,
-    seed 000 eq. 2); 0 with fewer than 2 values."""
+    """Competence progress of the last ``window`` competences, divided by the
+    window (seed 003 eq. 1, seed 000 eq. 2); 0 with fewer than 2 values."""
     recent = np.asarray(competences[-window:], dtype=float)
     half = len(recent) // 2
     if half == 0:
         return 0.0
     older, newer = recent[-2 * half : -half], recent[-half:]
-    return abs(older.sum() - newer.sum()) / (2 * half * cost)
+    return abs(older.sum() - newer.sum()) / (window * cost)
 
 
 @dc.dataclass
@@ -109,13 +116,17 @@ class RegionTree:
     the rule ``split_rule`` (module docstring)."""
 
     def __init__(self, dim: int, max_goals: int = 40, window: int = 20, cuts_per_dim: int = 9,
-                 split_rule: str = "competence-progress", lower=None, upper=None):
+                 split_rule: str = "competence-progress", lower=None, upper=None, min_width: float = 0.02):
         if max_goals < 4 or window < 2:
             raise ValueError(f"RegionTree: need max_goals >= 4 and window >= 2, got {max_goals}, {window}")
+        if not 0 <= min_width < 0.5:
+            raise ValueError(f"RegionTree: min_width={min_width}; must be in [0, 0.5) (a share of the space)")
         if split_rule not in SPLIT_RULES:
             raise ValueError(f"RegionTree: split_rule {split_rule!r}; known: {', '.join(SPLIT_RULES)}")
         self.dim, self.max_goals, self.window, self.cuts_per_dim = dim, max_goals, window, cuts_per_dim
-        self.split_rule = split_rule
+        self.split_rule, self.min_width = split_rule, min_width
+        self.history: dict[str, tuple[float, ...]] = {}
+        """Per strategy, the competences of its goals in this space in the order attempted."""
         lower = np.zeros(dim) if lower is None else np.asarray(lower, dtype=float)
         upper = np.ones(dim) if upper is None else np.asarray(upper, dtype=float)
         if lower.shape != (dim,) or upper.shape != (dim,) or not np.all(upper > lower):
@@ -139,11 +150,21 @@ class RegionTree:
             region = region.children[0] if goal[axis] < value else region.children[1]
         return region
 
+    def interest(self, strategy: str, window: int, cost: float = 1.0) -> float:
+        """The space's interest for ``strategy``: competence progress over its
+        ``window`` most recent goals here, whatever their regions."""
+        return progress(self.history.get(strategy, ())[-window:], window, cost)
+
+    def attempts(self, strategy: str) -> int:
+        """Goals of ``strategy`` attempted in this space."""
+        return len(self.history.get(strategy, ()))
+
     def add(self, goal, strategy: str, value: float) -> None:
         """Record the competence of one attempted goal; split its region if full."""
         goal = _frozen(goal)
         region = self.leaf(goal)
         region.goals = region.goals + ((goal, strategy, float(value)),)
+        self.history[strategy] = self.history.get(strategy, ()) + (float(value),)
         if len(region.goals) > self.max_goals:
             self._split(region)
 
@@ -151,8 +172,11 @@ class RegionTree:
         goals = np.array([g for g, _, _ in region.goals])
         quality = SPLIT_RULES[self.split_rule]
         best = None
+        narrowest = self.min_width * (self.root.upper - self.root.lower)
         for axis in range(self.dim):
             for value in np.linspace(region.lower[axis], region.upper[axis], self.cuts_per_dim + 2)[1:-1]:
+                if min(value - region.lower[axis], region.upper[axis] - value) < narrowest[axis]:
+                    continue
                 left = [entry for entry, g in zip(region.goals, goals) if g[axis] < value]
                 right = [entry for entry, g in zip(region.goals, goals) if g[axis] >= value]
                 if len(left) < 2 or len(right) < 2:
@@ -182,12 +206,15 @@ class RegionTree:
             return node
 
         return {"dim": self.dim, "max_goals": self.max_goals, "window": self.window,
-                "cuts_per_dim": self.cuts_per_dim, "split_rule": self.split_rule, "root": encode(self.root)}
+                "cuts_per_dim": self.cuts_per_dim, "split_rule": self.split_rule, "min_width": self.min_width,
+                "history": {strategy: list(values) for strategy, values in self.history.items()},
+                "root": encode(self.root)}
 
     @staticmethod
     def from_json(data: dict) -> "RegionTree":
         tree = RegionTree(data["dim"], data["max_goals"], data["window"], data["cuts_per_dim"],
-                          data.get("split_rule", "competence-progress"))
+                          data.get("split_rule", "competence-progress"), min_width=data.get("min_width", 0.0))
+        tree.history = {strategy: tuple(float(v) for v in values) for strategy, values in data.get("history", {}).items()}
 
         def decode(node) -> Region:
             region = Region(np.asarray(node["lower"]), np.asarray(node["upper"]))

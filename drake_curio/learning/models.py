@@ -11,6 +11,14 @@ optimisation (seed 003 Sec. III-B.2, used by seed 001's SAGG-RIAC strategy).
   ridge term so fewer neighbours than dimensions still give a model.
 * :func:`optimise_towards`: Nelder-Mead on the forward model inside a trust
   region of radius ``radius`` around the start policy.
+* :func:`trust_region_step`: the same problem with a hard trust region,
+  solved in closed form: the least-squares step of the linear model,
+  shortened onto the trust region's sphere by the Levenberg-Marquardt
+  parameter where it is longer (Nocedal and Wright, Numerical Optimization,
+  Sec. 4.3), coordinates that would leave the policy box held on its faces.
+* :func:`into_box`: a policy outside [0, 1]^dim reflected back into it;
+  Nelder-Mead evaluates every vertex at its reflection, so the policy it
+  returns is the one it minimised, not one clipped onto a face or corner.
 * :func:`nelder_mead`: the simplex method of Nelder and Mead (1965) with the
   standard coefficients (reflection 1, expansion 2, contraction 1/2, shrink
   1/2), step for step the algorithm of scipy.optimize's "Nelder-Mead" with
@@ -56,29 +64,88 @@ class LocalLinearModel:
 
 
 def optimise_towards(model: LocalLinearModel, goal, radius: float = 0.05, maxfev: int = 150) -> np.ndarray:
-    """The policy near ``model.centre`` whose predicted outcome is closest to
-    ``goal``: Nelder-Mead on ||M(theta) - goal||^2 plus a penalty outside the
-    trust region and outside [0, 1]^dim; the result is clipped into [0, 1]."""
+    """The policy in [0, 1]^dim near ``model.centre`` whose predicted outcome
+    is closest to ``goal``: Nelder-Mead on ||M(theta) - goal||^2 plus a
+    penalty 10 (||theta - centre|| - radius)^2 outside the trust region,
+    every point evaluated at its reflection into the box (:func:`into_box`),
+    which is also what is returned: the policy executed is the one whose
+    value was minimised, never a clipped one."""
     centre = model.centre
     slope = model.coefficients[:-1]
     offset = model.coefficients[-1] - np.asarray(goal, dtype=float)
 
     def objective(theta):
         # Evaluated ~maxfev times per execution: kept to a few array operations.
+        if theta.min() < 0.0 or theta.max() > 1.0:
+            theta = into_box(theta)
         step = theta - centre
         error = step @ slope + offset
         value = float(error @ error)
         outside = math.sqrt(float(step @ step)) - radius
         if outside > 0.0:
             value += 10.0 * outside * outside
-        excess = np.abs(theta - 0.5)
-        if excess.max() > 0.5:
-            beyond = float(np.sum(excess[excess > 0.5] - 0.5))
-            value += 10.0 * beyond * beyond
         return value
 
     simplex = np.vstack([centre, centre + np.eye(len(centre)) * radius / 2])
-    return np.clip(nelder_mead(objective, simplex, maxfev, xatol=1e-4, fatol=1e-8), 0.0, 1.0)
+    return into_box(nelder_mead(objective, simplex, maxfev, xatol=1e-4, fatol=1e-8))
+
+
+def into_box(theta) -> np.ndarray:
+    """``theta`` reflected into [0, 1] coordinate by coordinate (x < 0 -> -x,
+    x > 1 -> 2 - x, the period-2 fold for far points)."""
+    folded = np.mod(np.asarray(theta, dtype=float), 2.0)
+    return np.where(folded > 1.0, 2.0 - folded, folded)
+
+
+def trust_region_step(model: LocalLinearModel, goal, radius: float = 0.05) -> np.ndarray:
+    """argmin ||A s + b - goal|| over steps ||s|| <= radius from
+    ``model.centre`` with the policy in [0, 1]^dim (A, b: the model's slope
+    and offset).  The trust-region subproblem is solved in closed form
+    (:func:`_trust_region_subproblem`); coordinates the step would take out
+    of the box are held on their face and the rest solved again (at most
+    dim passes), so the policy is feasible without being clipped."""
+    slope = model.coefficients[:-1]  # (policy dim, task dim): predicted = s @ slope + offset
+    error = model.coefficients[-1] - np.asarray(goal, dtype=float)
+    centre = model.centre
+    free = np.ones(len(centre), dtype=bool)
+    step = np.zeros(len(centre))
+    for _ in range(len(centre)):
+        fixed_error = error + step[~free] @ slope[~free]
+        left = math.sqrt(max(radius**2 - float(step[~free] @ step[~free]), 0.0))
+        step[free] = _trust_region_subproblem(slope[free], fixed_error, left)
+        theta = centre + step
+        out = free & ((theta < 0.0) | (theta > 1.0))
+        if not out.any():
+            break
+        step[out] = np.clip(theta[out], 0.0, 1.0) - centre[out]  # held on the face
+        free &= ~out
+    return np.clip(centre + step, 0.0, 1.0)  # rounding only
+
+
+def _trust_region_subproblem(slope: np.ndarray, error: np.ndarray, radius: float) -> np.ndarray:
+    """argmin ||s @ slope + error|| over ||s|| <= radius.  With slope^T =
+    U S V^T (thin SVD), the step of damping lam is s(lam) = -U diag(S / (S^2
+    + lam)) V^T error; lam = 0 (the minimum-norm least-squares step) where it
+    fits, otherwise the lam > 0 with ||s(lam)|| = radius, by Newton's method
+    on 1/radius - 1/||s(lam)|| (Nocedal and Wright, Numerical Optimization,
+    Alg. 4.3)."""
+    if slope.shape[0] == 0 or radius <= 0.0:
+        return np.zeros(slope.shape[0])
+    u, singular, vt = np.linalg.svd(slope, full_matrices=False)
+    keep = singular > 1e-12 * max(float(singular.max(initial=0.0)), 1e-300)
+    u, singular, projected = u[:, keep], singular[keep], (vt @ error)[keep]
+    weights = singular * projected / singular**2
+    if float(np.linalg.norm(weights)) > radius:
+        lam = 0.0
+        for _ in range(50):
+            weights = singular * projected / (singular**2 + lam)
+            norm = float(np.linalg.norm(weights))
+            if abs(norm - radius) <= 1e-10 * radius:
+                break
+            derivative = -float(np.sum(weights**2 / (singular**2 + lam))) / norm  # d||s||/d lam
+            lam = max(lam - (norm - radius) / radius * norm / derivative, 0.0)
+        weights = weights * min(1.0, radius / max(float(np.linalg.norm(weights)), 1e-300))
+    return -u @ weights
 
 
 def nelder_mead(objective, simplex, maxfev: int, xatol: float = 1e-4, fatol: float = 1e-4) -> np.ndarray:

@@ -14,11 +14,27 @@ goals and outcomes are given and returned in each space's own units
 (:mod:`.spaces`); the learner works in their unit cubes.
 
 Choice (seed 000 Alg. IV.3 with SAGG-RIAC's modes): with probability
-``p_random`` a random task space, strategy and goal; otherwise a (task space,
-region, strategy) drawn with probability proportional to interest - min
-interest (interest = competence progress / cost, :mod:`.interest`), the goal
-uniform in the region, or with probability ``p_lowest`` near the region's
-lowest-competence goal.
+``p_random`` a random task space, strategy and goal; otherwise an *option*,
+a (task space, strategy) pair, then a region of that space, then a goal:
+
+1. an option not yet tried twice (its interest is undefined before) is
+   taken first, uniformly among such options;
+2. otherwise the option is drawn with probability proportional to its
+   interest - the minimum over the options (interest = competence progress
+   over the option's most recent goals / cost, :mod:`.interest`), uniformly
+   when all are equal;
+3. the region of the option's space is drawn the same way from the regions'
+   interests for the option's strategy (SAGG-RIAC's region choice);
+4. the goal is uniform in the region or, with probability ``p_lowest``, near
+   the region's lowest-competence goal, kept inside the region.
+
+Seed 001 does not give these mechanics; its Figs. 7-8 show the choice
+moving from imitation to autonomy and from Omega_1 to Omega_3.  Drawing
+option and region in one step over (space, region, strategy) triples, as a
+reading of Alg. IV.3 would, lets the number of regions buy probability: a
+space whose tree has split more gets more of the draw for it, and the first
+option to collect two goals takes most later choices (measured in
+docs/results).
 
 Configurations (presets): ``random`` (strategy random only), ``saggriac``
 (autonomous only), ``random-goal`` (autonomous towards uniform goals: random
@@ -43,6 +59,12 @@ from drake_curio.learning.spaces import Space, as_space
 from drake_curio.learning.strategies import PRESETS, STRATEGIES, Imitation, Preset
 
 
+OPTIMISERS = ("nelder-mead", "trust-region")
+IMITATION_GOALS = ("demonstrated", "requested")
+MIN_TRIES = 2
+"""Goals an option must have been tried with before its interest is judged."""
+
+
 @dc.dataclass(frozen=True)
 class LearnerConfig:
     """``executions_per_goal`` 5; ``p_random`` 0.1 (seed 000's p1, value
@@ -62,6 +84,18 @@ class LearnerConfig:
     costs: tuple[tuple[str, float], ...] = (("autonomous", 1.0), ("imitation", 1.0), ("random", 1.0))
     trust_radius: float = 0.05
     nelder_mead_evaluations: int = 150
+    optimiser: str = "nelder-mead"
+    """How the autonomous strategy steps towards a goal on the local linear
+    model: ``nelder-mead`` (seed 003 Sec. III-B.2) or ``trust-region`` (the
+    model's least-squares step, in closed form: :mod:`.models`)."""
+    imitation_goal: str = "demonstrated"
+    """What an imitation episode's competence is measured against:
+    ``demonstrated``, the demonstrated outcome omega_d in the requested space
+    (seed 001 Sec. II-B: "its competence at reaching the goal omega_d"), or
+    ``requested``, the goal the learner asked the teacher for."""
+    min_region_width: float = 0.02
+    """No region of a task space is cut narrower than this share of the
+    space along an axis (:class:`.interest.RegionTree`)."""
 
     def __post_init__(self):
         if self.algorithm not in PRESETS:
@@ -73,6 +107,12 @@ class LearnerConfig:
                 raise ValueError(f"LearnerConfig.{name}={getattr(self, name)}; must be in [0, 1]")
         if self.window < 2 or self.max_goals < 4:
             raise ValueError(f"LearnerConfig: window={self.window} must be >= 2 and max_goals={self.max_goals} >= 4")
+        if self.optimiser not in OPTIMISERS:
+            raise ValueError(f"LearnerConfig.optimiser={self.optimiser!r}; allowed: {', '.join(OPTIMISERS)}")
+        if self.imitation_goal not in IMITATION_GOALS:
+            raise ValueError(f"LearnerConfig.imitation_goal={self.imitation_goal!r}; allowed: {', '.join(IMITATION_GOALS)}")
+        if not 0 <= self.min_region_width < 0.5:
+            raise ValueError(f"LearnerConfig.min_region_width={self.min_region_width}; must be in [0, 0.5)")
         if not self.imitation_std >= 0 or not self.trust_radius > 0 or self.nelder_mead_evaluations < 1:
             raise ValueError(f"LearnerConfig: need imitation_std >= 0 (got {self.imitation_std}), trust_radius > 0 "
                              f"(got {self.trust_radius}), nelder_mead_evaluations >= 1 (got {self.nelder_mead_evaluations})")
@@ -140,6 +180,14 @@ class Decision:
     demonstration: int | None = None
 
 
+def _above_minimum(interests: np.ndarray) -> np.ndarray:
+    """Probabilities proportional to ``interests`` minus their minimum;
+    uniform when all are equal (seed 000 Alg. IV.3)."""
+    weights = interests - interests.min()
+    total = weights.sum()
+    return weights / total if total > 0 else np.full(len(interests), 1.0 / len(interests))
+
+
 class _Constant(tuple):
     """Never changed after construction, so shared by deep copies of the
     learner (Drake copies it at every controller event)."""
@@ -180,7 +228,8 @@ class Learner:
         self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in names}
         self.rng = np.random.default_rng(seed)
         self.memory = EpisodicMemory(self.policy_dim, self.task_dims)
-        self.trees = {space: RegionTree(dim, config.max_goals, config.window) for space, dim in self.task_dims.items()}
+        self.trees = {space: RegionTree(dim, config.max_goals, config.window, min_width=config.min_region_width)
+                      for space, dim in self.task_dims.items()}
         self._demonstrations = _Constant(self._to_unit_demonstration(d) for d in (teacher.demonstrations if teacher else ()))
         self.demonstration_counts = np.zeros(len(self._demonstrations), dtype=int)
         self.goal_episodes = 0
@@ -249,6 +298,9 @@ class Learner:
             goal = self._goal_in(region)
         return self._episode(strategy, space, goal, **self.strategies[strategy].begin(self, space, goal))
 
+    def _window_cost(self, strategy: str) -> tuple[int, float]:
+        return self.config.window, self.config.cost(strategy)
+
     def _demonstrated_episode(self) -> dict:
         """The teacher demonstrates on its schedule, its demonstrations in turn."""
         demo = self._scheduled["given"] % len(self._demonstrations)
@@ -271,33 +323,43 @@ class Learner:
         return {"strategy": strategy, "space": space, "goal": begun.get("goal", requested),
                 "demonstration": begun.get("demonstration"), "done": 0, "best_competence": WORST_COMPETENCE}
 
-    def choice_probabilities(self, spaces=None, strategies=None) -> tuple[list[tuple], np.ndarray]:
-        """The (task space, region, strategy) options of the interest-driven
-        choice and their probabilities: proportional to interest / cost minus
-        the minimum over the options (seed 000 Alg. IV.3, eq. 2), uniform
-        when every option is at the minimum."""
+    def choice_probabilities(self, spaces=None, strategies=None) -> tuple[list[tuple[str, str]], np.ndarray]:
+        """The (task space, strategy) options of the interest-driven choice
+        and their probabilities (module docstring, steps 1-2): the options
+        tried fewer than MIN_TRIES times share all of it while there are
+        any; then interest / cost minus the minimum over the options (seed
+        000 Alg. IV.3, eq. 2), uniform when every option is at the minimum."""
         spaces = list(self.task_dims) if spaces is None else spaces
         strategies = self.config.strategies if strategies is None else strategies
-        options, interests = [], []
-        for space in spaces:
-            for region in self.trees[space].leaves():
-                for strategy in strategies:
-                    options.append((space, region, strategy))
-                    interests.append(region.interest(strategy, self.config.window, self.config.cost(strategy)))
-        interests = np.asarray(interests)
-        weights = interests - interests.min()
-        p = weights / weights.sum() if weights.sum() > 0 else np.full(len(options), 1.0 / len(options))
-        return options, p
+        options = [(space, strategy) for space in spaces for strategy in strategies]
+        untried = np.array([self.trees[space].attempts(strategy) < MIN_TRIES for space, strategy in options])
+        if untried.any():
+            return options, untried / untried.sum()
+        interests = np.array([self.trees[space].interest(strategy, *self._window_cost(strategy))
+                              for space, strategy in options])
+        return options, _above_minimum(interests)
+
+    def region_probabilities(self, space: str, strategy: str) -> tuple[list, np.ndarray]:
+        """The regions of ``space`` and their probabilities for ``strategy``
+        (step 3): interest / cost minus the minimum, uniform when equal."""
+        leaves = self.trees[space].leaves()
+        interests = np.array([region.interest(strategy, *self._window_cost(strategy)) for region in leaves])
+        return leaves, _above_minimum(interests)
 
     def _draw_by_interest(self, spaces, strategies):
         options, p = self.choice_probabilities(spaces, strategies)
-        return options[self.rng.choice(len(options), p=p)]
+        space, strategy = options[self.rng.choice(len(options), p=p)]
+        leaves, q = self.region_probabilities(space, strategy)
+        return space, leaves[self.rng.choice(len(leaves), p=q)], strategy
 
     def _goal_in(self, region) -> np.ndarray:
+        """A goal in ``region`` (step 4), never on its upper bounds: a goal on
+        a cut belongs to the region above it (:meth:`RegionTree.leaf`)."""
+        inside = np.nextafter(region.upper, region.lower)
         if region.goals and self.rng.random() < self.config.p_lowest:
             lowest = min(region.goals, key=lambda entry: entry[2])[0]
-            return np.clip(lowest + self.rng.normal(0, 0.05, size=lowest.size), region.lower, region.upper)
-        return self.rng.uniform(region.lower, region.upper)
+            return np.clip(lowest + self.rng.normal(0, 0.05, size=lowest.size), region.lower, inside)
+        return np.minimum(self.rng.uniform(region.lower, region.upper), inside)
 
     def best_policy(self, space: str, goal) -> np.ndarray | None:
         """Exploit mode: the policy (policy-space units) this learner would

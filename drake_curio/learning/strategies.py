@@ -10,14 +10,21 @@ generator it is given, in a fixed order, so a seeded learner is reproducible.
 Strategies here
   ``random``      a policy drawn uniformly (motor babbling);
   ``autonomous``  SAGG-RIAC goal-directed exploration (seed 003 Sec.
-                  III-B.2): the nearest-neighbour inverse model's policy
-                  first, then Nelder-Mead on a locally weighted forward model
-                  around the best policy so far, and with probability
-                  ``p_global`` a uniform random policy;
+                  III-B.2): at every execution of a goal, with probability
+                  ``p_global`` a uniform random policy, otherwise a step from
+                  the policy whose stored outcome is nearest the goal, on a
+                  locally weighted forward model around it, inside the trust
+                  region (Nelder-Mead, or the model's closed-form step:
+                  ``LearnerConfig.optimiser``), or a random direction at the
+                  trust radius where the model sees no better policy.  A
+                  stored policy is never executed again as it is: a learner
+                  that re-executes the nearest policy on a goal's first
+                  execution never explores with one execution per goal;
   ``imitation``   ask the teacher for the demonstration closest to the goal
                   (seed 001 Sec. III-D) and repeat it with small variations
                   theta_d + epsilon (seed 003 Sec. IV-B); the goal becomes the
-                  demonstrated outcome omega_d (seed 001 Sec. II-B).
+                  demonstrated outcome omega_d (seed 001 Sec. II-B), or stays
+                  the requested goal (``LearnerConfig.imitation_goal``).
 
 A later experiment adds its own with :func:`register_strategy` and names it
 in a :class:`Preset` (:func:`register_preset`).
@@ -30,7 +37,7 @@ from typing import Callable
 
 import numpy as np
 
-from drake_curio.learning.models import LocalLinearModel, inverse_nearest, optimise_towards
+from drake_curio.learning.models import LocalLinearModel, into_box, inverse_nearest, optimise_towards, trust_region_step
 
 
 class Strategy:
@@ -66,15 +73,23 @@ class AutonomousExploration(Strategy):
 
     def propose(self, learner, episode, rng):
         config, dim = learner.config, learner.policy_dim
-        if episode["done"] > 0 and rng.random() < config.p_global:
+        if rng.random() < config.p_global:
             return rng.uniform(size=dim)
         guess = inverse_nearest(learner.memory, episode["space"], episode["goal"])
         if guess is None:
             return rng.uniform(size=dim)
-        if episode["done"] == 0:
-            return guess[0]
         model = LocalLinearModel(learner.memory, episode["space"], guess[0])
-        return optimise_towards(model, episode["goal"], config.trust_radius, config.nelder_mead_evaluations)
+        if config.optimiser == "trust-region":
+            theta = trust_region_step(model, episode["goal"], config.trust_radius)
+        else:
+            theta = optimise_towards(model, episode["goal"], config.trust_radius, config.nelder_mead_evaluations)
+        if np.linalg.norm(theta - guess[0]) < 1e-9 * config.trust_radius:
+            # The model sees no better policy (too few neighbours, a flat
+            # slope, the goal already reached): a random direction at the
+            # trust radius, so that the stored policy is not executed again.
+            direction = rng.normal(size=dim)
+            theta = into_box(guess[0] + config.trust_radius * direction / np.linalg.norm(direction))
+        return theta
 
 
 class Imitation(Strategy):
@@ -82,7 +97,10 @@ class Imitation(Strategy):
 
     def begin(self, learner, space, goal):
         demo = learner.closest_demonstration(space, goal)
-        return self.demonstrate(learner, space, demo)
+        begun = self.demonstrate(learner, space, demo)
+        if learner.config.imitation_goal == "requested":
+            begun.pop("goal", None)  # competence at the goal asked for
+        return begun
 
     @staticmethod
     def demonstrate(learner, space: str, demo: int) -> dict:

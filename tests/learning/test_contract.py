@@ -120,20 +120,23 @@ def test_a_costly_strategy_is_chosen_less(world):
     """Seed 000 eq. 2: interest is progress / cost.  On the region trees a run
     grew (SGIM-ACTSCL, 150 executions), imitation at 10 times the cost of
     autonomous exploration gets less of the interest-driven choice, and the
-    probabilities are interest / cost minus their minimum, normalised."""
+    options' probabilities are interest / cost minus their minimum, normalised."""
     compared = 0
     for seed in range(8):
         learner, world_ = make("sgim-actscl", world, seed)
         drive(learner, world_, 150)
         options, cheap = learner.choice_probabilities()
-        interests = np.array([region.interest(strategy, learner.config.window, 1.0) for _, region, strategy in options])
+        interests = np.array([learner.trees[space].interest(strategy, learner.config.window, 1.0)
+                              for space, strategy in options])
         learner.config = dc.replace(learner.config, costs=(("autonomous", 1.0), ("imitation", 10.0)))
         _, costly = learner.choice_probabilities()
-        imitation = np.array([strategy == "imitation" for _, _, strategy in options])
+        imitation = np.array([strategy == "imitation" for _, strategy in options])
         weighted = interests / np.where(imitation, 10.0, 1.0)
         expected = (weighted - weighted.min()) / (weighted - weighted.min()).sum()
         np.testing.assert_allclose(costly, expected, atol=1e-12)
         if 1e-9 < cheap[imitation].sum() < 1 - 1e-9:  # both strategies above the minimum
             compared += 1
             assert costly[imitation].sum() < cheap[imitation].sum()
-    assert compared >= 2
+    # With one task space there are two options, and the lower gets nothing:
+    # the comparison needs a world of several spaces.
+    assert compared >= 2 or len(learner.task_dims) == 1

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from drake_curio.learning.memory import EpisodicMemory
-from drake_curio.learning.models import LocalLinearModel, optimise_towards
+from drake_curio.learning.models import trust_region_step, LocalLinearModel, optimise_towards
 from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
 
 
@@ -192,12 +192,13 @@ def test_a_region_splits_at_the_cut_of_best_quality_among_its_candidates():
     assert best[1] == 0  # the cut separates the progressing side
 
 
-def test_nelder_mead_trades_the_box_penalty_against_the_goal():
+def test_nelder_mead_minimises_over_the_policy_box_not_beyond_it():
     """Against the policy box: centre (0.97, 0.3), y = theta_0 + 0.2 theta_1,
-    a goal far above and a trust radius of 0.5.  The soft box penalty
-    10 * excess^2 holds theta_0 near 1 and theta_1 rises instead; the
-    optimum of the objective written here (found by BFGS) is matched:
-    theta_1 within 2e-4."""
+    a goal far above and a trust radius of 0.5.  Every vertex is evaluated at
+    its reflection into the box, so the result is the optimum of the
+    objective over the box (found by L-BFGS-B with bounds): theta_0 on its
+    face at 1 and theta_1 risen instead, within 2e-3.  Clipping the
+    unconstrained optimum (theta_0 > 1 in the model) would put theta_1 lower."""
     from scipy.optimize import minimize
 
     memory = EpisodicMemory(2, {"y": 1})
@@ -207,16 +208,71 @@ def test_nelder_mead_trades_the_box_penalty_against_the_goal():
     model = LocalLinearModel(memory, "y", centre)
     slope, offset = model.coefficients[:-1], model.coefficients[-1]
 
-    def reference(theta):
+    def objective(theta):
         step = theta - centre
-        value = float(np.sum((step @ slope + offset - goal) ** 2)) + 10 * max(np.linalg.norm(step) - radius, 0.0) ** 2
-        return value + 10 * float(np.sum(np.clip(np.abs(theta - 0.5) - 0.5, 0, None))) ** 2
+        return float(np.sum((step @ slope + offset - goal) ** 2)) + 10 * max(np.linalg.norm(step) - radius, 0.0) ** 2
 
-    best = minimize(reference, centre, method="BFGS", options={"gtol": 1e-12}).x
-    assert best[0] > 1.0 and best[1] > 0.6  # the penalty is soft; theta_1 does the rest
+    best = minimize(objective, centre, method="L-BFGS-B", bounds=[(0, 1), (0, 1)], options={"ftol": 1e-15}).x
+    unbounded = minimize(objective, centre, method="BFGS", options={"gtol": 1e-12}).x
+    assert best[0] == pytest.approx(1.0) and unbounded[0] > 1.0 and best[1] > unbounded[1] + 0.01
     found = optimise_towards(model, goal, radius=radius, maxfev=3000)
-    assert found[0] == 1.0  # clipped into the policy space
-    assert abs(found[1] - best[1]) < 2e-4, (found, best)  # a 10 % change of the penalty weight moves it 5e-4
+    assert np.all((found >= 0) & (found <= 1))
+    assert np.abs(found - best).max() < 2e-3, (found, best)
+
+
+def _linear_model(dim=6, task=3, seed=0, centre=None):
+    """A local linear model fitted on exactly linear data (so its slope and
+    offset are the data's)."""
+    rng = np.random.default_rng(seed)
+    slope = rng.normal(size=(dim, task))
+    memory = EpisodicMemory(dim, {"y": task})
+    for theta in rng.uniform(0.2, 0.8, size=(300, dim)):
+        memory.add(theta, {"y": theta @ slope})
+    centre = np.full(dim, 0.5) if centre is None else np.asarray(centre, dtype=float)
+    return LocalLinearModel(memory, "y", centre, k=300, ridge=1e-9), slope
+
+
+def test_the_trust_region_step_is_the_least_squares_step_when_it_fits_and_the_constrained_optimum_otherwise():
+    """With a goal the model reaches within the radius, the step is the
+    minimum-norm least-squares step (to 1e-6); with goals farther away it
+    lies on the sphere and equals the constrained optimum found by SLSQP
+    (to 1e-4 in predicted error)."""
+    from scipy.optimize import minimize
+
+    model, slope = _linear_model()
+    centre = model.centre
+    near = centre @ slope + np.array([0.01, -0.02, 0.01])
+    step = trust_region_step(model, near, radius=0.2) - centre
+    least_squares = np.linalg.lstsq(slope.T, near - model.predict(centre), rcond=None)[0]
+    assert np.linalg.norm(step) < 0.2 and np.abs(step - least_squares).max() < 1e-6
+    for goal in (centre @ slope + np.array([2.0, -1.0, 0.5]), centre @ slope - 3.0):
+        found = trust_region_step(model, goal, radius=0.1)
+        assert np.linalg.norm(found - centre) == pytest.approx(0.1, rel=1e-6)
+
+        def error(theta):
+            return float(np.sum((model.predict(theta) - goal) ** 2))
+
+        best = minimize(error, centre, method="SLSQP", constraints=[{"type": "ineq",
+                        "fun": lambda t: 0.1**2 - float((t - centre) @ (t - centre))}], options={"ftol": 1e-14}).x
+        assert error(found) <= error(best) + 1e-4
+
+
+def test_the_trust_region_step_holds_coordinates_on_the_face_instead_of_clipping_after():
+    """Near a face with the model pulling out of the box: the policy stays in
+    [0, 1]^dim and predicts no worse than the unconstrained step clipped."""
+    model, slope = _linear_model(centre=[0.99, 0.5, 0.5, 0.02, 0.5, 0.5])
+    centre = model.centre
+    pull = np.zeros(6)
+    pull[0], pull[3] = 1.0, -1.0  # out of the box through two faces
+    goal = (centre + 0.3 * pull) @ slope
+    found = trust_region_step(model, goal, radius=0.3)
+    clipped = np.clip(centre + 0.3 * pull, 0, 1)
+    assert np.all((found >= 0) & (found <= 1)) and np.linalg.norm(found - centre) <= 0.3 + 1e-9
+
+    def error(theta):
+        return float(np.linalg.norm(model.predict(theta) - goal))
+
+    assert error(found) <= error(clipped) + 1e-9
 
 
 def test_a_scheduled_teacher_demonstrates_every_n_executions_its_demonstrations_in_turn():
@@ -281,3 +337,120 @@ def test_a_demonstration_that_reached_nothing_in_the_domain_gives_an_episode_wit
     decision = learner.choose()
     assert decision.strategy == "imitation" and decision.space is None and decision.goal is None
     assert learner.absorb(decision, {"y": np.array([0.5, 0.5])}) is None and len(learner.memory) == 1
+
+
+def test_an_option_not_yet_tried_twice_is_taken_before_any_is_judged():
+    """Module docstring of sgim, step 1: Omega_1's options hold progress, the
+    Omega_2 imitation option has one goal; it takes the whole draw until it
+    has two."""
+    teacher = Teacher("t", [Demonstration(np.full(2, 0.5), {"a": np.array([0.5, 0.5]), "b": np.array([0.5])})], ("a",))
+    learner = Learner(LearnerConfig(algorithm="sgim-actscl", window=10, p_random=0.0), 2, {"a": 2, "b": 1},
+                      teacher, seed=0)
+    for k in range(10):
+        learner.trees["a"].add([0.2, 0.3], "autonomous", -0.9 + 0.08 * k)
+        learner.trees["a"].add([0.6, 0.7], "imitation", -0.9 + 0.04 * k)
+        learner.trees["b"].add([0.5], "autonomous", -0.5)
+    learner.trees["b"].add([0.5], "imitation", -0.5)
+    options, p = learner.choice_probabilities()
+    assert dict(zip(options, p)) == {("a", "autonomous"): 0, ("a", "imitation"): 0, ("b", "autonomous"): 0,
+                                     ("b", "imitation"): 1}
+    learner.trees["b"].add([0.5], "imitation", -0.5)
+    options, p = learner.choice_probabilities()
+    assert dict(zip(options, p))[("a", "autonomous")] == pytest.approx(2 / 3)  # 0.2 and 0.1 above 0
+
+
+def test_the_number_of_regions_does_not_buy_probability():
+    """Two task spaces with the same progress for one strategy, one of them
+    split into many regions: each space gets half of the draw (drawing over
+    (space, region) pairs would give the split one almost all of it)."""
+    learner = Learner(LearnerConfig(algorithm="saggriac", window=10, max_goals=4, p_random=0.0), 2,
+                      {"a": 2, "b": 2}, seed=0)
+    rng = np.random.default_rng(3)
+    for k in range(40):
+        learner.trees["a"].add(rng.uniform(size=2), "autonomous", -0.9 + 0.02 * k)  # many regions
+        learner.trees["b"].add([0.5, 0.5], "autonomous", -0.9 + 0.02 * k)  # one cannot split: equal goals
+    assert len(learner.trees["a"].leaves()) > 5 and len(learner.trees["b"].leaves()) == 1
+    learner.trees["a"].add([0.1, 0.1], "autonomous", -0.5)
+    learner.trees["b"].add([0.5, 0.5], "autonomous", -0.5)
+    learner.trees["b"].history["autonomous"] = learner.trees["a"].history["autonomous"]  # the same progress
+    draws = [learner._draw_by_interest(["a", "b"], ("autonomous",))[0] for _ in range(2000)]
+    assert abs(np.mean([d == "a" for d in draws]) - 0.5) < 0.05
+
+
+def test_interest_is_divided_by_the_window_also_in_a_young_region():
+    """Seed 003 eq. 1: |sum - sum| / zeta.  Two goals, -1 then -0.5, window 20:
+    0.5 / 20, not 0.5 / 2."""
+    from drake_curio.learning.interest import progress
+
+    assert progress([-1.0, -0.5], window=20) == pytest.approx(0.025)
+
+
+def test_a_goal_drawn_in_a_region_belongs_to_that_region():
+    """A goal drawn near the worst goal of a region whose worst goal lies on
+    its upper bound (a cut) stays inside it, not in the neighbour above."""
+    learner = Learner(LearnerConfig(algorithm="saggriac", p_lowest=1.0, max_goals=4), 2, {"y": 2}, seed=0)
+    tree = learner.trees["y"]
+    for goal, value in (([0.1, 0.5], -0.2), ([0.2, 0.5], -0.3), ([0.8, 0.5], -0.2), ([0.9, 0.5], -0.3),
+                        ([0.85, 0.6], -0.25)):
+        tree.add(goal, "autonomous", value)
+    left = tree.leaf([0.1, 0.5])
+    axis, cut = tree.root.split
+    left.goals = left.goals + ((np.array([cut, 0.5]) if axis == 0 else np.array([0.5, cut]), "autonomous", -0.99),)
+    for _ in range(300):
+        assert tree.leaf(learner._goal_in(left)) is left
+
+
+def test_no_region_is_cut_narrower_than_the_minimum_width():
+    """Goals crowding into a 0.001-wide strip: without a minimum width the
+    tree cuts leaves thinner than 0.01; with min_width 0.02 none is narrower."""
+    from drake_curio.learning.interest import RegionTree
+
+    rng = np.random.default_rng(0)
+    goals = np.c_[0.5 + 0.001 * rng.uniform(size=400), rng.uniform(size=400)]
+    widths = {}
+    for min_width in (0.0, 0.02):
+        tree = RegionTree(2, max_goals=8, window=6, min_width=min_width)
+        for k, goal in enumerate(goals):
+            tree.add(goal, "autonomous", -1 + (k % 7) * 0.1)
+        widths[min_width] = min(float(np.min(leaf.upper - leaf.lower)) for leaf in tree.leaves())
+    assert widths[0.0] < 0.01 and widths[0.02] >= 0.02 - 1e-12
+
+
+@pytest.mark.parametrize("optimiser", ["nelder-mead", "trust-region"])
+def test_saggriac_never_re_executes_a_stored_policy_and_explores_with_one_execution_per_goal(optimiser):
+    """With executions_per_goal 1 and no global exploration, every execution
+    is a step from the nearest stored policy, never that policy itself, and
+    the outcomes reached spread beyond the first ones."""
+    learner = Learner(LearnerConfig(algorithm="saggriac", executions_per_goal=1, p_global=0.0, p_random=0.0,
+                                    optimiser=optimiser), 3, {"y": 2}, seed=2)
+
+    def world(theta):
+        return np.array([np.sin(2 * theta[0]) * theta[1], theta[2] ** 2])
+
+    reached = []
+    for n in range(300):
+        decision = learner.choose()
+        if len(learner.memory):
+            assert np.linalg.norm(learner.memory.thetas - decision.theta, axis=1).min() > 1e-9
+        reached.append(world(decision.theta))
+        learner.absorb(decision, {"y": reached[-1]})
+    reached = np.array(reached)
+    assert np.ptp(reached[100:], axis=0).min() > np.ptp(reached[:5], axis=0).min()
+
+
+def test_imitation_competence_against_the_requested_goal_keeps_the_goal():
+    """LearnerConfig.imitation_goal = requested: the episode's goal stays the
+    one asked for, and the competence is measured against it."""
+    demos = [Demonstration(np.full(2, x), {"y": np.array([x, 1 - x])}) for x in (0.1, 0.9)]
+    learner = Learner(LearnerConfig(algorithm="sgim-actscl", p_random=1.0, imitation_goal="requested"), 2,
+                      {"y": 2}, Teacher("t", demos, ("y",)), seed=4)
+    seen = 0
+    for _ in range(200):
+        decision = learner.choose()
+        if decision.strategy == "imitation":
+            seen += 1
+            assert not np.array_equal(decision.goal, demos[decision.demonstration].outcome["y"])
+        value = learner.absorb(decision, {"y": decision.theta.copy()})
+        if decision.strategy == "imitation":
+            assert value == pytest.approx(-np.linalg.norm(decision.goal - decision.theta) / np.sqrt(2))
+    assert seen > 20

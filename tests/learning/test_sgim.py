@@ -120,13 +120,17 @@ def test_a_state_of_another_learner_is_refused():
 def _fed(costs=None, p_lowest=0.1):
     """An SGIM-ACTSCL learner whose Omega_1 tree holds 10 goals per strategy:
     autonomous competences rising by 0.08 per goal, imitation by 0.04, and
-    nothing in Omega_2."""
+    whose Omega_2 tree holds two goals of each strategy without progress
+    (every option tried, so each is judged by its interest)."""
     config = LearnerConfig(algorithm="sgim-actscl", window=10, p_random=0.0, p_lowest=p_lowest,
                            **({"costs": costs} if costs else {}))
     learner = Learner(config, 4, SPACES, teacher(), seed=1)
     for k in range(10):
         learner.trees["omega1"].add([0.2, 0.3], "autonomous", -0.9 + 0.08 * k)
         learner.trees["omega1"].add([0.6, 0.7], "imitation", -0.9 + 0.04 * k)
+    for strategy in ("autonomous", "imitation"):
+        for _ in range(2):
+            learner.trees["omega2"].add([0.5] * 4, strategy, -0.5)
     return learner
 
 
