@@ -122,6 +122,11 @@ def trust_region_step(model: LocalLinearModel, goal, radius: float = 0.05) -> np
     return np.clip(centre + step, 0.0, 1.0)  # rounding only
 
 
+RANK_TOLERANCE = 1e-8
+"""Directions of the slope whose singular value is below this share of the
+largest are left out (the ridge term's noise, not the data's)."""
+
+
 def _trust_region_subproblem(slope: np.ndarray, error: np.ndarray, radius: float) -> np.ndarray:
     """argmin ||s @ slope + error|| over ||s|| <= radius.  With slope^T =
     U S V^T (thin SVD), the step of damping lam is s(lam) = -U diag(S / (S^2
@@ -132,9 +137,11 @@ def _trust_region_subproblem(slope: np.ndarray, error: np.ndarray, radius: float
     if slope.shape[0] == 0 or radius <= 0.0:
         return np.zeros(slope.shape[0])
     u, singular, vt = np.linalg.svd(slope, full_matrices=False)
-    keep = singular > 1e-12 * max(float(singular.max(initial=0.0)), 1e-300)
+    keep = singular > max(RANK_TOLERANCE * float(singular.max(initial=0.0)), 1e-12)
+    if not keep.any():
+        return np.zeros(slope.shape[0])  # a flat model: no direction improves the prediction
     u, singular, projected = u[:, keep], singular[keep], (vt @ error)[keep]
-    weights = singular * projected / singular**2
+    weights = projected / singular
     if float(np.linalg.norm(weights)) > radius:
         lam = 0.0
         for _ in range(50):

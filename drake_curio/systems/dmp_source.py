@@ -56,6 +56,11 @@ class DmpTrajectorySource(LeafSystem):
             prerequisites_of_calc={self.input_port_ticket(self._theta_in.get_index())},
         )
         self.DeclareVectorOutputPort(
+            "episode_end", 1, self._calc_episode_end,
+            prerequisites_of_calc={self.input_port_ticket(self._start_in.get_index()),
+                                   self.input_port_ticket(self._theta_in.get_index())},
+        )
+        self.DeclareVectorOutputPort(
             "desired_state",
             2 * space.n_joints,
             self._calc_desired_state,
@@ -78,6 +83,17 @@ class DmpTrajectorySource(LeafSystem):
 
     def _calc_movement(self, context, value) -> None:
         value.set_value(self.movement(self._theta_in.Eval(context)))
+
+    def _calc_episode_end(self, context, output: BasicVector) -> None:
+        """episode_start + the movement's duration (seed 001: the tablet
+        reports the points touched during the movement); NO_EPISODE before
+        the first episode."""
+        start = self._start_in.Eval(context)[0]
+        if start < 0:
+            output.SetFromVector([NO_EPISODE])
+            return
+        tau = self._space.to_parameters(self._theta_in.Eval(context)).tau
+        output.SetFromVector([start + MOVEMENT_DURATION_IN_TAU * tau])
 
     def _calc_desired_state(self, context, output: BasicVector) -> None:
         start = self._start_in.Eval(context)[0]

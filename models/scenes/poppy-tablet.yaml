@@ -6,15 +6,19 @@ robot:
   model_instance: poppy
   # Seed 001, Sec. III-C.1: the right arm, one joint rotating the spine, one bending forward.
   controlled_joints: [abs_z, bust_y, r_shoulder_y, r_shoulder_x, r_arm_z, r_elbow_y]
-  # Home (found once with InverseKinematics, joints near mid-range): stylus tip
-  # 5 cm above the centre of the active area.
+  # Home: the robot at rest, arms hanging (every joint at 0), the stylus tip
+  # 20 cm above the tablet's plane, 31 cm behind the active area's near edge and
+  # 25 cm beside it. Seed 001 gives no pose ("the same position, as shown in
+  # Fig. 1"), but says that reaching the tablet is hard at first (Sec. IV): at
+  # rest the tablet is a skill to learn. (A hover over the tablet made random
+  # policies touch it 18 % of the time.)
   home:
-    abs_z: 0.132
-    bust_y: -0.233
-    r_shoulder_y: -1.297
-    r_shoulder_x: 0.638
-    r_arm_z: -0.658
-    r_elbow_y: 1.842
+    abs_z: 0.0
+    bust_y: 0.0
+    r_shoulder_y: 0.0
+    r_shoulder_x: 0.0
+    r_arm_z: 0.0
+    r_elbow_y: 0.0
   kp: 60.0
   kd: 0.6
 cameras:

@@ -157,7 +157,7 @@ def _pixel(config, p_W):
 
 
 VISIBLE = {
-    ("poppy-tablet", "tablet_camera"): {"body", "stylus", "top", "r_forearm"},
+    ("poppy-tablet", "tablet_camera"): {"body", "top"},  # at rest the arm hangs outside the view
     ("icub-table", "left_eye"): {"top"},
     ("icub-table", "right_eye"): {"top", "r_hand"},
     ("icub-table", "overhead"): {"top", "head", "r_hand", "l_hand"},

@@ -124,13 +124,15 @@ def test_the_in_simulator_loop_and_the_environment_loop_make_the_same_run():
     """SGIM-ACTSCL in dynamic mode, seed 3: the CuriosityController driving the
     Diagram (home reset as a world event at each movement's start, noise from
     EpisodeNoise) and the environment loop (PoppyTablet.execute) give the same
-    decisions and the same outcomes, exactly."""
+    decisions and the same outcomes, exactly.  p_random 0 with every option
+    untried makes the first goal episodes imitations of the teacher, whose
+    taps touch the tablet (random policies from the rest pose seldom do)."""
     from drake_curio.experiments.poppy_tablet.experiment import load_teacher
     from drake_curio.experiments.poppy_tablet.tablet import task_values
     from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig, run_curious_poppy
 
-    config, episodes = PoppyTabletConfig(mode="dynamic", tau_max=0.5, seed=3), 6
-    learner_config = LearnerConfig(algorithm="sgim-actscl", executions_per_goal=2, p_random=0.5)
+    config, episodes = PoppyTabletConfig(mode="dynamic", seed=3), 6
+    learner_config = LearnerConfig(algorithm="sgim-actscl", executions_per_goal=2, p_random=0.0)
     inside = Learner(learner_config, 37, TASK_SPACES, load_teacher(), seed=(3, 1))
     _, controller, simulator = run_curious_poppy(inside, config, episodes)
     memory = controller.learner_state(controller.GetMyContextFromRoot(simulator.get_context())).learner.memory

@@ -27,17 +27,23 @@ from drake_curio.experiments.base import SeededNoise
 
 MODES = ("kinematic", "dynamic")
 SCENE = "planar-arm"
+N_JOINTS = 3
+MAX_JOINTS = 50
 
 
 @dc.dataclass(frozen=True)
 class PlanarArmConfig:
     """``noise``: standard deviation of the hand's observation noise (world
-    units); ``settle``: simulated seconds per execution in dynamic mode."""
+    units); ``settle``: simulated seconds per execution in dynamic mode;
+    ``joints``: the chain's length (3, the reference library's low-dimensional
+    arm; its mid- and high-dimensional arms have 7 and 15; the kinematic mode
+    only for other than 3)."""
 
     mode: str = "kinematic"
     seed: int = 0
     noise: float = 0.02
     settle: float = 1.5
+    joints: int = N_JOINTS
 
     def __post_init__(self):
         if self.mode not in MODES:
@@ -48,9 +54,13 @@ class PlanarArmConfig:
             raise ValueError(f"PlanarArmConfig.noise={self.noise}; must be in [0, 1] (world units)")
         if not 0 < self.settle <= 60.0:
             raise ValueError(f"PlanarArmConfig.settle={self.settle}; must be in (0, 60] seconds")
+        if not 2 <= self.joints <= MAX_JOINTS:
+            raise ValueError(f"PlanarArmConfig.joints={self.joints}; must be in [2, {MAX_JOINTS}]")
+        if self.mode == "dynamic" and self.joints != N_JOINTS:
+            raise ValueError(f"PlanarArmConfig: the dynamic mode's arm (models/planar_arm) has {N_JOINTS} joints, "
+                             f"not {self.joints}")
 
 
-N_JOINTS = 3
 LENGTH_RATIO = 3.0
 MAX_ANGLE = np.pi / 3
 HAND_LOWER, HAND_UPPER = (-0.5, -1.0), (1.0, 1.0)
@@ -78,6 +88,7 @@ class PlanarArm(SeededNoise):
     def __init__(self, config: PlanarArmConfig = PlanarArmConfig(), seed=None):
         super().__init__(config.seed if seed is None else seed)
         self.config = config
+        self.lengths = segment_lengths(config.joints)
         self._plant = None
         if config.mode == "dynamic":
             self._plant = _DynamicArm(config.settle)
@@ -85,9 +96,9 @@ class PlanarArm(SeededNoise):
     def reach(self, angles) -> np.ndarray:
         """Where the hand ends for joint angles (clipped to the limits), without noise."""
         angles = np.clip(np.asarray(angles, dtype=float), -MAX_ANGLE, MAX_ANGLE)
-        if angles.shape != (N_JOINTS,):
-            raise ValueError(f"planar arm: {N_JOINTS} joint angles expected, got shape {angles.shape}")
-        return hand_position(angles) if self._plant is None else self._plant.reach(angles)
+        if angles.shape != (self.config.joints,):
+            raise ValueError(f"planar arm: {self.config.joints} joint angles expected, got shape {angles.shape}")
+        return hand_position(angles, self.lengths) if self._plant is None else self._plant.reach(angles)
 
     def execute(self, angles) -> np.ndarray:
         hand = self.reach(angles)

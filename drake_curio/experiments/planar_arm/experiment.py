@@ -18,8 +18,9 @@ Evaluation, every ``eval_every`` executions (evaluation.csv):
 
 The test goals: 200 points drawn uniformly in the task-space box (seed 0)
 and kept when a hand position of the arm lies within 5 mm (a 64^3 grid of
-joint angles), so they cover the reachable area evenly -- not with the
-density of motor babbling, which would favour the random learner.
+joint angles; for longer chains 400 000 joint angles drawn uniformly), so
+they cover the reachable area evenly -- not with the density of motor
+babbling, which would favour the random learner.
 """
 
 from __future__ import annotations
@@ -32,19 +33,26 @@ from scipy.spatial import cKDTree
 
 from drake_curio.experiments.base import Experiment
 from drake_curio.experiments.planar_arm.arm import (
-    HAND_LOWER, HAND_UPPER, MAX_ANGLE, MODES, N_JOINTS, PlanarArm, PlanarArmConfig, hand_position,
+    HAND_LOWER, HAND_UPPER, MAX_ANGLE, MODES, N_JOINTS, PlanarArm, PlanarArmConfig, hand_position, segment_lengths,
 )
 from drake_curio.learning.spaces import Box
 
 TEST_GOALS = 200
-JOINTS = Box((-MAX_ANGLE,) * N_JOINTS, (MAX_ANGLE,) * N_JOINTS, tuple(f"joint{i + 1}" for i in range(N_JOINTS)))
 HAND = Box(HAND_LOWER, HAND_UPPER, ("x", "y"))
 
 
-@functools.lru_cache(maxsize=1)
-def test_goals() -> np.ndarray:
-    grid = np.linspace(-MAX_ANGLE, MAX_ANGLE, 64)
-    reachable = cKDTree(hand_position(np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, N_JOINTS)))
+def joint_space(joints: int = N_JOINTS) -> Box:
+    return Box((-MAX_ANGLE,) * joints, (MAX_ANGLE,) * joints, tuple(f"joint{i + 1}" for i in range(joints)))
+
+
+@functools.lru_cache(maxsize=4)
+def test_goals(joints: int = N_JOINTS) -> np.ndarray:
+    if joints == N_JOINTS:
+        grid = np.linspace(-MAX_ANGLE, MAX_ANGLE, 64)
+        angles = np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, N_JOINTS)
+    else:
+        angles = np.random.default_rng(1).uniform(-MAX_ANGLE, MAX_ANGLE, size=(400_000, joints))
+    reachable = cKDTree(hand_position(angles, segment_lengths(joints)))
     rng, goals = np.random.default_rng(0), []
     while len(goals) < TEST_GOALS:
         candidate = rng.uniform(HAND_LOWER, HAND_UPPER)
@@ -63,7 +71,7 @@ class PlanarArmExperiment(Experiment):
     presets = ("random", "random-goal", "saggriac")
 
     def spaces(self, config):
-        return JOINTS, {"hand": HAND}
+        return joint_space(config.joints), {"hand": HAND}
 
     def make_world(self, config):
         return PlanarArm(config)
@@ -75,11 +83,11 @@ class PlanarArmExperiment(Experiment):
         return {"hand": np.round(outcome, 6).tolist()}
 
     def evaluation_sets(self, config):
-        return {"hand": test_goals()}
+        return {"hand": test_goals(config.joints)}
 
     def evaluate(self, learner, config, seed) -> dict[str, float]:
-        goals = test_goals()
-        arm = PlanarArm(PlanarArmConfig(noise=config.noise), seed=seed)
+        goals = test_goals(config.joints)
+        arm = PlanarArm(PlanarArmConfig(noise=config.noise, joints=config.joints), seed=seed)
         reached = learner.memory.outcomes["hand"].points
         if len(reached) == 0:
             nearest = np.full(len(goals), np.linalg.norm(np.subtract(HAND_UPPER, HAND_LOWER)))
@@ -88,7 +96,7 @@ class PlanarArmExperiment(Experiment):
         exploit = []
         for goal in goals:
             theta = learner.best_policy("hand", goal)
-            exploit.append(np.linalg.norm(arm.execute(np.zeros(N_JOINTS) if theta is None else theta) - goal))
+            exploit.append(np.linalg.norm(arm.execute(np.zeros(config.joints) if theta is None else theta) - goal))
         return {"exploit": float(np.mean(exploit)), "nearest": float(np.mean(nearest))}
 
     def run_figures(self, records, config, out: Path, label: str) -> list[Path]:
@@ -97,11 +105,13 @@ class PlanarArmExperiment(Experiment):
 
         hands = np.array([r["outcome"]["hand"] for r in records])
         title = f"{label} ({config.mode}): {len(records)} executions"
-        return [save(reached_figure(hands, test_goals(), title), Path(out) / "reached.png")]
+        return [save(reached_figure(hands, test_goals(config.joints), title), Path(out) / "reached.png")]
 
     def write_replay(self, world, thetas, path: Path) -> bool:
         from drake_curio.experiments.planar_arm.figures import write_replay
 
+        if world.config.joints != N_JOINTS:
+            return False  # the scene's arm has three joints
         write_replay(thetas, path)
         return True
 

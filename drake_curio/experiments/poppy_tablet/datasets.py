@@ -11,7 +11,7 @@ only.  Each one is made the honest way:
 
 1. Drake ``InverseKinematics`` finds joint poses that put the stylus ball
    5 mm into the tablet at the target (``press``) and 3 cm above it, close to
-   the home pose; the demonstrator is a different robot (``joint_offsets``
+   a pose over the tablet (``OVER_THE_TABLET``); the demonstrator is a different robot (``joint_offsets``
    ~ N(0, 0.03 rad) per joint, ``base_offset`` ~ N(0, 1 cm) in x and y, drawn
    from the seed), so the poses are solved for that robot;
 2. a tap trajectory: minimum-jerk home -> above (0.9 s), above -> press
@@ -53,6 +53,11 @@ SCHEMA = 1
 PRESS, ABOVE = 0.005, 0.03
 """Metres: the ball centre is PRESS below touching height at the target, ABOVE over it."""
 JOINT_OFFSET_STD, BASE_OFFSET_STD = 0.03, 0.01
+OVER_THE_TABLET = (0.132, -0.233, -1.297, 0.638, -0.658, 1.842)
+"""Joint angles (the six learning joints) putting the stylus tip 5 cm over
+the active area's centre: where InverseKinematics starts, and the pose it
+stays close to, for every press and above pose (from the rest pose at
+home, far from the tablet, the solver does not always find one)."""
 
 
 def targets() -> np.ndarray:
@@ -111,7 +116,8 @@ def make_teacher(seed: int = 0) -> dict:
     for target in targets():
         # The demonstrator's tip at p is the nominal tip at p - base offset, with joints q + offsets.
         on_tablet = np.r_[target * area.size, TIP_RADIUS - PRESS] - R_AW @ base_offset
-        press = _solve_pose(nominal, on_tablet, home, home) - joint_offsets
+        seed_pose = np.asarray(OVER_THE_TABLET)
+        press = _solve_pose(nominal, on_tablet, seed_pose, seed_pose) - joint_offsets
         above = _solve_pose(nominal, on_tablet + [0, 0, ABOVE], press + joint_offsets, press + joint_offsets) - joint_offsets
         t, q = tap_trajectory(home, above, press)
         theta = space.to_theta(fit(DmpConfig(), t, q, method="lwr"))

@@ -59,6 +59,38 @@ def touching(tip, area: ActiveArea, tip_radius: float) -> np.ndarray:
     return (tip[..., 2] <= tip_radius) & area.contains(tip[..., :2])
 
 
+SURFACES = ("stop", "slide", "pass")
+
+
+def on_surface(tip, area: ActiveArea, tip_radius: float, surface: str = "slide") -> np.ndarray:
+    """The kinematic mode's stylus against the tablet, for the tip ball
+    centres (N, 3) of the arm's forward kinematics over one movement, in the
+    active-area frame.  Over the active area the ball cannot go below
+    touching height (centre at ``tip_radius``):
+
+    ``stop``   where the arm's path goes below the surface, the ball stays
+               where it met it until the path comes back up (friction holds
+               a stylus pressed into the glass);
+    ``slide``  the ball is held on the surface and follows the arm's x, y;
+    ``pass``   the forward kinematics unchanged, the ball passing through the
+               tablet (a sample below the surface counts as touching).
+
+    The choice is validated against the dynamic mode in
+    docs/results/poppy-tablet-modes.md (benchmarks/poppy_tablet_modes.py)."""
+    tip = np.array(tip, dtype=float)
+    if surface not in SURFACES:
+        raise ValueError(f"unknown surface {surface!r}; known: {', '.join(SURFACES)}")
+    if surface == "pass" or tip.ndim != 2:
+        return tip
+    below = (tip[:, 2] < tip_radius) & area.contains(tip[:, :2])
+    tip[below, 2] = tip_radius
+    if surface == "stop" and below.any():
+        entry = below & ~np.r_[False, below[:-1]]  # the first sample of each stretch below
+        first = np.flatnonzero(entry)[np.cumsum(entry)[below] - 1]
+        tip[below, :2] = tip[first, :2]
+    return tip
+
+
 def stroke_numbers(touched) -> np.ndarray:
     """Stroke number (0, 1, ...) of each touched sample of a sample sequence
     whose touch flags are ``touched``: a new stroke starts at every sample

@@ -6,6 +6,10 @@ Ports
                            :class:`~drake_curio.systems.dmp_source.DmpTrajectorySource`);
                            when it changes the list of touched points is cleared;
                            negative: no episode, nothing is recorded
+  input  ``episode_end``   optional: the time the movement ends (the DMP
+                           source's output); samples at or after it are not
+                           recorded (seed 001: "the list of all points touched
+                           ... at the end of the movement")
   output ``observables``   [touched, M_start (2), M_end (2), l] (6): M in [0,1]^2,
                            l normalised (:mod:`drake_curio.experiments.poppy_tablet.tablet`);
                            zeros after ``touched`` = 0 when nothing was touched
@@ -64,6 +68,7 @@ class TabletTouchSensor(LeafSystem):
         self._tip_radius, self._area, self._capacity = tip_radius, area, capacity
         self._poses_in = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
         self._start_in = self.DeclareVectorInputPort("episode_start", 1)
+        self._end_in = self.DeclareVectorInputPort("episode_end", 1)
         self._offset = self.DeclareNumericParameter(BasicVector(np.zeros(3)))
         self._offset_in = self.DeclareVectorInputPort("tip_offset", 3)
         self._touches = self.DeclareDiscreteState(np.zeros(3 * capacity))
@@ -105,6 +110,8 @@ class TabletTouchSensor(LeafSystem):
             return
         if start < 0 or context.get_time() < start:
             return
+        if self._end_in.HasValue(context) and context.get_time() >= self._end_in.Eval(context)[0] >= start:
+            return  # the movement is over: what the arm does while it holds is not part of the attempt
         stored, was_touching, strokes = context.get_discrete_state(self._count).value()
         tip = self.tip_in_area_frame(context)
         if not touching(tip, self._area, self._tip_radius):

@@ -18,7 +18,8 @@ lasts the movement, ``MOVEMENT_DURATION_IN_TAU * tau``.  Two fidelity modes:
 ``kinematic``  the same DMP samples (:func:`~drake_curio.learning.dmp.rollout`
                equals the source's steps), clipped to the joint limits the
                plant enforces, and the tip from the plant's forward kinematics
-               at the sensor's rate; the same touch test.
+               at the sensor's rate, held on the tablet's surface where it
+               would pass through it (``surface``); the same touch test.
 
 Noise (:class:`~drake_curio.experiments.poppy_tablet.tablet.TabletNoise`) is drawn from a
 generator seeded by ``PoppyTabletConfig.seed``, one draw per episode in both
@@ -38,11 +39,12 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from drake_curio.experiments.base import SeededNoise
 from drake_curio.learning.dmp import MOVEMENT_DURATION_IN_TAU, DmpConfig, PolicySpace, rollout
 from drake_curio.experiments.poppy_tablet.tablet import (
-    ActiveArea, Outcome, TabletNoise, outcome_of, stroke_numbers, task_values, touching,
+    SURFACES, ActiveArea, Outcome, TabletNoise, on_surface, outcome_of, stroke_numbers, task_values, touching,
 )
 from drake_curio.scenes.scenario import load_scenario
 from drake_curio.scenes.station import Station, build_station
 from drake_curio.systems.dmp_source import DmpTrajectorySource
+from drake_curio.experiments.poppy_tablet.kinematics import TipKinematics
 from drake_curio.experiments.poppy_tablet.touch_sensor import TabletTouchSensor
 
 SCENE = "poppy-tablet"
@@ -80,6 +82,10 @@ class PoppyTabletConfig:
     weight_max: float = 1.0
     joint_offsets: tuple[float, ...] = (0.0,) * 6
     base_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    surface: str = "slide"
+    """The kinematic mode's stylus at the tablet (:func:`~.tablet.on_surface`):
+    ``stop`` (held where it met the surface), ``slide`` (held on the surface,
+    following the arm) or ``pass`` (through it)."""
 
     def __post_init__(self):
         numbers = {"sample_period": self.sample_period, "dmp_dt": self.dmp_dt, "tau_min": self.tau_min,
@@ -97,6 +103,8 @@ class PoppyTabletConfig:
             raise ValueError("PoppyTabletConfig: joint_offsets and base_offset are supported in kinematic mode only")
         if self.mode not in MODES:
             raise ValueError(f"PoppyTabletConfig.mode={self.mode!r}; allowed: {', '.join(MODES)}")
+        if self.surface not in SURFACES:
+            raise ValueError(f"PoppyTabletConfig.surface={self.surface!r}; allowed: {', '.join(SURFACES)}")
         for name in ("sample_period", "dmp_dt"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"PoppyTabletConfig.{name}={getattr(self, name)}; must be > 0")
@@ -166,6 +174,7 @@ def build_poppy_tablet_diagram(config: PoppyTabletConfig = PoppyTabletConfig(), 
     )
     builder.Connect(source.GetOutputPort("desired_state"), plant_station.GetInputPort(f"{station.robot_name}.desired_state"))
     builder.Connect(plant_station.GetOutputPort("body_poses"), sensor.GetInputPort("body_poses"))
+    builder.Connect(source.GetOutputPort("episode_end"), sensor.GetInputPort("episode_end"))
     builder.ExportInput(source.GetInputPort("theta"), "theta")
     start = builder.ExportInput(source.GetInputPort("episode_start"), "episode_start")
     builder.ConnectInput(start, sensor.GetInputPort("episode_start"))
@@ -192,11 +201,8 @@ class PoppyTablet(SeededNoise):
         plant = station.plant
         self._x0 = station.home_controlled_state()[: len(station.controlled_joints)]
         self._lower, self._upper = np.array(self.space.lower), np.array(self.space.upper)
-        # Forward kinematics for the kinematic mode.
-        self._plant_context = plant.CreateDefaultContext()
-        self._position_index = [plant.GetJointByName(n, station.robot).position_start() for n in station.controlled_joints]
-        tip = plant.GetFrameByName(TIP_FRAME)
-        self._tip_body, self._p_BT = tip.body(), tip.GetFixedPoseInBodyFrame().translation()
+        # Forward kinematics for the kinematic mode: the chain composed with numpy.
+        self._kinematics = TipKinematics(plant, station.controlled_joints, TIP_FRAME)
         self._X_AW = self.world.X_WA.inverse()
         # The dynamic mode's simulator, reset to this context at each episode.
         self._simulator = Simulator(self.world.diagram)
@@ -229,19 +235,15 @@ class PoppyTablet(SeededNoise):
     def tip_positions(self, q, offset=(0.0, 0.0, 0.0)) -> np.ndarray:
         """The stylus ball centre, shifted by ``offset`` (world frame), in the
         active-area frame, for joint positions q (N, 6)."""
-        plant, context = self.world.station.plant, self._plant_context
-        positions = plant.GetPositions(context)
-        tips = np.empty((len(q), 3))
-        for k, qk in enumerate(q):
-            positions[self._position_index] = qk
-            plant.SetPositions(context, positions)
-            tips[k] = plant.EvalBodyPoseInWorld(context, self._tip_body).multiply(self._p_BT)
+        tips = self._kinematics.tips(q)
         return (tips + offset) @ self._X_AW.rotation().matrix().T + self._X_AW.translation()
 
     def _execute_kinematic(self, theta, offset) -> Outcome:
-        _, q = self.joint_trajectory(theta)
+        t, q = self.joint_trajectory(theta)
+        q = q[t < self.episode_duration(theta) - 0.5 * self.config.dmp_dt]  # as the sensor: during the movement
         q = np.clip(q + np.asarray(self.config.joint_offsets), self._lower, self._upper)
         tips = self.tip_positions(q, offset + np.asarray(self.config.base_offset))
+        tips = on_surface(tips, self.area, TIP_RADIUS, self.config.surface)
         touched = touching(tips, self.area, TIP_RADIUS)
         return outcome_of(tips[touched, :2], stroke_numbers(touched), self.area)
 

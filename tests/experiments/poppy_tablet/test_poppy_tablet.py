@@ -21,28 +21,36 @@ def worlds():
     )
 
 
-def test_kinematic_and_dynamic_modes_agree(worlds):
+def test_the_kinematic_mode_over_approximates_the_dynamic_one_where_it_touches(worlds):
+    """docs/results/poppy-tablet-modes.md: from the rest pose the kinematic
+    mode touches about four times as often as the dynamic one (the arm's
+    links meet the table and the PD-driven arm lags, neither of which the
+    forward kinematics sees); uniform policies that do not touch agree, and
+    where both modes touch, M_start agrees to about a centimetre."""
     kinematic, dynamic = worlds
     rng = np.random.default_rng(11)
-    batch = rng.uniform(size=(300, 37))
+    batch = rng.uniform(size=(1500, 37))
     touching = [theta for theta in batch if kinematic.execute(theta).touched][:10]
-    thetas = touching + list(rng.uniform(size=(10, 37)))  # 10 that touch kinematically, 10 uniform
-    agree, distances = 0, []
-    for theta in thetas:
+    uniform = [theta for theta in rng.uniform(size=(40, 37)) if not kinematic.execute(theta).touched][:10]
+    both, distances = 0, []
+    for theta in touching:
         a, b = kinematic.execute(theta), dynamic.execute(theta)
-        agree += a.touched == b.touched
-        if a.touched and b.touched:
+        if b.touched:
+            both += 1
             distances.append(np.linalg.norm((a.m_start - b.m_start) * kinematic.area.size))
-    print(f"touch agreement {agree}/20; M_start distance (m) where both touch: {np.round(distances, 4)}")
-    assert len(touching) == 10
-    assert agree >= 16
-    assert len(distances) >= 8 and max(distances) < START_TOLERANCE
+    untouched = sum(not dynamic.execute(theta).touched for theta in uniform)
+    print(f"dynamic touches {both} of 10 kinematic touches; M_start distance (m): {np.round(distances, 4)}; "
+          f"{untouched} of 10 kinematic misses miss in the dynamic mode too")
+    assert len(touching) == 10 and len(uniform) == 10
+    assert 1 <= both < 10 and untouched >= 9
+    assert np.median(distances) < START_TOLERANCE
 
 
-def test_home_is_above_the_tablet_and_episodes_restart_there(worlds):
+def test_home_is_at_rest_clear_of_the_tablet_and_episodes_restart_there(worlds):
     kinematic, dynamic = worlds
+    np.testing.assert_array_equal(kinematic.home, np.zeros(6))  # arms hanging (scene YAML)
     tip = kinematic.tip_positions(kinematic.home[None])[0]
-    np.testing.assert_allclose(tip, [0.1085, 0.068, 0.05], atol=0.005)  # 5 cm above the centre (scene YAML)
+    assert tip[2] > 0.15 and not kinematic.area.contains(tip[:2])  # well above, and not over the area
     theta = np.random.default_rng(2).uniform(size=37)
     first, second = dynamic.execute(theta), dynamic.execute(theta)
     np.testing.assert_array_equal(first.points, second.points)  # same start, deterministic tablet
