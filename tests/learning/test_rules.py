@@ -249,7 +249,7 @@ def test_the_trust_region_step_is_the_least_squares_step_when_it_fits_and_the_co
         found = trust_region_step(model, goal, radius=0.1)
         assert np.linalg.norm(found - centre) == pytest.approx(0.1, rel=1e-6)
 
-        def error(theta):
+        def error(theta, goal=goal):
             return float(np.sum((model.predict(theta) - goal) ** 2))
 
         best = minimize(error, centre, method="SLSQP", constraints=[{"type": "ineq",
@@ -428,7 +428,7 @@ def test_saggriac_never_re_executes_a_stored_policy_and_explores_with_one_execut
         return np.array([np.sin(2 * theta[0]) * theta[1], theta[2] ** 2])
 
     reached = []
-    for n in range(300):
+    for _ in range(300):
         decision = learner.choose()
         if len(learner.memory):
             assert np.linalg.norm(learner.memory.thetas - decision.theta, axis=1).min() > 1e-9
