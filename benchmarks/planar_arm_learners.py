@@ -3,8 +3,10 @@ reference library's protocol on its own arm, so that the table stands beside
 its numbers (benchmarks/peers/explauto_arm.py prints the peer's on the same
 goals).
 
-For each chain length (3, 7, 15 joints: the reference library's low-, mid-
-and high-dimensional arms), observation noise (0 and 0.02) and learner,
+For each chain length (3 and 7 joints of segment ratio 3 and 1.5: the
+reference library's low- and mid-dimensional arms; its high-dimensional arm
+has 50 joints of +-15 deg, outside this experiment's task-space box),
+observation noise (0 and 0.02) and learner,
 ``--seeds`` runs of ``--iterations`` executions on the closed-form arm; after
 1000 and after the last execution, each of two goal sets is evaluated in
 exploit mode: the learner's best policy for the goal (the nearest-neighbour
@@ -22,7 +24,7 @@ III-B.2) and with the closed-form trust-region step, each with one and with
 five executions per goal.  Also printed: the learner's cost per iteration
 (choose + absorb, the arm excluded), mean over the run.
 
-    python benchmarks/planar_arm_learners.py [--joints 3 7 15] [--seeds 5] [--iterations 5000] [--processes 2]
+    python benchmarks/planar_arm_learners.py [--joints 3 7] [--seeds 3] [--iterations 5000] [--processes 2]
 """
 
 from __future__ import annotations
@@ -49,13 +51,18 @@ LEARNERS = {
 CHECKPOINTS = (1000,)
 
 
+ARMS = {3: 3.0, 7: 1.5}
+"""Chain length -> segment ratio of the reference library's arms (low- and
+mid-dimensional); other lengths use ratio 3."""
+
+
 def peer_goals(joints: int, n: int = 1000) -> np.ndarray:
     angles = np.random.default_rng(12345).uniform(-MAX_ANGLE, MAX_ANGLE, size=(n, joints))
-    return hand_position(angles, segment_lengths(joints))
+    return hand_position(angles, segment_lengths(joints, ARMS.get(joints, 3.0)))
 
 
 def exploit_error(learner: Learner, goals: np.ndarray, joints: int) -> float:
-    lengths, errors = segment_lengths(joints), []
+    lengths, errors = segment_lengths(joints, ARMS.get(joints, 3.0)), []
     for goal in goals:
         theta = learner.best_policy("hand", goal)
         theta = np.zeros(joints) if theta is None else np.clip(theta, -MAX_ANGLE, MAX_ANGLE)
@@ -65,11 +72,11 @@ def exploit_error(learner: Learner, goals: np.ndarray, joints: int) -> float:
 
 def one_run(job) -> dict:
     joints, noise, name, seed, iterations = job
-    config = PlanarArmConfig(noise=noise, joints=joints, seed=seed)
+    config = PlanarArmConfig(noise=noise, joints=joints, length_ratio=ARMS.get(joints, 3.0), seed=seed)
     policy_space, task_spaces = EXPERIMENT.spaces(config)
     learner = Learner(LearnerConfig(**LEARNERS[name]), policy_space, task_spaces, seed=(seed, 1))
     arm = PlanarArm(config)
-    goal_sets = {"peer": peer_goals(joints), "reachable": test_goals(joints)}
+    goal_sets = {"peer": peer_goals(joints), "reachable": test_goals(joints, config.length_ratio)}
     result, spent = {}, 0.0
     for n in range(1, iterations + 1):
         began = time.perf_counter()
@@ -88,10 +95,10 @@ def one_run(job) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--joints", type=int, nargs="+", default=[3, 7, 15])
+    parser.add_argument("--joints", type=int, nargs="+", default=[3, 7])
     parser.add_argument("--noise", type=float, nargs="+", default=[0.0, 0.02])
     parser.add_argument("--learners", nargs="+", default=list(LEARNERS), choices=list(LEARNERS))
-    parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--iterations", type=int, default=5000)
     parser.add_argument("--processes", type=int, default=2)
     args = parser.parse_args()

@@ -29,21 +29,24 @@ MODES = ("kinematic", "dynamic")
 SCENE = "planar-arm"
 N_JOINTS = 3
 MAX_JOINTS = 50
+LENGTH_RATIO = 3.0
 
 
 @dc.dataclass(frozen=True)
 class PlanarArmConfig:
     """``noise``: standard deviation of the hand's observation noise (world
     units); ``settle``: simulated seconds per execution in dynamic mode;
-    ``joints``: the chain's length (3, the reference library's low-dimensional
-    arm; its mid- and high-dimensional arms have 7 and 15; the kinematic mode
-    only for other than 3)."""
+    ``joints``: the chain's length and ``length_ratio`` the ratio of one
+    segment to the next (3 and 3: the reference library's low-dimensional
+    arm; its mid-dimensional arm has 7 joints and ratio 1.5; the dynamic
+    mode's model is the 3-joint arm of ratio 3)."""
 
     mode: str = "kinematic"
     seed: int = 0
     noise: float = 0.02
     settle: float = 1.5
     joints: int = N_JOINTS
+    length_ratio: float = LENGTH_RATIO
 
     def __post_init__(self):
         if self.mode not in MODES:
@@ -56,12 +59,13 @@ class PlanarArmConfig:
             raise ValueError(f"PlanarArmConfig.settle={self.settle}; must be in (0, 60] seconds")
         if not 2 <= self.joints <= MAX_JOINTS:
             raise ValueError(f"PlanarArmConfig.joints={self.joints}; must be in [2, {MAX_JOINTS}]")
-        if self.mode == "dynamic" and self.joints != N_JOINTS:
-            raise ValueError(f"PlanarArmConfig: the dynamic mode's arm (models/planar_arm) has {N_JOINTS} joints, "
-                             f"not {self.joints}")
+        if not 1.0 <= self.length_ratio <= 10.0:
+            raise ValueError(f"PlanarArmConfig.length_ratio={self.length_ratio}; must be in [1, 10]")
+        if self.mode == "dynamic" and (self.joints, self.length_ratio) != (N_JOINTS, LENGTH_RATIO):
+            raise ValueError(f"PlanarArmConfig: the dynamic mode's arm (models/planar_arm) has {N_JOINTS} joints of "
+                             f"ratio {LENGTH_RATIO:g}, not {self.joints} of ratio {self.length_ratio:g}")
 
 
-LENGTH_RATIO = 3.0
 MAX_ANGLE = np.pi / 3
 HAND_LOWER, HAND_UPPER = (-0.5, -1.0), (1.0, 1.0)
 """The task space's bounds, as the reference library declares them."""
@@ -88,7 +92,7 @@ class PlanarArm(SeededNoise):
     def __init__(self, config: PlanarArmConfig = PlanarArmConfig(), seed=None):
         super().__init__(config.seed if seed is None else seed)
         self.config = config
-        self.lengths = segment_lengths(config.joints)
+        self.lengths = segment_lengths(config.joints, config.length_ratio)
         self._plant = None
         if config.mode == "dynamic":
             self._plant = _DynamicArm(config.settle)

@@ -46,13 +46,13 @@ def joint_space(joints: int = N_JOINTS) -> Box:
 
 
 @functools.lru_cache(maxsize=4)
-def test_goals(joints: int = N_JOINTS) -> np.ndarray:
+def test_goals(joints: int = N_JOINTS, length_ratio: float = 3.0) -> np.ndarray:
     if joints == N_JOINTS:
         grid = np.linspace(-MAX_ANGLE, MAX_ANGLE, 64)
         angles = np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, N_JOINTS)
     else:
         angles = np.random.default_rng(1).uniform(-MAX_ANGLE, MAX_ANGLE, size=(400_000, joints))
-    reachable = cKDTree(hand_position(angles, segment_lengths(joints)))
+    reachable = cKDTree(hand_position(angles, segment_lengths(joints, length_ratio)))
     rng, goals = np.random.default_rng(0), []
     while len(goals) < TEST_GOALS:
         candidate = rng.uniform(HAND_LOWER, HAND_UPPER)
@@ -83,11 +83,12 @@ class PlanarArmExperiment(Experiment):
         return {"hand": np.round(outcome, 6).tolist()}
 
     def evaluation_sets(self, config):
-        return {"hand": test_goals(config.joints)}
+        return {"hand": test_goals(config.joints, config.length_ratio)}
 
     def evaluate(self, learner, config, seed) -> dict[str, float]:
-        goals = test_goals(config.joints)
-        arm = PlanarArm(PlanarArmConfig(noise=config.noise, joints=config.joints), seed=seed)
+        goals = test_goals(config.joints, config.length_ratio)
+        arm = PlanarArm(PlanarArmConfig(noise=config.noise, joints=config.joints, length_ratio=config.length_ratio),
+                        seed=seed)
         reached = learner.memory.outcomes["hand"].points
         if len(reached) == 0:
             nearest = np.full(len(goals), np.linalg.norm(np.subtract(HAND_UPPER, HAND_LOWER)))
@@ -105,7 +106,8 @@ class PlanarArmExperiment(Experiment):
 
         hands = np.array([r["outcome"]["hand"] for r in records])
         title = f"{label} ({config.mode}): {len(records)} executions"
-        return [save(reached_figure(hands, test_goals(config.joints), title), Path(out) / "reached.png")]
+        return [save(reached_figure(hands, test_goals(config.joints, config.length_ratio), title),
+                     Path(out) / "reached.png")]
 
     def write_replay(self, world, thetas, path: Path) -> bool:
         from drake_curio.experiments.planar_arm.figures import write_replay

@@ -54,7 +54,8 @@ def test_the_noise_is_seeded_gaussian_of_the_configured_spread():
 
 
 @pytest.mark.parametrize("field, value", [("mode", "fast"), ("noise", -0.1), ("noise", float("inf")), ("settle", 0.0),
-                                          ("settle", float("inf")), ("seed", -1)])
+                                          ("settle", float("inf")), ("seed", -1), ("joints", 1), ("joints", 51),
+                                          ("length_ratio", 0.5)])
 def test_bad_configurations_are_refused(field, value):
     with pytest.raises(ValueError, match=f"PlanarArmConfig.{field}"):
         PlanarArmConfig(**{field: value})
@@ -102,3 +103,15 @@ def test_a_random_run_writes_its_figure_and_a_replay_of_the_arm(tmp_path, capsys
     assert (out / "replay.html").stat().st_size > 100_000 and sizes[1] > sizes[0] + 2000  # the recording grows
     assert (out / "reached.png").stat().st_size > 10_000
     assert "4 episodes" in capsys.readouterr().out
+
+
+def test_longer_chains_are_the_reference_librarys_arms():
+    """explauto's mid-dimensional arm: 7 joints, each segment 1/1.5 of the
+    previous, normalised to a total length of 1 (0.354 first); the dynamic
+    mode has the 3-joint model only."""
+    arm = PlanarArm(PlanarArmConfig(joints=7, length_ratio=1.5, noise=0.0))
+    assert arm.lengths.sum() == pytest.approx(1.0) and arm.lengths[0] == pytest.approx(0.354, abs=5e-4)
+    np.testing.assert_allclose(arm.lengths[1:] / arm.lengths[:-1], 1 / 1.5)
+    np.testing.assert_allclose(arm.execute(np.zeros(7)), [1.0, 0.0])
+    with pytest.raises(ValueError, match="3 joints of ratio 3"):
+        PlanarArmConfig(mode="dynamic", joints=7)
