@@ -42,12 +42,14 @@ from drake_curio.learning.sgim import Learner, LearnerConfig
 
 LEARNERS = {
     "random": {"algorithm": "random"},
-    "random-goal": {"algorithm": "random-goal"},
-    "saggriac NM x5": {"algorithm": "saggriac"},
-    "saggriac NM x1": {"algorithm": "saggriac", "executions_per_goal": 1},
-    "saggriac TR x5": {"algorithm": "saggriac", "optimiser": "trust-region"},
+    "random-goal": {"algorithm": "random-goal", "optimiser": "nelder-mead", "executions_per_goal": 5},
+    "saggriac NM x5": {"algorithm": "saggriac", "optimiser": "nelder-mead", "executions_per_goal": 5},
+    "saggriac NM x1": {"algorithm": "saggriac", "optimiser": "nelder-mead", "executions_per_goal": 1},
+    "saggriac TR x5": {"algorithm": "saggriac", "optimiser": "trust-region", "executions_per_goal": 5},
     "saggriac TR x1": {"algorithm": "saggriac", "optimiser": "trust-region", "executions_per_goal": 1},
 }
+"""Each learner's parameters written out (``random-goal``: Nelder-Mead, five
+executions per goal), so the table does not move with the defaults."""
 CHECKPOINTS = (1000,)
 
 

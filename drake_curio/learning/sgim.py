@@ -84,10 +84,13 @@ class LearnerConfig:
     costs: tuple[tuple[str, float], ...] = (("autonomous", 1.0), ("imitation", 1.0), ("random", 1.0))
     trust_radius: float = 0.05
     nelder_mead_evaluations: int = 150
-    optimiser: str = "nelder-mead"
+    optimiser: str = "trust-region"
     """How the autonomous strategy steps towards a goal on the local linear
     model: ``nelder-mead`` (seed 003 Sec. III-B.2) or ``trust-region`` (the
-    model's least-squares step, in closed form: :mod:`.models`)."""
+    model's least-squares step, in closed form: :mod:`.models`).  The default
+    is chosen by learning curves measured side by side on the planar arm
+    (3 and 7 joints, noise 0 and 0.02, 3 seeds; docs/results/planar-arm-peers.md):
+    equal errors within their spread, at a fifth of the cost per step."""
     imitation_goal: str = "demonstrated"
     """What an imitation episode's competence is measured against:
     ``demonstrated``, the demonstrated outcome omega_d in the requested space

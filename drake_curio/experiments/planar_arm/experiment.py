@@ -25,6 +25,7 @@ babbling, which would favour the random learner.
 
 from __future__ import annotations
 
+import dataclasses as dc
 import functools
 from pathlib import Path
 
@@ -35,6 +36,7 @@ from drake_curio.experiments.base import Experiment
 from drake_curio.experiments.planar_arm.arm import (
     HAND_LOWER, HAND_UPPER, MAX_ANGLE, MODES, N_JOINTS, PlanarArm, PlanarArmConfig, hand_position, segment_lengths,
 )
+from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.learning.spaces import Box
 
 TEST_GOALS = 200
@@ -63,10 +65,22 @@ def test_goals(joints: int = N_JOINTS, length_ratio: float = 3.0) -> np.ndarray:
     return goals
 
 
+@dc.dataclass(frozen=True)
+class ArmLearnerConfig(LearnerConfig):
+    """The learners on the reference library's arm, as that library runs
+    them: one execution per goal (its SAGG-RIAC sets a goal, executes one
+    policy towards it and moves on).  With one execution per goal
+    SAGG-RIAC's error at 5000 executions is 8-15 % lower here than with five
+    without noise, 2 % lower at noise 0.02 (docs/results/planar-arm-peers.md)."""
+
+    executions_per_goal: int = 1
+
+
 class PlanarArmExperiment(Experiment):
     name = "planar-arm"
     description = "a 3-joint planar arm learns where its hand goes (the reference library's standard example)"
     config_type = PlanarArmConfig
+    learner_config_type = ArmLearnerConfig
     modes = MODES
     presets = ("random", "random-goal", "saggriac")
 
