@@ -11,7 +11,7 @@ each lock onto a different space describes none of them, so the runs are
 shown one by one.
 
     python benchmarks/poppy_tablet_choice.py [--seeds 10] [--episodes 3000] [--window 500] [--mode kinematic]
-        [--imitation-goal demonstrated|requested] [--processes 2]
+        [--imitation-goal requested|demonstrated] [--processes 2]
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=3000)
     parser.add_argument("--window", type=int, default=500)
     parser.add_argument("--mode", default="kinematic")
-    parser.add_argument("--imitation-goal", default="demonstrated", choices=["demonstrated", "requested"])
+    parser.add_argument("--imitation-goal", default="requested", choices=["demonstrated", "requested"])
     parser.add_argument("--processes", type=int, default=2)
     args = parser.parse_args()
     jobs = [(seed, args.episodes, args.mode, args.imitation_goal) for seed in range(args.seeds)]
@@ -69,6 +69,15 @@ def main() -> None:
             tops[a].append((space, count / len(part)))
             cells.append(f"{str(space):>6s} {100 * count / len(part):3.0f}% im {100 * imitation:3.0f}%")
         print(f"{seed:4d}  " + "  ".join(cells))
+    spaces = sorted({space for chosen in runs.values() for space, _ in chosen if space is not None})
+    print("\nover each whole run (seed 001 Fig. 9): the share of imitation among the executions of each task space")
+    print("seed  " + "  ".join(f"{space:>8s}" for space in spaces))
+    for seed, chosen in sorted(runs.items()):
+        shares = []
+        for space in spaces:
+            strategies = [strategy for s, strategy in chosen if s == space]
+            shares.append(f"{100 * np.mean([st == 'imitation' for st in strategies]):7.0f}%" if strategies else "       -")
+        print(f"{seed:4d}  " + "  ".join(shares))
     print("\nper window over runs: top space's share min / median / max, and runs with each space on top")
     for a in windows:
         shares = np.array([share for _, share in tops[a]])

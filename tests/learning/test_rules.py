@@ -120,9 +120,9 @@ def test_p_global_draws_uniform_policies_instead_of_optimising_locally():
 
 
 def test_an_imitation_goal_is_the_demonstrated_outcome_not_the_requested_goal():
-    """Seed 001 Sec. II-B: competence is computed at reaching omega_d."""
+    """Seed 001 Sec. II-B, one reading: competence is computed at reaching omega_d."""
     demos = [Demonstration(np.full(2, x), {"y": np.array([x, 1 - x])}) for x in (0.1, 0.9)]
-    learner = Learner(LearnerConfig(algorithm="sgim-actscl", p_random=1.0), 2, {"y": 2},
+    learner = Learner(LearnerConfig(algorithm="sgim-actscl", p_random=1.0, imitation_goal="demonstrated"), 2, {"y": 2},
                       Teacher("t", demos, ("y",)), seed=4)
     seen = 0
     for _ in range(200):
