@@ -96,11 +96,12 @@ class LearnerConfig:
     ``demonstrated``, the demonstrated outcome omega_d in the requested space
     (one reading of seed 001 Sec. II-B: "its competence at reaching the goal
     omega_d"), or ``requested``, the goal the learner asked the teacher for
-    (the other).  ``requested`` is the default: with it, imitation is chosen
-    most for Omega_1, the teacher's domain, in 5 of 10 poppy-tablet runs,
-    against 2 of 10 with ``demonstrated``; a tap reaches (M, M, 0) in Omega_3
-    as well as M in Omega_1, so measured at omega_d the teacher looks as
-    good everywhere (docs/results/poppy-tablet-choice.md)."""
+    (the other).  ``requested`` is the default: a demonstration measured at
+    its own outcome is reached as well in every space that outcome lies in,
+    so the teacher looks as good outside its domain as inside it; against
+    the requested goal, seed 001's learner chose imitation most in the
+    teacher's domain in 5 of 10 runs, against 2 of 10
+    (docs/results, the choice of seed 001's learner)."""
     min_region_width: float = 0.02
     """No region of a task space is cut narrower than this share of the
     space along an axis (:class:`.interest.RegionTree`)."""

@@ -93,7 +93,11 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> 
     builder = DiagramBuilder()
     builder_name = f"{scenario.name}_station"
     plant, scene_graph = AddMultibodyPlant(
-        MultibodyPlantConfig(time_step=scenario.time_step, discrete_contact_approximation="lagged"),
+        # Outputs computed from the state when evaluated, not sampled at every
+        # step: nothing here reads a plant output between two steps, and
+        # sampling them cost about 5 % of a poppy-tablet step.
+        MultibodyPlantConfig(time_step=scenario.time_step, discrete_contact_approximation="lagged",
+                             use_sampled_output_ports=False),
         builder,
     )
     parser = make_parser(plant, icub_model=robot_cfg.icub_model or None)

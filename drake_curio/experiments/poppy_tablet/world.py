@@ -54,7 +54,7 @@ TIP_FRAME, TIP_RADIUS = "stylus_tip", 0.004
 
 
 LIMITS = {"sample_period": (1e-4, 1.0), "dmp_dt": (1e-5, 0.1), "tau_min": (0.0, 10.0), "tau_max": (0.0, 10.0),
-          "weight_max": (0.0, 100.0)}
+          "weight_max": (0.0, 100.0), "plant_step": (1e-5, 0.01)}
 """Sane ranges: beyond them an execution takes hours, exhausts memory or never touches."""
 
 
@@ -82,6 +82,10 @@ class PoppyTabletConfig:
     weight_max: float = 1.0
     joint_offsets: tuple[float, ...] = (0.0,) * 6
     base_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    plant_step: float = 0.002
+    """The dynamic mode's MultibodyPlant step (s).  2 ms: its outcomes differ
+    from a 0.5 ms plant's no more than the 1 ms plant's do, at 1.6 times the
+    speed (docs/results/poppy-tablet-dynamic.md); the scene's own step is 1 ms."""
     surface: str = "slide"
     """The kinematic mode's stylus at the tablet (:func:`~.tablet.on_surface`):
     ``stop`` (held where it met the surface), ``slide`` (held on the surface,
@@ -89,7 +93,7 @@ class PoppyTabletConfig:
 
     def __post_init__(self):
         numbers = {"sample_period": self.sample_period, "dmp_dt": self.dmp_dt, "tau_min": self.tau_min,
-                   "tau_max": self.tau_max, "weight_max": self.weight_max}
+                   "tau_max": self.tau_max, "weight_max": self.weight_max, "plant_step": self.plant_step}
         for name, value in [*numbers.items(), *(("joint_offsets", v) for v in self.joint_offsets),
                             *(("base_offset", v) for v in self.base_offset)]:
             if not np.isfinite(value):
@@ -110,6 +114,10 @@ class PoppyTabletConfig:
                 raise ValueError(f"PoppyTabletConfig.{name}={getattr(self, name)}; must be > 0")
         if not self.sample_period >= self.dmp_dt:
             raise ValueError(f"PoppyTabletConfig.sample_period={self.sample_period} must be >= dmp_dt={self.dmp_dt}")
+        steps = self.sample_period / self.plant_step
+        if abs(steps - round(steps)) > 1e-9 * steps or round(steps) < 1:
+            raise ValueError(f"PoppyTabletConfig.sample_period={self.sample_period} must be a whole number of "
+                             f"plant steps (plant_step={self.plant_step})")
         if not 0 < self.tau_min <= self.tau_max or not self.weight_max > 0:
             raise ValueError(f"PoppyTabletConfig: need 0 < tau_min <= tau_max and weight_max > 0, got tau_min="
                              f"{self.tau_min}, tau_max={self.tau_max}, weight_max={self.weight_max}")
@@ -127,12 +135,15 @@ class PoppyTabletDiagram:
     X_WA: RigidTransform
 
 
-def build_learning_station() -> Station:
+def build_learning_station(plant_step: float | None = None) -> Station:
     """The poppy-tablet station as the learning runs use it: the 7 joints
-    seed 001 does not move welded at home, and no cameras (a scene graph
+    seed 001 does not move welded at home, no cameras (a scene graph
     with a renderer updates render poses at every plant step, which costs
-    0.17 s per simulated 2 s here even when nothing is rendered)."""
+    0.17 s per simulated 2 s here even when nothing is rendered), and the
+    plant step ``plant_step`` (default: the scene's)."""
     scenario = dc.replace(load_scenario(SCENE), cameras=[])
+    if plant_step is not None:
+        scenario = dc.replace(scenario, time_step=plant_step)
     return build_station(scenario, weld_uncontrolled=True)
 
 
@@ -151,7 +162,7 @@ def policy_space(station: Station, config: PoppyTabletConfig) -> PolicySpace:
 
 def build_poppy_tablet_diagram(config: PoppyTabletConfig = PoppyTabletConfig(), station: Station | None = None):
     """The Diagram station + DmpTrajectorySource + TabletTouchSensor."""
-    station = station or build_learning_station()
+    station = station or build_learning_station(config.plant_step)
     plant = station.plant
     plant_context = plant.CreateDefaultContext()
     X_WA = plant.GetFrameByName("active_area").CalcPoseInWorld(plant_context)
