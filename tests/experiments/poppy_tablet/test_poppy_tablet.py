@@ -84,6 +84,9 @@ def test_bad_theta_and_config_are_refused(worlds):
     ("weight_max", float("inf"), "weight_max=inf; must be finite"),
     ("joint_offsets", (float("nan"),) * 6, "joint_offsets=nan; must be finite"),
     ("base_offset", (0.0, float("inf"), 0.0), "base_offset=inf; must be finite"),
+    ("plant_step", 0.003, "sample_period=0.01 must be a whole number of plant steps (plant_step=0.003)"),
+    ("plant_step", 0.05, "plant_step=0.05; must be in"),
+    ("surface", "through", "surface='through'; allowed: stop, slide, pass"),
 ])
 def test_world_parameters_must_be_finite_and_sane(field, value, message):
     with pytest.raises(ValueError, match=re.escape(f"PoppyTabletConfig.{message}")):
