@@ -1,4 +1,4 @@
-"""The numbers poppy-tablet.md quotes beyond the report's own tables, from a
+"""The numbers poppy-tablet-former-world.md quotes beyond the report's own tables, from a
 ``drake-curio compare`` directory:
 
     python docs/results/poppy_tablet_analysis.py runs/kinematic
