@@ -65,8 +65,8 @@ class EpisodeLog:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._file = open(self.path, "ab")
 
-    def append(self, record: dict) -> bytes:
-        """Append one record; the bytes written (its line)."""
+    def append(self, record: dict) -> None:
+        """Append one record as a line."""
         line = (json.dumps(record, separators=(",", ":")) + "\n").encode()
         try:
             self._file.write(line)
@@ -74,7 +74,6 @@ class EpisodeLog:
             os.fsync(self._file.fileno())
         except OSError as error:  # a full disk: name the file
             raise OSError(error.errno, error.strerror, str(self.path)) from None
-        return line
 
     def cut(self, size: int) -> None:
         """Truncate the file to ``size`` bytes (appending goes on there)."""
@@ -92,25 +91,17 @@ class EpisodeLog:
 
 @dc.dataclass
 class LogContents:
-    """An episode log as read, nothing changed: its complete records, the byte
-    offset where each record's line ends, and the file's bytes (beyond
-    ``ends[-1]``: a torn last line, the execution in flight at a kill)."""
+    """An episode log as read, nothing changed: its complete records, the
+    bytes their lines take, and the file's size (larger when a torn last
+    line follows: the execution in flight at a kill)."""
 
     records: list[dict]
-    ends: list[int]
-    data: bytes
-
-    def covered(self, lines: int) -> bytes:
-        """The bytes of the first ``lines`` lines."""
-        return self.data[:self.ends[lines - 1]] if lines else b""
-
-    def line(self, index: int) -> bytes:
-        return self.data[(self.ends[index - 1] if index else 0):self.ends[index]]
+    complete: int = 0
+    size: int = 0
 
     @property
-    def complete(self) -> int:
-        """The bytes of the complete lines."""
-        return self.ends[-1] if self.ends else 0
+    def torn(self) -> bool:
+        return self.size > self.complete
 
 
 def scan_log(path: Path) -> LogContents:
@@ -120,7 +111,7 @@ def scan_log(path: Path) -> LogContents:
     it."""
     path = Path(path)
     data = path.read_bytes()
-    records, ends, offset = [], [], 0
+    records, complete = [], 0
     lines = data.splitlines(keepends=True)
     for number, line in enumerate(lines, start=1):
         try:
@@ -133,12 +124,6 @@ def scan_log(path: Path) -> LogContents:
             if number < len(lines):
                 raise RunFileError(f"{path} line {number} is damaged (not a JSON record)") from None
             break
-        offset += len(line)
+        complete += len(line)
         records.append(record)
-        ends.append(offset)
-    return LogContents(records, ends, data)
-
-
-def read_episodes(path: Path) -> list[dict]:
-    """The complete records of an episode log (a torn last line ignored)."""
-    return scan_log(path).records
+    return LogContents(records, complete, len(data))

@@ -46,7 +46,7 @@ from drake_curio.runner import seeds
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
 from drake_curio.runner.config import ConfigError, read_json
 from drake_curio.runner.files import (EPISODES_FILE, EpisodeLog, LogContents, RunDirectoryInUse, RunFileError, locked,
-                                      parse_json, scan_log, write_atomic)
+                                      scan_log, write_atomic)
 
 CONFIG_FILE = "config.json"
 EVALUATION_FILE = "evaluation.csv"
@@ -150,7 +150,7 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
     columns = ["episode", *run.columns]
     key = fingerprint(config)
     done, reached, rows = 0, 0, []
-    logged = scan_log(log_path) if stored is not None and log_path.exists() else LogContents([], [], b"")
+    logged = scan_log(log_path) if stored is not None and log_path.exists() else LogContents([])
     _check_length(logged, episodes, log_path)
     if stored is not None and checkpoint_path.exists():
         meta, arrays = read_checkpoint(checkpoint_path, key)
@@ -176,7 +176,6 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
     # The log up to here is the checkpoint's (checked); its digest goes on
     # with every line, so each checkpoint covers the lines before it.
     covered = log_digest(logged.records[:done])
-    size = len(logged.covered(done))
 
     def checkpoint(n):
         values, arrays = run.state()
@@ -194,7 +193,7 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
         if replay_until == 0:
             write_evaluation()
     records = list(logged.records[:done])
-    torn = len(logged.data) > logged.complete  # the line in flight at a kill, cut once the run is known to go on
+    torn = logged.torn  # the line in flight at a kill, cut once the run is known to go on
     start = time.perf_counter()
     with EpisodeLog(log_path) as log:
         for episode in range(done, episodes):
@@ -203,16 +202,14 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
             records.append(record)
             new = episode >= replay_until
             if new:
-                if torn:
-                    log.cut(size)
+                if torn:  # every logged line has replayed: appending goes on after the last of them
+                    log.cut(logged.complete)
                     torn = False
-                line = log.append(record)
-                covered.update(_digested(parse_json(line)))
+                log.append(record)
+                covered.update(_digested(record))
             else:
                 _check_replay(logged.records[episode], record, log_path, episode, origin)
-                line = logged.line(episode)
                 covered.update(_digested(logged.records[episode]))
-            size += len(line)
             n = episode + 1
             if n % eval_every == 0 or n == episodes:
                 evaluate(n)
@@ -223,7 +220,7 @@ def _run_learner(experiment, world_config, learner_config, episodes, out, eval_e
             if progress:
                 progress(n, episodes)
         if torn:
-            log.cut(size)
+            log.cut(logged.complete)
     if done < replay_until == episodes:  # the whole rest was replayed: its files are written now
         write_evaluation()
         checkpoint(episodes)
@@ -323,7 +320,7 @@ def read_finished_run(directory: Path) -> FinishedRun:
         raise RunFileError(f"{directory} is not a finished run ({len(logged.records)} of {episodes} executions "
                            f"logged, {at}); continue it with --resume")
     check_covered(logged, meta, log_path, checkpoint_path)
-    if len(logged.data) > logged.complete:
+    if logged.torn:
         raise RunFileError(f"{log_path} ends in a torn line after the run's last execution; "
                            f"`drake-curio run ... --resume` on the run cuts it")
     columns, rows = meta["evaluation_columns"], meta["evaluation"]
