@@ -191,6 +191,10 @@ def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None, poll: floa
         for process in running:
             process.kill()
             process.wait()
+    return _in_job_order(results, jobs)
+
+
+def _in_job_order(results: list[JobResult], jobs: list[Job]) -> list[JobResult]:
     order = {job.name: i for i, job in enumerate(jobs)}
     return sorted(results, key=lambda r: order[r.job.name])
 
@@ -210,8 +214,7 @@ def _gather(completed, pending: dict, jobs: list[Job], done, log_dir: Path) -> l
                                      Path(log_dir) / f"{job.name}.txt"))
         if done:
             done(results[-1], len(results), len(jobs))
-    order = {job.name: i for i, job in enumerate(jobs)}
-    return sorted(results, key=lambda r: order[r.job.name])
+    return _in_job_order(results, jobs)
 
 
 class ExecutorUnavailable(RunFileError):
