@@ -23,6 +23,7 @@ import time
 import numpy as np
 
 from drake_curio.experiments.poppy_tablet.experiment import load_teacher
+from drake_curio.experiments.poppy_tablet.tablet import agreement
 from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig
 
 STEPS = (0.0005, 0.001, 0.002)
@@ -50,24 +51,17 @@ def main() -> None:
         seconds = time.perf_counter() - began
         print(f"{1000 * step:8.1f} ms {len(longest) / seconds:27.2f} {2.0 * len(longest) / seconds:17.1f}")
         outcomes[step] = [world.execute(theta) for theta in policies]
-    area = np.asarray(world.area.size)
     print(f"\nagainst the 0.5 ms plant, {len(policies)} policies ({len(demos)} taps, {len(perturbed)} perturbed)")
     print(f"{'plant step':>10s} {'touch agree':>12s} {'both touch':>10s} {'M_start m (median/max)':>24s} "
           f"{'M_end m (median/max)':>22s} {'|dl| (median/max)':>18s}")
-    reference = outcomes[STEPS[0]]
+
+    def cell(values):
+        return f"{np.median(values):.4f}/{values.max():.4f}" if len(values) else "-"
+
     for step in STEPS[1:]:
-        pairs = list(zip(outcomes[step], reference))
-        both = [(a, b) for a, b in pairs if a.touched and b.touched]
-        start = np.array([np.linalg.norm((a.m_start - b.m_start) * area) for a, b in both])
-        end = np.array([np.linalg.norm((a.m_end - b.m_end) * area) for a, b in both])
-        length = np.array([abs(a.length - b.length) for a, b in both])
-        agree = np.mean([a.touched == b.touched for a, b in pairs])
-
-        def cell(values):
-            return f"{np.median(values):.4f}/{values.max():.4f}" if len(values) else "-"
-
-        print(f"{1000 * step:8.1f} ms {100 * agree:11.1f}% {len(both):10d} {cell(start):>24s} {cell(end):>22s} "
-              f"{cell(length):>18s}")
+        found = agreement(outcomes[step], outcomes[STEPS[0]], world.area)
+        print(f"{1000 * step:8.1f} ms {100 * found.touch:11.1f}% {found.both:10d} {cell(found.start):>24s} "
+              f"{cell(found.end):>22s} {cell(found.length):>18s}")
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ import time
 
 import numpy as np
 
+from drake_curio.experiments.poppy_tablet.tablet import agreement
 from drake_curio.experiments.poppy_tablet.world import PoppyTablet, PoppyTabletConfig
 
 VARIANTS = ("stop", "slide", "pass")
@@ -40,7 +41,6 @@ def main() -> None:
     rng = np.random.default_rng(args.seed)
     kinematic = {v: PoppyTablet(PoppyTabletConfig(mode="kinematic", noise=None, surface=v)) for v in VARIANTS}
     dynamic = PoppyTablet(PoppyTabletConfig(mode="dynamic", noise=None))
-    area = np.asarray(dynamic.area.size)
 
     uniform = rng.uniform(size=(args.random, 37))
     rates = {}
@@ -66,26 +66,22 @@ def main() -> None:
 
     outcomes = {name: [world.execute(t) for _, t in policies] for name, world in [*kinematic.items(), ("dynamic", dynamic)]}
     kinds = np.array([kind for kind, _ in policies])
-    print(f"\n{len(policies)} policies (200 uniform, {args.touching} touching, {args.long} long), kinematic variant "
+    print(f"\n{len(policies)} policies ({min(200, args.random)} uniform, {args.touching} touching, {args.long} long), "
+          f"kinematic variant "
           f"against the dynamic mode")
     print(f"{'variant':8s} {'set':9s} {'touch agree':>12s} {'both touch':>10s} "
           f"{'M_start m (median/p90)':>24s} {'M_end m (median/p90)':>22s} {'|dl| (median/p90)':>18s}")
+
+    def cell(values):
+        return f"{np.median(values):.4f}/{np.percentile(values, 90):.4f}" if len(values) else "-"
+
     for variant in VARIANTS:
         for subset in ("all", "long"):
             mask = np.ones(len(policies), bool) if subset == "all" else kinds == "long"
-            pairs = [(a, b) for a, b, m in zip(outcomes[variant], outcomes["dynamic"], mask) if m]
-            agree = np.mean([a.touched == b.touched for a, b in pairs])
-            both = [(a, b) for a, b in pairs if a.touched and b.touched]
-            start = np.array([np.linalg.norm((a.m_start - b.m_start) * area) for a, b in both])
-            end = np.array([np.linalg.norm((a.m_end - b.m_end) * area) for a, b in both])
-            length = np.array([abs(a.length - b.length) for a, b in both])
-
-            def cell(values):
-                return f"{np.median(values):.4f}/{np.percentile(values, 90):.4f}" if len(values) else "-"
-
-            print(f"{variant:8s} {subset:9s} {100 * agree:11.1f}% {len(both):10d} {cell(start):>24s} {cell(end):>22s} "
-                  f"{cell(length):>18s}")
-
+            found = agreement([o for o, m in zip(outcomes[variant], mask) if m],
+                              [o for o, m in zip(outcomes["dynamic"], mask) if m], dynamic.area)
+            print(f"{variant:8s} {subset:9s} {100 * found.touch:11.1f}% {found.both:10d} {cell(found.start):>24s} "
+                  f"{cell(found.end):>22s} {cell(found.length):>18s}")
 
 if __name__ == "__main__":
     main()

@@ -179,6 +179,37 @@ def outcome_of(points, strokes, area: ActiveArea) -> Outcome:
 
 
 @dc.dataclass(frozen=True)
+class Agreement:
+    """How the outcomes of some policies in one mode compare with those of
+    the same policies in another (:func:`agreement`)."""
+
+    touch: float
+    """Share of the policies touching in both or in neither."""
+    both: int
+    """Policies touching in both."""
+    start: np.ndarray
+    """Where both touch: the distance between the M_start points (metres)."""
+    end: np.ndarray
+    """... between the M_end points (metres)."""
+    length: np.ndarray
+    """... the absolute difference of l."""
+
+
+def agreement(outcomes, reference, area: ActiveArea) -> Agreement:
+    """``outcomes`` against ``reference``, outcomes of the same policies."""
+    pairs = list(zip(outcomes, reference, strict=True))
+    both = [(a, b) for a, b in pairs if a.touched and b.touched]
+    size = np.asarray(area.size)
+    return Agreement(
+        touch=float(np.mean([a.touched == b.touched for a, b in pairs])),
+        both=len(both),
+        start=np.array([np.linalg.norm((a.m_start - b.m_start) * size) for a, b in both]),
+        end=np.array([np.linalg.norm((a.m_end - b.m_end) * size) for a, b in both]),
+        length=np.array([abs(a.length - b.length) for a, b in both]),
+    )
+
+
+@dc.dataclass(frozen=True)
 class TabletNoise:
     """The stochastic tablet of seed 001 (Sec. III, Fig. 2: repeating one
     movement 20 times scatters the sensed points and misses the tablet

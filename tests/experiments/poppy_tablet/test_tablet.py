@@ -7,6 +7,7 @@ from drake_curio.experiments.poppy_tablet.tablet import (
     ActiveArea,
     Outcome,
     TabletNoise,
+    agreement,
     outcome_of,
     stroke_numbers,
     touching,
@@ -54,3 +55,15 @@ def test_noise_is_seeded():
     assert np.all(TabletNoise(0.0).tip_offset(np.random.default_rng(0)) == 0)
     with pytest.raises(ValueError, match="execution_std"):
         TabletNoise(execution_std=-1.0)
+
+
+def test_agreement_compares_touches_and_where_both_touch_the_points_and_lengths_in_metres():
+    line = outcome_of([[0.0, 0.0], [0.1, 0.0]], [0, 0], AREA)
+    shifted = outcome_of([[0.0, 0.03], [0.1, 0.04]], [0, 0], AREA)
+    tap = outcome_of([[0.05, 0.05]], [0], AREA)
+    found = agreement([line, tap, NO_TOUCH], [shifted, NO_TOUCH, NO_TOUCH], AREA)
+    assert found.touch == pytest.approx(2 / 3) and found.both == 1
+    np.testing.assert_allclose([found.start[0], found.end[0]], [0.03, 0.04])
+    assert found.length[0] == pytest.approx(abs(line.length - shifted.length)) and found.length[0] > 0
+    with pytest.raises(ValueError):
+        agreement([line], [line, tap], AREA)
