@@ -1,7 +1,8 @@
-"""Rates of the poppy-tablet world (issue: kinematic >= 200 episodes/s,
-dynamic >= 5 episodes/s for a 2 s movement at a 1 ms plant step), the
-dynamic mode's real-time factor, what bounds it, and the fraction of uniform
-random policies that touch the tablet (seed 001: 14 of 3000).
+"""Rates of the poppy-tablet world (targets: kinematic >= 1500 episodes/s,
+dynamic >= 8 episodes/s, real-time factor >= 16, for 2 s movements at the
+default 2 ms plant step), what bounds the dynamic mode (the plant alone,
+driven by Drake's C++ TrajectorySource at the same step), and the fraction of
+uniform random policies that touch the tablet (seed 001: 14 of 3000).
 
     python benchmarks/poppy_tablet.py [--random 3000]
 """
@@ -29,7 +30,7 @@ def rate(world, thetas) -> float:
 def plant_alone_seconds(world, theta) -> float:
     """The same 2 s movement through Drake's C++ TrajectorySource: what the
     plant itself costs, without any Python system."""
-    station = build_learning_station()
+    station = build_learning_station(world.config.plant_step)
     p = world.space.to_parameters(theta)
     t, x, xdot = rollout(DmpConfig(), p, world.home, 2.0, 0.001)
     builder = DiagramBuilder()
@@ -51,16 +52,18 @@ def main() -> None:
     kinematic = PoppyTablet(PoppyTabletConfig(mode="kinematic"))
     dynamic = PoppyTablet(PoppyTabletConfig(mode="dynamic"))
 
+    step = f"{1000 * dynamic.config.plant_step:g} ms"
     thetas = rng.uniform(size=(1000, 37))
     print(f"kinematic: {rate(kinematic, thetas):7.1f} episodes/s (uniform random theta, mean movement 1.4 s)")
-    two_seconds = rng.uniform(size=(10, 37))
+    two_seconds = rng.uniform(size=(1000, 37))
     two_seconds[:, 0] = 1.0  # tau = 1 s: a 2 s movement
-    dynamic_rate = rate(dynamic, two_seconds)
-    print(f"dynamic:   {dynamic_rate:7.2f} episodes/s for 2 s movements at a 1 ms step "
+    print(f"kinematic: {rate(kinematic, two_seconds):7.1f} episodes/s for 2 s movements")
+    dynamic_rate = rate(dynamic, two_seconds[:10])
+    print(f"dynamic:   {dynamic_rate:7.2f} episodes/s for 2 s movements at a {step} plant step "
           f"(real-time factor {2.0 * dynamic_rate:.1f})")
     print(f"dynamic:   {rate(dynamic, thetas[:20]):7.2f} episodes/s (uniform random theta)")
     alone = plant_alone_seconds(dynamic, two_seconds[0])
-    print(f"plant alone (C++ trajectory source): {alone:.3f} s per 2 s movement, "
+    print(f"plant alone (C++ trajectory source, {step}): {alone:.3f} s per 2 s movement, "
           f"at most {1 / alone:.1f} episodes/s; Python systems add {1 / dynamic_rate - alone:.3f} s")
 
     for mode, world in (("kinematic", kinematic), ("dynamic", dynamic)):

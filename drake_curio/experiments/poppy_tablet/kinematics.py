@@ -3,24 +3,16 @@ kinematic mode's hot path.
 
 :class:`TipKinematics` reads the chain from the world to the tip's body off a
 MultibodyPlant once (each joint's fixed frames and, for a revolute joint, its
-axis; a weld's fixed pose) and then composes the chain with numpy for N
+axis; a weld's fixed pose) and then evaluates the chain with numpy for N
 samples together: for every joint on the path, X_PC(q) = X_PF R_F(axis, q)
 X_MC (Drake's joint convention: F on the parent, M on the child).  It equals
-the plant's own ``EvalBodyPoseInWorld`` to 1e-12 m (tested), about fifty
-times faster per sample than one plant evaluation per sample.
+the plant's own ``EvalBodyPoseInWorld`` to 1e-12 m (tested); with it the
+kinematic mode runs about 2000 episodes/s (benchmarks/poppy_tablet.py).
 """
 
 from __future__ import annotations
 
 import numpy as np
-
-
-def _rotations(axis: np.ndarray, angles: np.ndarray) -> np.ndarray:
-    """Rotation matrices (N, 3, 3) about the unit ``axis`` by ``angles`` (Rodrigues)."""
-    x, y, z = axis
-    k = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-    c, s = np.cos(angles)[:, None, None], np.sin(angles)[:, None, None]
-    return np.eye(3) + s * k + (1.0 - c) * (k @ k)
 
 
 class TipKinematics:
@@ -60,25 +52,30 @@ class TipKinematics:
             raise ValueError(f"TipKinematics: joints {missing} are not on the path to {tip_frame!r}")
         # Merged: X_WT = C_0 R(q_a) C_1 R(q_b) ... C_n, each C_i a constant
         # transform (the fixed frames and welds between two joints).
-        self._constants, self._axes, self._columns = [], [], []
+        self._constants, self._axis_maps, self._columns = [], [], []
         R, p = np.eye(3), np.zeros(3)
         for kind, k, R_PF, p_PF, axis, R_MC, p_MC in links:
             p, R = p + R @ p_PF, R @ R_PF
             if kind == "revolute":
                 self._constants.append((R, p))
-                self._axes.append(axis)
+                x, y, z = axis  # a x p = p @ cross_T; (a . p) a = p @ along
+                self._axis_maps.append((np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]]).T, np.outer(axis, axis)))
                 self._columns.append(k)
                 R, p = R_MC, p_MC
         self._constants.append((R, p + R @ self.p_BT))  # the last one ends at the tip point
 
     def tips(self, q) -> np.ndarray:
-        """Tip positions in the world (N, 3) for joint positions q (N, J)."""
+        """Tip positions in the world (N, 3) for joint positions q (N, J).
+
+        The tip point is carried inwards, from the last constant to the
+        world: p <- R_c p + p_c for each constant transform and, for each
+        joint, Rodrigues' rotation of a vector, p <- cos q p + sin q (a x p)
+        + (1 - cos q)(a . p) a; only (N, 3) arrays and constant 3 x 3
+        products, no N-fold matrix products."""
         q = np.atleast_2d(np.asarray(q, dtype=float))
-        R0, p0 = self._constants[0]
-        rotation = np.broadcast_to(R0, (len(q), 3, 3))
-        position = np.broadcast_to(p0, (len(q), 3))
-        for (R_c, p_c), axis, k in zip(self._constants[1:], self._axes, self._columns):
-            rotation = rotation @ _rotations(axis, q[:, k])
-            position = position + rotation @ p_c
-            rotation = rotation @ R_c
-        return position
+        point = np.broadcast_to(self._constants[-1][1], (len(q), 3))
+        for (R_c, p_c), (cross_T, along), k in zip(self._constants[-2::-1], self._axis_maps[::-1], self._columns[::-1]):
+            c, s = np.cos(q[:, k])[:, None], np.sin(q[:, k])[:, None]
+            point = c * point + s * (point @ cross_T) + (1.0 - c) * (point @ along)
+            point = point @ R_c.T + p_c
+        return point
