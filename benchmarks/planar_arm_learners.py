@@ -4,8 +4,9 @@ its numbers (benchmarks/peers/explauto_arm.py prints the peer's on the same
 goals).
 
 For each chain length (3 and 7 joints of segment ratio 3 and 1.5: the
-reference library's low- and mid-dimensional arms; its high-dimensional arm
-has 50 joints of +-15 deg, outside this experiment's task-space box),
+reference library's low- and mid-dimensional arms; 15 joints of ratio 1.5;
+the library's high-dimensional arm has 50 joints of +-15 deg, outside this
+experiment's task-space box),
 observation noise (0 and 0.02) and learner,
 ``--seeds`` runs of ``--iterations`` executions on the closed-form arm; after
 1000 and after the last execution, each of two goal sets is evaluated in
@@ -53,9 +54,11 @@ executions per goal), so the table does not move with the defaults."""
 CHECKPOINTS = (1000,)
 
 
-ARMS = {3: 3.0, 7: 1.5}
-"""Chain length -> segment ratio of the reference library's arms (low- and
-mid-dimensional); other lengths use ratio 3."""
+ARMS = {3: 3.0, 7: 1.5, 15: 1.5}
+"""Chain length -> segment ratio: the reference library's low- and
+mid-dimensional arms, and a 15-joint arm of the mid-dimensional arm's ratio
+(benchmarks/peers/explauto_arm.py adds it to the peer as ``fifteen_joints``);
+other lengths use ratio 3."""
 
 
 def peer_goals(joints: int, n: int = 1000) -> np.ndarray:
@@ -97,7 +100,7 @@ def one_run(job) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--joints", type=int, nargs="+", default=[3, 7])
+    parser.add_argument("--joints", type=int, nargs="+", default=[3, 7, 15])
     parser.add_argument("--noise", type=float, nargs="+", default=[0.0, 0.02])
     parser.add_argument("--learners", nargs="+", default=list(LEARNERS), choices=list(LEARNERS))
     parser.add_argument("--seeds", type=int, default=3)

@@ -9,7 +9,9 @@ import (docs/results/planar-arm-peers.md lists the changes it needs) with
 exits 0.
 
 For each of the arm's configurations (``low_dimensional``: 3 joints, ratio 3;
-``mid_dimensional``: 7 joints, ratio 1.5), noise (the configuration's 0.02,
+``mid_dimensional``: 7 joints, ratio 1.5; ``fifteen_joints``, 15 joints of
+the mid-dimensional arm's ratio and range, added here to the library's table
+of configurations at run time), noise (the configuration's 0.02,
 or 0), strategy (motor babbling, random goal babbling, SAGG-RIAC: explauto's
 "tree" interest model) with explauto's default nearest-neighbour
 sensorimotor model, ``--seeds`` runs of ``--iterations`` produce / execute /
@@ -34,7 +36,17 @@ import time
 import numpy as np
 
 STRATEGIES = {"motor babbling": ("motor", "random"), "random goal": ("goal", "random"), "saggriac": ("goal", "tree")}
-CONFIGS = ("low_dimensional", "mid_dimensional")
+CONFIGS = ("low_dimensional", "mid_dimensional", "fifteen_joints")
+
+
+def add_fifteen_joints() -> None:
+    """The 15-joint arm in the library's own configuration table: the
+    mid-dimensional arm's joint range, box, ratio and noise, 15 joints."""
+    from explauto.environment import simple_arm
+
+    mid = simple_arm.configurations["mid_dimensional"]
+    simple_arm.configurations["fifteen_joints"] = simple_arm.make_arm_config(
+        15, float(mid["m_maxs"][0]), mid["s_mins"], mid["s_maxs"], mid["length_ratio"], mid["noise"])
 
 
 def hand(angles, lengths) -> np.ndarray:
@@ -100,6 +112,7 @@ def main() -> int:
         print(f"explauto is not importable here ({type(error).__name__}: {error}); skipped. "
               f"Give a checkout that imports with --explauto PATH (docs/results/planar-arm-peers.md).")
         return 0
+    add_fifteen_joints()
     print(f"explauto, nearest-neighbour model: exploit-mode error on the peer goals, mean ± std over {args.seeds} seeds")
     print(f"{'config':16s} {'noise':>5s} {'strategy':15s} {'@1000':>16s} {f'@{args.iterations}':>16s} {'ms/step':>8s}")
     for config, noise, strategy in itertools.product(args.configs, args.noise, STRATEGIES):

@@ -27,6 +27,7 @@
 
 from __future__ import annotations
 
+import copy
 import dataclasses as dc
 from typing import Callable
 
@@ -132,16 +133,43 @@ class RegionTree:
         if lower.shape != (dim,) or upper.shape != (dim,) or not np.all(upper > lower):
             raise ValueError(f"RegionTree: need lower < upper of dimension {dim}, got {lower} and {upper}")
         self.root = Region(lower, upper)
+        self._drop_caches()
+
+    def _drop_caches(self) -> None:
+        self._leaves: list[Region] | None = None
+        self._leaf_interests: dict[tuple, np.ndarray] = {}
+        """(strategy, window, cost) -> interest of each of :meth:`leaves`,
+        kept current by :meth:`add` and dropped when a region splits."""
+
+    def __deepcopy__(self, memo) -> "RegionTree":
+        """The regions copied (:meth:`Region.__deepcopy__`), the caches left
+        to be rebuilt by the copy."""
+        twin = copy.copy(self)
+        twin.root = self.root.__deepcopy__(memo)
+        twin.history = dict(self.history)
+        twin._drop_caches()
+        return twin
 
     def leaves(self) -> list[Region]:
-        out, stack = [], [self.root]
-        while stack:
-            region = stack.pop()
-            if region.children is None:
-                out.append(region)
-            else:
-                stack.extend(region.children)
-        return out
+        """The regions that are not split, in a fixed order (a new list)."""
+        if self._leaves is None:
+            out, stack = [], [self.root]
+            while stack:
+                region = stack.pop()
+                if region.children is None:
+                    out.append(region)
+                else:
+                    stack.extend(region.children)
+            self._leaves = out
+        return list(self._leaves)
+
+    def leaf_interests(self, strategy: str | None, window: int, cost: float = 1.0) -> np.ndarray:
+        """:meth:`Region.interest` of each of :meth:`leaves`, in their order."""
+        key = (strategy, window, cost)
+        values = self._leaf_interests.get(key)
+        if values is None:
+            values = self._leaf_interests[key] = np.array([r.interest(*key) for r in self.leaves()])
+        return values.copy()
 
     def leaf(self, goal) -> Region:
         region = self.root
@@ -167,6 +195,12 @@ class RegionTree:
         self.history[strategy] = self.history.get(strategy, ()) + (float(value),)
         if len(region.goals) > self.max_goals:
             self._split(region)
+        if region.children is not None:
+            self._drop_caches()
+        elif self._leaf_interests:
+            position = next(i for i, leaf in enumerate(self._leaves) if leaf is region)
+            for key, values in self._leaf_interests.items():
+                values[position] = region.interest(*key)
 
     def _split(self, region: Region) -> None:
         goals = np.array([g for g, _, _ in region.goals])
@@ -226,4 +260,5 @@ class RegionTree:
             return region
 
         tree.root = decode(data["root"])
+        tree._drop_caches()
         return tree

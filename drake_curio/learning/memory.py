@@ -5,7 +5,11 @@ all task spaces ("an outcome reached while aiming at Omega_1 also teaches
 Omega_2 and Omega_3").  One :class:`EpisodicMemory` holds every (theta,
 outcome) pair; per task space it indexes the outcome vectors (for inverse
 models and evaluation) and the policies that produced them (for forward
-models) in :class:`IncrementalIndex` structures.
+models): up to :data:`TREE_DIM_MAX` dimensions in an :class:`IncrementalIndex`
+(a k-d tree), beyond in a :class:`FlatIndex` (exact brute force), which is
+faster there because a k-d tree in many dimensions visits most of its
+leaves anyway (measured: benchmarks/nearest_neighbours.py, 0.8 ms against
+6.6 ms per 40-nearest query among 100 000 37-D policies).
 """
 
 from __future__ import annotations
@@ -113,8 +117,10 @@ class IncrementalIndex:
             rows.append(np.atleast_1d(i))
         tail = self.points[self._n_indexed :]
         if len(tail):
-            distances.append(np.linalg.norm(tail - query, axis=1))
-            rows.append(np.arange(self._n_indexed, n))
+            d = np.linalg.norm(tail - query, axis=1)
+            near = np.arange(len(d)) if len(d) <= k else np.flatnonzero(d <= np.partition(d, k - 1)[k - 1])
+            distances.append(d[near])  # the tail's k nearest, with their ties, in stored order
+            rows.append(self._n_indexed + near)
         d, i = np.concatenate(distances), np.concatenate(rows)
         order = np.argsort(d, kind="stable")[:k]
         return d[order], self.ids[i[order]]
@@ -129,6 +135,87 @@ class IncrementalIndex:
         return tree.query(queries, k=1)[0]
 
 
+class FlatIndex:
+    """The interface of :class:`IncrementalIndex`, answered by brute force:
+    exact nearest neighbours for high-dimensional points.
+
+    Squared distances are first ranked in float32 from ||x||^2 - 2 x.q (one
+    matrix-vector product); every point within :attr:`margin` of the k-th
+    such value is then measured again exactly in float64, so the answer is
+    that of an exact search whenever the float32 values are off by less
+    than the margin (their rounding error is below 1e-5 for points in the
+    unit cube of up to 100 dimensions)."""
+
+    margin = 1e-3
+
+    def __init__(self, dim: int):
+        self.dim = dim
+        self._points = Rows((dim,))
+        self._single = Rows((dim,), dtype=np.float32)
+        self._squares = Rows((), dtype=np.float32)
+        self._ids = Rows((), dtype=np.int64)
+
+    def __len__(self) -> int:
+        return len(self._ids)
+
+    def __deepcopy__(self, memo) -> "FlatIndex":
+        """Copies share the stored rows (:class:`Rows`)."""
+        twin = copy.copy(self)
+        for name in ("_points", "_single", "_squares", "_ids"):
+            setattr(twin, name, copy.copy(getattr(self, name)))
+        return twin
+
+    def add(self, point, ident: int) -> None:
+        point = np.asarray(point, dtype=float)
+        self._points.append(point)
+        self._single.append(point)
+        self._squares.append(point @ point)
+        self._ids.append(ident)
+
+    @property
+    def points(self) -> np.ndarray:
+        return self._points.view
+
+    @property
+    def ids(self) -> np.ndarray:
+        return self._ids.view
+
+    def nearest(self, query, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """(distances, ids) of the ``k`` nearest points to ``query`` (fewer if
+        fewer are stored), nearest first; ties in stored order."""
+        query = np.asarray(query, dtype=float)
+        n = len(self)
+        if n == 0:
+            return np.zeros(0), np.zeros(0, dtype=np.int64)
+        k = min(k, n)
+        rough = self._squares.view - 2.0 * (self._single.view @ query.astype(np.float32))
+        if k < n:
+            kth = np.partition(rough, k - 1)[k - 1]
+            rows = np.flatnonzero(rough <= kth + self.margin)
+        else:
+            rows = np.arange(n)
+        distances = np.linalg.norm(self.points[rows] - query, axis=1)
+        order = np.argsort(distances, kind="stable")[:k]
+        return distances[order], self.ids[rows[order]]
+
+    def nearest_distances(self, queries) -> np.ndarray:
+        """Distance from each of ``queries`` (M, dim) to its nearest point (inf when empty)."""
+        queries = np.asarray(queries, dtype=float)
+        if len(self) == 0:
+            return np.full(len(queries), np.inf)
+        return np.array([self.nearest(query)[0][0] for query in queries])
+
+
+TREE_DIM_MAX = 10
+"""Points of more dimensions than this are indexed by :class:`FlatIndex`
+(crossover measured between 7 and 15 at 100 000 stored)."""
+
+
+def index_for(dim: int) -> IncrementalIndex | FlatIndex:
+    """The nearest-neighbour index for points of ``dim`` dimensions."""
+    return IncrementalIndex(dim) if dim <= TREE_DIM_MAX else FlatIndex(dim)
+
+
 class EpisodicMemory:
     """Every executed (theta, outcome) pair, indexed per task space."""
 
@@ -136,8 +223,8 @@ class EpisodicMemory:
         self.policy_dim = policy_dim
         self.task_dims = dict(task_dims)
         self._thetas = Rows((policy_dim,))
-        self.outcomes = {space: IncrementalIndex(dim) for space, dim in task_dims.items()}
-        self.policies = {space: IncrementalIndex(policy_dim) for space in task_dims}
+        self.outcomes = {space: index_for(dim) for space, dim in task_dims.items()}
+        self.policies = {space: index_for(policy_dim) for space in task_dims}
 
     def __len__(self) -> int:
         return len(self._thetas)

@@ -351,9 +351,8 @@ class Learner:
     def region_probabilities(self, space: str, strategy: str) -> tuple[list, np.ndarray]:
         """The regions of ``space`` and their probabilities for ``strategy``
         (step 3): interest / cost minus the minimum, uniform when equal."""
-        leaves = self.trees[space].leaves()
-        interests = np.array([region.interest(strategy, *self._window_cost(strategy)) for region in leaves])
-        return leaves, _above_minimum(interests)
+        tree = self.trees[space]
+        return tree.leaves(), _above_minimum(tree.leaf_interests(strategy, *self._window_cost(strategy)))
 
     def _draw_by_interest(self, spaces, strategies):
         options, p = self.choice_probabilities(spaces, strategies)

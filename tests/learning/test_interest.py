@@ -79,3 +79,24 @@ def test_the_split_rule_is_pluggable_and_the_tree_lives_in_its_own_bounds():
         RegionTree(2, split_rule="variance")
     with pytest.raises(ValueError, match="lower < upper"):
         RegionTree(2, lower=[0, 0], upper=[1, 0])
+
+
+def test_the_cached_leaf_interests_follow_every_goal_split_and_copy():
+    """RegionTree.leaf_interests against each leaf's interest computed anew,
+    after every goal (splits included), for two strategies, in a tree and in
+    a copy that goes on differently."""
+    import copy
+
+    rng = np.random.default_rng(8)
+    tree = RegionTree(2, max_goals=8, window=6)
+    twin = None
+    for step in range(300):
+        for t in (tree, twin) if twin is not None else (tree,):
+            goal = rng.uniform(size=2)
+            t.add(goal, ("a", "b")[step % 2], -goal[0] * rng.uniform() if step < 150 else -rng.uniform())
+            for strategy in ("a", "b"):
+                fresh = [region.interest(strategy, 6, 2.0) for region in t.leaves()]
+                np.testing.assert_array_equal(t.leaf_interests(strategy, 6, 2.0), fresh)
+        if step == 100:
+            twin = copy.deepcopy(tree)
+    assert len(tree.leaves()) > 10 and tree.to_json() != twin.to_json()

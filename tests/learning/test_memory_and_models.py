@@ -126,3 +126,50 @@ def test_the_k_nearest_come_nearest_first_across_the_tree_and_its_tail():
         order = np.argsort(brute, kind="stable")[:k]
         np.testing.assert_allclose(distances, brute[order])
         np.testing.assert_array_equal(ids, 1000 + order)
+
+
+def test_the_flat_index_answers_as_an_exact_search_even_where_float32_cannot_rank():
+    """37-D policies as the poppy-tablet learner stores them, plus a cluster
+    of points around the query whose distances differ by 1e-8, below
+    float32's resolution: only the exact re-ranking orders it (without the
+    margin, the 7 nearest come out wrong)."""
+    from drake_curio.learning.memory import FlatIndex
+
+    rng = np.random.default_rng(5)
+    query = rng.uniform(0.2, 0.8, size=37)
+    directions = rng.normal(size=(60, 37))
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    cluster = query + directions * (0.5 + 1e-8 * rng.permutation(60))[:, None]
+    points = np.vstack([rng.uniform(size=(400, 37)), cluster])
+    points = points[rng.permutation(len(points))]
+    index = FlatIndex(37)
+    for i, point in enumerate(points):
+        index.add(point, 1000 + i)
+    brute = np.linalg.norm(points - query, axis=1)
+    for k in (1, 7, 40, 10_000):
+        distances, ids = index.nearest(query, k=k)
+        order = np.argsort(brute, kind="stable")[:k]
+        np.testing.assert_allclose(distances, brute[order])
+        np.testing.assert_array_equal(ids, 1000 + order)
+    queries = rng.uniform(size=(20, 37))
+    nearest = np.linalg.norm(points[None] - queries[:, None], axis=2).min(axis=1)
+    np.testing.assert_allclose(index.nearest_distances(queries), nearest)
+    assert FlatIndex(3).nearest([0, 0, 0])[1].size == 0
+
+
+def test_memory_indexes_long_policies_flat_and_copies_do_not_see_each_others_additions():
+    import copy
+
+    from drake_curio.learning.memory import TREE_DIM_MAX, FlatIndex, IncrementalIndex
+
+    assert isinstance(EpisodicMemory(TREE_DIM_MAX, {"a": 2}).policies["a"], IncrementalIndex)
+    memory = EpisodicMemory(TREE_DIM_MAX + 1, {"a": 2})
+    assert isinstance(memory.policies["a"], FlatIndex)
+    rng = np.random.default_rng(6)
+    for _ in range(50):
+        memory.add(rng.uniform(size=TREE_DIM_MAX + 1), {"a": rng.uniform(size=2)})
+    twin = copy.deepcopy(memory)
+    twin.add(np.full(TREE_DIM_MAX + 1, 0.5), {"a": np.zeros(2)})
+    assert len(memory.policies["a"]) == 50 and len(twin.policies["a"]) == 51
+    assert memory.policies["a"].nearest(np.full(TREE_DIM_MAX + 1, 0.5))[0][0] > 0
+    assert twin.policies["a"].nearest(np.full(TREE_DIM_MAX + 1, 0.5))[0][0] == 0
