@@ -26,16 +26,33 @@ without storing data or covariance matrices:
    2 - 2 <z(t) z(t-1)> <= 4);
 4. output y_j = w_j . z (the slow features, slowest first).
 
-Cost per sample: CCIPCA makes one inner product and two in-place vector
-updates of the input's length per component, the whitening one matrix-vector
-product; the MCA works in K dimensions (benchmarks/incsfa.py).
+Cost per sample: CCIPCA makes one inner product and three in-place vector
+updates of the input's length per component (BLAS dot, scal, axpy on one thread:
+numpy expressions would allocate a temporary for each); ``dtype="float32"``
+halves the memory they stream, the whitening one
+matrix-vector product; the MCA works in K dimensions (benchmarks/incsfa.py).
 """
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
+from scipy.linalg.blas import get_blas_funcs
 from sklearn.base import BaseEstimator, TransformerMixin
 from sklearn.utils.validation import check_random_state
+
+
+@functools.cache
+def _threadpools():
+    """Both OpenBLAS libraries (numpy's and scipy's), to run the per-sample
+    vector operations on one thread: for vectors of this length, waking
+    the BLAS threads for every call costs more than the work (measured:
+    0.54 ms per sample at 20 components on one thread against 10 ms with
+    two)."""
+    from threadpoolctl import ThreadpoolController
+
+    return ThreadpoolController()
 
 
 class IncSFA(TransformerMixin, BaseEstimator):
@@ -46,7 +63,7 @@ class IncSFA(TransformerMixin, BaseEstimator):
 
     def __init__(self, n_components: int = 1, whitening_components: int = 20, variance_kept: float = 0.99,
                  amnesic: float = 0.4, mca_rate: float = 0.1, gamma: float = 4.0, refresh_every: int = 1000,
-                 random_state=None):
+                 dtype: str = "float64", random_state=None):
         self.n_components = n_components
         self.whitening_components = whitening_components
         self.variance_kept = variance_kept
@@ -54,6 +71,7 @@ class IncSFA(TransformerMixin, BaseEstimator):
         self.mca_rate = mca_rate
         self.gamma = gamma
         self.refresh_every = refresh_every
+        self.dtype = dtype
         self.random_state = random_state
 
     # -- training -----------------------------------------------------------
@@ -66,6 +84,8 @@ class IncSFA(TransformerMixin, BaseEstimator):
             raise ValueError(f"IncSFA: variance_kept={self.variance_kept}; must be in (0, 1]")
         if not 0 <= self.amnesic <= 10:
             raise ValueError(f"IncSFA: amnesic={self.amnesic}; must be in [0, 10] (CCIPCA's l, usually 0-4)")
+        if self.dtype not in ("float64", "float32"):
+            raise ValueError(f"IncSFA: dtype={self.dtype!r}; allowed: float64, float32")
         if not (isinstance(self.refresh_every, (int, np.integer)) and self.refresh_every >= 1):
             raise ValueError(f"IncSFA: refresh_every={self.refresh_every}; must be an integer >= 1")
         if not 0 < self.mca_rate < 0.5:
@@ -79,8 +99,8 @@ class IncSFA(TransformerMixin, BaseEstimator):
         rng = check_random_state(self.random_state)
         self.n_features_in_ = n_features
         self.n_samples_seen_ = 0
-        self.mean_ = np.zeros(n_features)
-        self.pca_vectors_ = np.zeros((K, n_features))  # rows v_i, unnormalised: ||v_i|| = lambda_i
+        self.mean_ = np.zeros(n_features, dtype=self.dtype)
+        self.pca_vectors_ = np.zeros((K, n_features), dtype=self.dtype)  # rows v_i, unnormalised: ||v_i|| = lambda_i
         self._squares = np.zeros(K)  # ||v_i||^2
         self.total_variance_ = 0.0  # amnesic mean of ||u||^2
         w = rng.normal(size=(K, self.n_components))
@@ -97,11 +117,13 @@ class IncSFA(TransformerMixin, BaseEstimator):
             raise ValueError("IncSFA.partial_fit: X holds NaN or infinite values")
         if new_episode:
             self._previous = None
-        for x in X:
-            z = self._update_whitening(x)
-            if self._previous is not None:
-                self._update_mca(z - self._previous)
-            self._previous = z
+        X = X.astype(self.dtype, copy=False)
+        with _threadpools().limit(limits=1, user_api="blas"):
+            for x in X:
+                z = self._update_whitening(x)
+                if self._previous is not None:
+                    self._update_mca(z - self._previous)
+                self._previous = z
         return self
 
     def _update_whitening(self, x: np.ndarray) -> np.ndarray:
@@ -121,6 +143,7 @@ class IncSFA(TransformerMixin, BaseEstimator):
         uu = float(u @ u)
         self.total_variance_ = alpha * self.total_variance_ + beta * uu
         V, squares = self.pca_vectors_, self._squares
+        dot, scal, axpy = get_blas_funcs(("dot", "scal", "axpy"), (V,))
         residual, rr = u.copy(), uu  # u_i and ||u_i||^2
         for i in range(len(V)):
             v = V[i]
@@ -130,16 +153,16 @@ class IncSFA(TransformerMixin, BaseEstimator):
                 v[:] = residual
                 squares[i] = along = rr
             else:
-                projection = float(residual @ v)
+                projection = float(dot(residual, v))
                 c = projection / np.sqrt(squares[i])
-                v *= alpha
-                v += (beta * c) * residual
+                scal(alpha, v)  # in place, as the two axpy below
+                axpy(residual, v, a=beta * c)
                 along = alpha * projection + beta * c * rr  # u_i . v'_i
                 squares[i] = alpha * alpha * squares[i] + 2 * alpha * beta * c * projection + beta * beta * c * c * rr
-            residual -= (along / squares[i]) * v
+            axpy(v, residual, a=-along / squares[i])
             rr = max(rr - along * along / squares[i], 0.0)
         if t % self.refresh_every == 0:  # the recurrences' rounding, reset
-            self._squares = np.einsum("ij,ij->i", V, V)
+            self._squares = np.einsum("ij,ij->i", V, V).astype(float)
         return self._whiten(u)
 
     def _kept(self) -> int:

@@ -42,8 +42,9 @@ def test_the_classic_nonlinear_example_gives_the_slow_sine_after_4000_samples():
     t = np.linspace(0, 40 * np.pi, 20_000)
     X = quadratic(np.c_[np.sin(t) + np.cos(11 * t) ** 2, np.cos(11 * t)])
     assert correlation(batch_sfa(X), np.sin(t)) > 0.99
-    values = curve(IncSFA(whitening_components=5, random_state=0), X, np.sin(t), 2000)
-    assert values[1] > 0.9 and values[-1] > 0.99  # after 4000 and after 20 000 samples
+    for dtype in ("float64", "float32"):
+        values = curve(IncSFA(whitening_components=5, dtype=dtype, random_state=0), X, np.sin(t), 2000)
+        assert values[1] > 0.9 and values[-1] > 0.99  # after 4000 and after 20 000 samples
 
 
 def test_a_slow_sine_linearly_mixed_with_faster_ones_is_unmixed():
