@@ -173,11 +173,33 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     _world_options(compare, experiment)
     compare.set_defaults(run=_compare)
 
+    trm = sub.add_parser("trm", help="the iCub-cup Task-Relevant Roadmap (seed 002)")
+    trm_sub = trm.add_subparsers(dest="trm_command", required=True)
+    build = trm_sub.add_parser("build", help="solve every roadmap node with InverseKinematics and store the poses")
+    build.add_argument("--out", type=_path, default=None,
+                       help="where to write the roadmap (default: the experiment's data file)")
+    build.set_defaults(run=_trm_build)
+
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
     report.add_argument("dirs", nargs="+", type=_path, help="run directories, or compare directories (their jobs)")
     report.add_argument("--out", type=_path, default=Path("out/report"))
     report.set_defaults(run=_report)
     return parser
+
+
+def _trm_build(args) -> int:
+    import time
+
+    from drake_curio.experiments.icub_cup.roadmap import DATA, build_roadmap, save_roadmap
+
+    began = time.perf_counter()
+    roadmap = build_roadmap()
+    out = args.out or DATA
+    save_roadmap(roadmap, out)
+    spec = roadmap.spec
+    print(f"{out}: {spec.columns} x {spec.rows} nodes solved by {roadmap.solver} in "
+          f"{time.perf_counter() - began:.1f} s, every constraint checked by forward kinematics")
+    return 0
 
 
 def _report(args) -> int:
