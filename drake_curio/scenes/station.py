@@ -21,6 +21,7 @@ outputs
 from __future__ import annotations
 
 import dataclasses as dc
+from typing import Callable
 
 import numpy as np
 from pydrake.geometry import RenderEngineVtkParams, MakeRenderEngineVtk, SceneGraph
@@ -74,7 +75,8 @@ class Station:
         return self.plant.GetMyContextFromRoot(diagram_context)
 
 
-def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> Station:
+def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
+                  before_finalize: Callable[[MultibodyPlant], None] | None = None) -> Station:
     """Build the station Diagram of ``scenario`` (a Scenario or a scene name).
 
     The robot's revolute and prismatic joints get PD actuators, except its
@@ -86,6 +88,9 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> 
     bodies and masses but only the controlled (and passive) joints remain
     degrees of freedom (the Poppy learning runs: 6 of 13 joints move, seed
     001 Sec. III-C.1).
+
+    ``before_finalize(plant)`` adds what must come before the plant is
+    finalised (a constraint, a body); it runs after the robot's actuators.
     """
     if isinstance(scenario, str):
         scenario = load_scenario(scenario)
@@ -127,6 +132,8 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False) -> 
         actuator = plant.AddJointActuator(name, joint, effort_limit=np.inf)
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
     _exclude_self_collisions(plant, scene_graph, robot)
+    if before_finalize is not None:
+        before_finalize(plant)
     plant.Finalize()
 
     for renderer in sorted({camera.renderer_name for camera in scenario.cameras}):

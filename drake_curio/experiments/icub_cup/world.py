@@ -1,0 +1,264 @@
+"""The iCub-cup world of seed 002 as a Diagram, and its step.
+
+The ``icub-cup`` station (models/scenes/icub-cup.yaml) with the 20 roadmap
+joints controlled and the legs welded at home; a :class:`RoadmapController`
+driving it along the roadmap (:mod:`.roadmap`); the light cup (30 g), which
+topples when the hand hits it (real contact); an :class:`Experimenter`; the
+two eye cameras rendering colour images at ``block`` times the observation's
+size, turned into one grayscale vector by an :class:`EyeObservation`.
+
+The grasp: icub-models has no fingers, so a grasp is a Drake weld
+constraint between the hand and the cup (MultibodyPlant.AddWeldConstraint,
+inactive by default), switched on by :func:`grasp_event` only when the hand
+has just closed around the cup -- the cup upright, its axis within
+``GRASP_REACH[0]`` of the palm centre across and the palm at the height of
+the cup's upper part -- and switched off when the hand opens.  The weld
+holds the cup upright on the palm's axis with its top ``GRASP_TOP`` above
+the palm centre, the hand around the cup's upper part, which lifts a cup
+standing on the table by about 1 cm; while it holds, contact between the
+hand (and forearm) and the cup is filtered out in the context (the hand's hull stands
+for the fingers and would otherwise push against the weld).
+
+The world events (drake_curio.systems.world_events) run at the start of
+every action step, before the controller reads the next action: the grasp,
+then the experimenter's restoration of the cup.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from drake_curio.experiments.icub_cup.roadmap import LEARNING_JOINTS, PALM, PALM_NORMAL, load_roadmap, solve_order
+from drake_curio.experiments.icub_cup.systems import ACTIONS, EyeObservation, Experimenter, RoadmapController, tilt
+from drake_curio.scenes.scenario import load_scenario
+from drake_curio.scenes.station import Station, build_station
+
+CUP_HALF_HEIGHT = 0.055
+"""models/props/cup.sdf: an 11 cm cup, its link frame at its centre."""
+GRASP_TOP = 0.035
+"""The welded cup's top lies this far above the palm centre: at the
+roadmap's plane (palm 8.5 cm above the table) a held cup clears the table by 1 cm."""
+GRASP_REACH = (0.06, (-0.01, 0.06))
+"""A closing hand grasps the cup when the cup's axis passes within 6 cm of
+the palm centre and the cup's top lies between 1 cm below and 6 cm above
+the palm centre, the cup upright (tilt under GRASP_TILT)."""
+GRASP_TILT = np.radians(20.0)
+
+
+@dc.dataclass(frozen=True)
+class IcubCupConfig:
+    seed: int = 0
+    plant_step: float = 0.002
+    """The MultibodyPlant step (s); the scene's own is 1 ms."""
+    action_period: float = 0.5
+    """Simulated seconds per roadmap action (a move between nodes)."""
+    eye_size: tuple[int, int] = (75, 100)
+    """Observation image size per eye (rows, columns): the source's 75 x 100."""
+    block: int = 2
+    """Rendered at block times eye_size and averaged over block x block pixels."""
+    experimenter_delay: tuple[float, float] = (2.0, 6.0)
+    """Seconds between the cup's fall and its restoration, drawn uniformly."""
+
+    def __post_init__(self):
+        if not 0 < self.plant_step <= 0.01:
+            raise ValueError(f"IcubCupConfig.plant_step={self.plant_step}; must be in (0, 0.01]")
+        steps = self.action_period / self.plant_step
+        if not self.action_period > 0 or abs(steps - round(steps)) > 1e-9:
+            raise ValueError(f"IcubCupConfig.action_period={self.action_period}; must be a positive whole number "
+                             f"of plant steps ({self.plant_step})")
+        if min(self.eye_size) < 4 or self.block < 1:
+            raise ValueError(f"IcubCupConfig: eye_size={self.eye_size} and block={self.block}; need >= 4 and >= 1")
+
+
+@dc.dataclass
+class IcubCupWorld:
+    config: IcubCupConfig
+    diagram: object
+    station: Station
+    controller: RoadmapController
+    experimenter: Experimenter
+    observation: EyeObservation
+    grasp: object
+    """The weld constraint's id."""
+    cup_place: RigidTransform
+    simulator: Simulator | None = None
+
+    @property
+    def plant(self):
+        return self.station.plant
+
+    def plant_context(self, context=None):
+        context = context if context is not None else self.simulator.get_context()
+        return self.plant.GetMyContextFromRoot(context)
+
+    def cup_pose(self, context=None) -> RigidTransform:
+        plant = self.plant
+        return plant.GetBodyByName("cup").EvalPoseInWorld(self.plant_context(context))
+
+    def cup_tilt(self, context=None) -> float:
+        return tilt(self.cup_pose(context))
+
+    def grasped(self, context=None) -> bool:
+        return bool(self.plant.GetConstraintActiveStatus(self.plant_context(context), self.grasp))
+
+
+def _scenario(config: IcubCupConfig):
+    scenario = load_scenario("icub-cup")
+    rows, columns = config.eye_size
+    eyes = []
+    for camera in scenario.cameras:
+        if camera.name in ("left_eye", "right_eye"):  # a CameraConfig (Drake's, not a dataclass)
+            camera.width, camera.height = columns * config.block, rows * config.block
+            camera.depth = camera.label = False
+            eyes.append(camera)
+    robot = dc.replace(scenario.robot, controlled_joints=list(LEARNING_JOINTS))
+    return dc.replace(scenario, time_step=config.plant_step, cameras=eyes, robot=robot)
+
+
+def _grasp_weld(added: list):
+    """A before_finalize hook adding the hand-cup weld (module docstring) to
+    ``added``: frame P on the hand at the palm centre, z up when the palm
+    faces down; frame Q on the cup's axis GRASP_TOP below its top, z along
+    its axis.  Constraints are active by default; :func:`build_icub_cup` sets
+    the context's status off."""
+    def hook(plant) -> None:
+        hand, cup = plant.GetBodyByName("r_hand"), plant.GetBodyByName("cup")
+        down = np.asarray(PALM_NORMAL, dtype=float)
+        X_HP = RigidTransform(RotationMatrix.MakeFromOneVector(-down, 2), PALM)
+        X_CQ = RigidTransform([0.0, 0.0, CUP_HALF_HEIGHT - GRASP_TOP])
+        added.append(plant.AddWeldConstraint(hand, X_HP, cup, X_CQ))
+
+    return hook
+
+
+def build_icub_cup(config: IcubCupConfig = IcubCupConfig()) -> IcubCupWorld:
+    roadmap = load_roadmap()
+    added = []
+    station = build_station(_scenario(config), weld_uncontrolled=True, before_finalize=_grasp_weld(added))
+    plant = station.plant
+    grasp = added[0]
+    order = [station.controlled_joints.index(name) for name in LEARNING_JOINTS]
+    if order != list(range(len(LEARNING_JOINTS))):
+        raise RuntimeError("icub-cup: the station's controlled joints are not in the roadmap's order")
+    home = station.home_controlled_state()[: len(LEARNING_JOINTS)]
+    start = solve_order(roadmap.spec, _nearest_node(roadmap, station))[0]
+    builder = DiagramBuilder()
+    station_system = builder.AddNamedSystem("station", station.diagram)
+    controller = builder.AddNamedSystem("roadmap", RoadmapController(roadmap.poses, home, start, config.action_period))
+    cup_body, hand_body = plant.GetBodyByName("cup"), plant.GetBodyByName("r_hand")
+    default_pose = getattr(plant, "GetDefaultFloatingBaseBodyPose", None) or plant.GetDefaultFreeBodyPose
+    place = default_pose(cup_body)
+    experimenter = builder.AddNamedSystem("experimenter", Experimenter(
+        int(cup_body.index()), int(hand_body.index()), place.translation(), seed=config.seed,
+        delay=config.experimenter_delay))
+    rows, columns = config.eye_size
+    observation = builder.AddNamedSystem("eyes", EyeObservation(rows * config.block, columns * config.block,
+                                                                config.block))
+    builder.Connect(controller.GetOutputPort("desired_state"), station_system.GetInputPort("icub.desired_state"))
+    builder.Connect(station_system.GetOutputPort("body_poses"), experimenter.GetInputPort("body_poses"))
+    builder.Connect(station_system.GetOutputPort("left_eye.color_image"), observation.GetInputPort("left_image"))
+    builder.Connect(station_system.GetOutputPort("right_eye.color_image"), observation.GetInputPort("right_image"))
+    builder.ExportInput(controller.GetInputPort("action"), "action")
+    for port in ("node", "abstracted_state", "hand_closed"):
+        builder.ExportOutput(controller.GetOutputPort(port), port)
+    builder.ExportOutput(observation.GetOutputPort("observation"), "observation")
+    builder.ExportOutput(station_system.GetOutputPort("body_poses"), "body_poses")
+    builder.ExportOutput(station_system.GetOutputPort("query_object"), "query_object")
+    diagram = builder.Build()
+    diagram.set_name("icub_cup")
+    world = IcubCupWorld(config, diagram, station, controller, experimenter, observation, grasp, place)
+    world.simulator = Simulator(diagram)
+    context = world.simulator.get_mutable_context()
+    diagram.GetInputPort("action").FixValue(context, [0.0])
+    plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), grasp, False)
+    return world
+
+
+def _nearest_node(roadmap, station: Station) -> tuple[int, int]:
+    """The node whose palm position is nearest the home pose's palm."""
+    plant = station.plant
+    context = plant.CreateDefaultContext()
+    palm = plant.GetFrameByName("r_hand").CalcPoseInWorld(context) @ np.asarray(PALM)
+    return min(np.ndindex(roadmap.spec.columns, roadmap.spec.rows),
+               key=lambda node: np.linalg.norm(roadmap.positions[node] - palm))
+
+
+def palm_position(world: IcubCupWorld, context=None) -> np.ndarray:
+    plant = world.plant
+    return plant.GetFrameByName("r_hand").CalcPoseInWorld(world.plant_context(context)) @ np.asarray(PALM)
+
+
+def can_grasp(world: IcubCupWorld, context=None) -> bool:
+    """The hand-cup geometry a grasp needs (module docstring)."""
+    X_WC = world.cup_pose(context)
+    top = X_WC @ np.array([0.0, 0.0, CUP_HALF_HEIGHT])
+    palm = palm_position(world, context)
+    across, above = np.linalg.norm(top[:2] - palm[:2]), top[2] - palm[2]
+    low, high = GRASP_REACH[1]
+    return tilt(X_WC) < GRASP_TILT and across <= GRASP_REACH[0] and low <= above <= high
+
+
+def set_grasp(world: IcubCupWorld, context, held: bool) -> None:
+    """Switch the weld and the hand-cup contact filter (module docstring)."""
+    from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
+
+    plant, scene_graph = world.plant, world.station.scene_graph
+    plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), world.grasp, held)
+    hand = GeometrySet([g for body in ("r_hand", "r_forearm")
+                        for g in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(body))])
+    cup = GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("cup")))
+    declaration = CollisionFilterDeclaration()
+    declaration = declaration.ExcludeBetween(hand, cup) if held else declaration.AllowBetween(hand, cup)
+    scene_graph.collision_filter_manager(scene_graph.GetMyMutableContextFromRoot(context)).Apply(declaration)
+
+
+def grasp_event(world: IcubCupWorld):
+    """The world event of the grasp: a hand that has closed since the last
+    step grasps the cup if :func:`can_grasp`; an open hand lets go."""
+    def event(context, step) -> None:
+        closed = world.diagram.GetOutputPort("hand_closed").Eval(context)[0] > 0.5
+        held = world.grasped(context)
+        if not closed and held:
+            set_grasp(world, context, False)
+        elif closed and not held and not event.was_closed and can_grasp(world, context):
+            set_grasp(world, context, True)
+        event.was_closed = closed
+
+    event.was_closed = False
+    return event
+
+
+def experimenter_event(world: IcubCupWorld):
+    """The world event of the experimenter: when its ``restore`` output says
+    so, the cup goes back upright, at rest, at its place -- unless the hand
+    holds it (a cup carried away is not taken from the hand)."""
+    cup = world.plant.GetBodyByName("cup")
+    experimenter = world.experimenter
+
+    def event(context, step) -> None:
+        experimenter_context = experimenter.GetMyMutableContextFromRoot(context)
+        if experimenter.GetOutputPort("restore").Eval(experimenter_context)[0] < 0.5 or world.grasped(context):
+            return
+        plant_context = world.plant.GetMyMutableContextFromRoot(context)
+        world.plant.SetFreeBodyPose(plant_context, cup, world.cup_place)
+        world.plant.SetVelocities(plant_context, cup.model_instance(), np.zeros(6))
+        experimenter.restored(experimenter_context)
+
+    return event
+
+
+def step(world: IcubCupWorld, action: int | str, events) -> None:
+    """One action step: the world events, then ``action`` for one period."""
+    index = ACTIONS.index(action) if isinstance(action, str) else int(action)
+    simulator = world.simulator
+    context = simulator.get_mutable_context()
+    k = int(round(context.get_time() / world.config.action_period))
+    for event in events:
+        event(context, k)
+    world.diagram.GetInputPort("action").FixValue(context, [float(index)])
+    simulator.AdvanceTo((k + 1) * world.config.action_period)

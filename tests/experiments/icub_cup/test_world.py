@@ -1,0 +1,139 @@
+"""The iCub-cup world (seed 002 Sec. 6): roadmap moves, toppling by contact,
+the experimenter, the grasp and the eye observation."""
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform
+
+from drake_curio.experiments.icub_cup.roadmap import load_roadmap
+from drake_curio.experiments.icub_cup.world import (
+    CUP_HALF_HEIGHT, IcubCupConfig, build_icub_cup, can_grasp, experimenter_event, grasp_event,
+    palm_position, step)
+
+FAST = IcubCupConfig(eye_size=(15, 20), block=1, experimenter_delay=(1.0, 1.5))
+
+
+def node(world):
+    return tuple(int(v) for v in world.diagram.GetOutputPort("node").Eval(world.simulator.get_context()))
+
+
+def run(world, actions, events=None):
+    events = [grasp_event(world), experimenter_event(world)] if events is None else events
+    for action in actions:
+        step(world, action, events)
+    return events
+
+
+def test_actions_move_the_hand_from_node_to_node_on_the_roadmap():
+    world = build_icub_cup(FAST)
+    roadmap = load_roadmap()
+    run(world, ["Hand-open"])  # the first step goes from home to the start node
+    start = node(world)
+    np.testing.assert_allclose(palm_position(world), roadmap.positions[start], atol=0.01)
+    run(world, ["South", "East"])
+    assert node(world) == (start[0] - 1, start[1] - 1)
+    np.testing.assert_allclose(palm_position(world), roadmap.positions[node(world)], atol=0.01)
+    run(world, ["South"] * 6)  # off the grid's edge: the hand stays on its last row
+    assert node(world)[1] == 0
+
+
+def test_the_hand_topples_the_cup_by_contact_and_the_experimenter_puts_it_back():
+    world = build_icub_cup(FAST)
+    run(world, ["Hand-open", "North", "North"])  # to the far row, beside the cup's column
+    events = run(world, ["West"] * 6)  # along the far row, through the cup's place
+    assert np.degrees(world.cup_tilt()) > 45
+    context = world.simulator.get_context()
+    experimenter_context = world.experimenter.GetMyContextFromRoot(context)
+    toppled_at, restore_at, _ = experimenter_context.get_discrete_state_vector().value()
+    assert toppled_at > 0 and 1.0 <= restore_at - toppled_at <= 1.5
+    run(world, ["East"] * 6, events)  # the hand leaves; the delay passes
+    assert world.experimenter.restorations(world.experimenter.GetMyContextFromRoot(world.simulator.get_context())) == 1
+    assert np.degrees(world.cup_tilt()) < 2
+    np.testing.assert_allclose(world.cup_pose().translation(), world.cup_place.translation(), atol=0.005)
+
+
+def test_the_experimenters_delays_repeat_with_the_seed():
+    def delay(seed):
+        world = build_icub_cup(IcubCupConfig(eye_size=(15, 20), block=1, seed=seed))
+        run(world, ["Hand-open", "North", "North"] + ["West"] * 6)
+        x = world.experimenter.GetMyContextFromRoot(world.simulator.get_context()).get_discrete_state_vector().value()
+        return x[1] - x[0]
+
+    assert delay(3) == delay(3) != delay(4)
+
+
+def place_cup_in_the_hand(world, offset=(0.0, 0.0)):
+    """The cup standing on the table on the palm's vertical (shifted by ``offset``)."""
+    palm = palm_position(world)
+    X_WC = RigidTransform([palm[0] + offset[0], palm[1] + offset[1], 0.50 + CUP_HALF_HEIGHT])
+    plant_context = world.plant.GetMyMutableContextFromRoot(world.simulator.get_mutable_context())
+    world.plant.SetFreeBodyPose(plant_context, world.plant.GetBodyByName("cup"), X_WC)
+
+
+def test_a_hand_closed_around_the_cup_holds_it_and_carries_it():
+    world = build_icub_cup(FAST)
+    events = run(world, ["Hand-open"], [grasp_event(world)])  # no experimenter: the cup is ours to place
+    place_cup_in_the_hand(world)
+    assert can_grasp(world)
+    assert can_grasp(world)
+    run(world, ["Hand-close", "Hand-close"], events)  # the grasp takes at the step after the hand closed
+    assert world.grasped()
+    before = world.cup_pose().translation()
+    hand_before = palm_position(world)
+    run(world, ["North", "North"], events)
+    moved = world.cup_pose().translation() - before
+    np.testing.assert_allclose(moved, palm_position(world) - hand_before, atol=0.01)
+    assert np.linalg.norm(moved) > 0.08 and np.degrees(world.cup_tilt()) < 15  # the palm may tilt 10 degrees
+    run(world, ["Hand-open", "Hand-open"], events)
+    assert not world.grasped()
+
+
+def test_a_hand_closed_away_from_the_cup_holds_nothing():
+    world = build_icub_cup(FAST)
+    events = run(world, ["Hand-open"], [grasp_event(world)])
+    place_cup_in_the_hand(world, offset=(0.0, 0.12))  # beside the hand, not in it
+    assert not can_grasp(world)
+    run(world, ["Hand-close", "Hand-close"], events)
+    assert not world.grasped()
+
+
+def test_the_observation_is_both_eyes_in_grayscale_and_sees_the_cup_fall():
+    world = build_icub_cup(FAST)
+    run(world, ["Hand-open", "North", "North"])
+    upright = world.diagram.GetOutputPort("observation").Eval(world.simulator.get_context()).copy()
+    assert upright.shape == (2 * 15 * 20,) and 0 <= upright.min() and upright.max() <= 1
+    left, right = upright[:300], upright[300:]
+    assert not np.allclose(left, right)  # two viewpoints
+    run(world, ["West"] * 6, events=[grasp_event(world)])  # no experimenter: the cup stays down
+    run(world, ["East"] * 6, events=[grasp_event(world)])  # the hand back where it was
+    fallen = world.diagram.GetOutputPort("observation").Eval(world.simulator.get_context())
+    assert np.abs(fallen - upright).max() > 0.2
+
+
+def test_bad_actions_and_configs_are_refused():
+    world = build_icub_cup(FAST)
+    run(world, ["Hand-open"])
+    with pytest.raises(ValueError, match="action=7.0"):
+        step(world, 7, [])
+    with pytest.raises(ValueError, match="action_period"):
+        IcubCupConfig(action_period=0.0031)
+
+
+def test_the_eye_observation_is_luma_averaged_over_blocks():
+    from pydrake.systems.sensors import ImageRgba8U
+
+    from drake_curio.experiments.icub_cup.systems import EyeObservation
+
+    system = EyeObservation(4, 6, block=2)
+    left, right = ImageRgba8U(6, 4), ImageRgba8U(6, 4)
+    left.mutable_data[:] = [0, 255, 0, 255]  # green: luma 0.587
+    right.mutable_data[:] = 0
+    right.mutable_data[:2, :2] = [255, 0, 0, 255]  # one red block top left: luma 0.299
+    context = system.CreateDefaultContext()
+    system.GetInputPort("left_image").FixValue(context, left)
+    system.GetInputPort("right_image").FixValue(context, right)
+    out = system.GetOutputPort("observation").Eval(context)
+    np.testing.assert_allclose(out[:6], 0.587, atol=1e-12)
+    np.testing.assert_allclose(out[6:], [0.299, 0, 0, 0, 0, 0], atol=1e-12)
+    with pytest.raises(ValueError, match="block=4 must divide"):
+        EyeObservation(6, 6, block=4)
