@@ -6,6 +6,7 @@
     drake-curio demo [--out DIR]
     drake-curio experiments
     drake-curio run EXPERIMENT --policy random --episodes N [--mode M] [--seed S] [--out DIR] [--html]
+    drake-curio run icub-cup --policy random-walk --steps N [--seed S] [--out DIR] [--html]
     drake-curio run EXPERIMENT --algorithm A --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
                                [--resume] [--checkpoint-every K] [--config FILE.json] [world options]
     drake-curio compare EXPERIMENT [--algorithms all|A,B] [--seeds K] --episodes N [--jobs J]
@@ -141,7 +142,8 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     run.add_argument("--policy", default=None, help="random: uniform policies, no learner")
     run.add_argument("--algorithm", default=None, help="one of the experiment's algorithms (drake-curio experiments)")
     run.add_argument("--eval-every", type=_positive_int, default=None, help="evaluate every K episodes (default 100)")
-    run.add_argument("--episodes", type=_positive_int, required=True)
+    run.add_argument("--episodes", "--steps", dest="episodes", type=_positive_int, required=True,
+                     help="episodes, or steps of a stepwise experiment")
     run.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     run.add_argument("--seed", type=_nonnegative_int, default=0)
     run.add_argument("--out", type=_path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
@@ -305,7 +307,6 @@ def _table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-POLICIES = ("random",)
 
 
 def _integer(minimum: int, maximum: int | None = None):
@@ -391,10 +392,16 @@ def _run(args) -> int:
              if value is not None]
     if given:
         raise UsageError(f"{', '.join(given)} {'goes' if len(given) == 1 else 'go'} with --algorithm, not --policy random")
-    policy = args.policy or "random"
-    _choice("policy", policy, POLICIES)
+    policy = args.policy or experiment.policies[0]
+    _choice("policy", policy, experiment.policies)
     world, _ = _configs(experiment, args)
     out = args.out or Path("out") / f"{args.experiment}-{policy}-{args.mode}-s{args.seed}"
+    if policy != "random":
+        summary = experiment.run_policy(policy, world, args.episodes, out, html=args.html)
+        print(summary.text)
+        for path in summary.files:
+            print(f"  {path}")
+        return 0
     summary = run_random(experiment, world, args.episodes, out, html=args.html)
     rate = summary.episodes / summary.seconds
     print(f"{summary.episodes} episodes in {summary.seconds:.1f} s ({rate:.0f}/s); "
@@ -422,6 +429,8 @@ def _configs(experiment, args):
             raise ConfigError(f"--config file {args.config}: set {section}.{flag} with --{flag.replace('_', '-')}")
     world = from_mapping(experiment.config_type, {**extra["world"], **flags, "mode": args.mode, "seed": args.seed},
                          "world")
+    if not experiment.presets:  # no learner yet: its own policies only
+        return world, None
     learner = from_mapping(experiment.learner_config_type,
                            {**extra["learner"], "algorithm": args.algorithm or experiment.presets[0]}, "learner")
     return world, learner

@@ -23,6 +23,7 @@ ENTRY_POINT_GROUP = "drake_curio.experiments"
 BUILT_IN = {
     "poppy-tablet": "drake_curio.experiments.poppy_tablet.experiment:EXPERIMENT",
     "planar-arm": "drake_curio.experiments.planar_arm.experiment:EXPERIMENT",
+    "icub-cup": "drake_curio.experiments.icub_cup.experiment:EXPERIMENT",
 }
 _registered: dict[str, Experiment] = {}
 _loaded: dict[str, Experiment] = {}

@@ -59,6 +59,15 @@ class Experiment:
     ``algorithm`` field names one of ``presets``."""
     modes: tuple[str, ...] = ()
     presets: tuple[str, ...] = ()
+    policies: tuple[str, ...] = ("random",)
+    """The policies ``drake-curio run --policy`` runs without a learner:
+    ``random`` (uniform policies, the runner's own, for episodic
+    experiments) or an experiment's own, run by :meth:`run_policy`."""
+
+    def run_policy(self, policy: str, config, steps: int, out: Path, html: bool = False):
+        """Run one of the experiment's own ``policies`` for ``steps`` into
+        ``out``; returns a summary with ``text`` (one line) and ``files``."""
+        raise NotImplementedError(f"{self.name} has no policy {policy!r} of its own")
 
     def make_learner(self, config, learner_config, seed):
         """The agent of a run, its generator seeded with ``seed``."""

@@ -134,7 +134,8 @@ def _imwrite(path: Path, image: np.ndarray) -> None:
 def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | None = None) -> None:
     """A self-contained Meshcat page (StaticHtml) of ``station`` shown in the
     poses ``frames``: (time, {joint name: position}) pairs, the other joints
-    at their default positions.  Kinematic playback: nothing is simulated."""
+    at their default positions, or (time, the plant's whole position vector)
+    pairs (free bodies too).  Kinematic playback: nothing is simulated."""
     from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
     from pydrake.systems.framework import DiagramBuilder
 
@@ -154,6 +155,9 @@ def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | N
     visualizer.StartRecording(set_transforms_while_recording=False)
     for moment, pose in frames:
         positions = default.copy()
+        if not isinstance(pose, dict):
+            positions[:] = pose
+            pose = {}
         for name, value in pose.items():
             if name not in starts:
                 starts[name] = plant.GetJointByName(name, station.robot).position_start()

@@ -47,8 +47,10 @@ class AbstractionModule:
         self.sfa, self.roc = sfa, roc
         self.output = np.zeros(sfa.n_components)
         self.error = roc.error
+        self.last_observation: np.ndarray | None = None
 
     def step(self, x: np.ndarray, state: int, train: bool) -> None:
+        self.last_observation = x
         if train:
             self.sfa.partial_fit(x[None])
         fitted = hasattr(self.sfa, "n_features_in_")

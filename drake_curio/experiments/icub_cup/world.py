@@ -63,6 +63,8 @@ class IcubCupConfig:
     """Rendered at block times eye_size and averaged over block x block pixels."""
     experimenter_delay: tuple[float, float] = (2.0, 6.0)
     """Seconds between the cup's fall and its restoration, drawn uniformly."""
+    mode: str = "dynamic"
+    """The only mode: the plant simulated with contact."""
 
     def __post_init__(self):
         if not 0 < self.plant_step <= 0.01:
@@ -71,6 +73,10 @@ class IcubCupConfig:
         if not self.action_period > 0 or abs(steps - round(steps)) > 1e-9:
             raise ValueError(f"IcubCupConfig.action_period={self.action_period}; must be a positive whole number "
                              f"of plant steps ({self.plant_step})")
+        if self.mode != "dynamic":
+            raise ValueError(f"IcubCupConfig.mode={self.mode!r}; allowed: dynamic")
+        if self.seed < 0:
+            raise ValueError(f"IcubCupConfig.seed={self.seed}; must be >= 0")
         if min(self.eye_size) < 4 or self.block < 1:
             raise ValueError(f"IcubCupConfig: eye_size={self.eye_size} and block={self.block}; need >= 4 and >= 1")
 
@@ -136,7 +142,11 @@ def _grasp_weld(added: list):
     return hook
 
 
-def build_icub_cup(config: IcubCupConfig = IcubCupConfig()) -> IcubCupWorld:
+def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None) -> IcubCupWorld:
+    """The world's Diagram and its Simulator.  ``perception``: a
+    SlowFeatureSystem fed the observation and the abstracted state, its
+    ``gate`` exported as the Diagram's input ``gate``, its outputs exported
+    under their names."""
     roadmap = load_roadmap()
     added = []
     station = build_station(_scenario(config), weld_uncontrolled=True, before_finalize=_grasp_weld(added))
@@ -169,12 +179,21 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig()) -> IcubCupWorld:
     builder.ExportOutput(observation.GetOutputPort("observation"), "observation")
     builder.ExportOutput(station_system.GetOutputPort("body_poses"), "body_poses")
     builder.ExportOutput(station_system.GetOutputPort("query_object"), "query_object")
+    if perception is not None:
+        builder.AddNamedSystem("slow_features", perception)
+        builder.Connect(observation.GetOutputPort("observation"), perception.GetInputPort("observation"))
+        builder.Connect(controller.GetOutputPort("abstracted_state"), perception.GetInputPort("abstracted_state"))
+        builder.ExportInput(perception.GetInputPort("gate"), "gate")
+        for port in ("slow_features", "estimation_error", "abstraction"):
+            builder.ExportOutput(perception.GetOutputPort(port), port)
     diagram = builder.Build()
     diagram.set_name("icub_cup")
     world = IcubCupWorld(config, diagram, station, controller, experimenter, observation, grasp, place)
     world.simulator = Simulator(diagram)
     context = world.simulator.get_mutable_context()
     diagram.GetInputPort("action").FixValue(context, [0.0])
+    if perception is not None:
+        diagram.GetInputPort("gate").FixValue(context, [1.0])
     plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), grasp, False)
     return world
 
