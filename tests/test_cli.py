@@ -71,7 +71,8 @@ def test_run_is_reproducible_from_its_seed(tmp_path):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["run", "poppy-fishing", "--episodes", "5"], "unknown experiment 'poppy-fishing'; valid: planar-arm, poppy-tablet"),
+        (["run", "poppy-fishing", "--episodes", "5"],
+         "unknown experiment 'poppy-fishing'; valid: icub-cup, planar-arm, poppy-tablet"),
         (["run", "poppy-tablet", "--policy", "greedy", "--episodes", "5"], "unknown policy 'greedy'"),
         (["run", "poppy-tablet", "--mode", "fast", "--episodes", "5"], "unknown mode 'fast'; valid: kinematic, dynamic"),
     ],
@@ -230,7 +231,7 @@ def test_a_snapshot_onto_a_directory_is_refused_in_one_line_and_leaves_nothing(t
     (["compare", "planar-arm", "--episodes", "5", "--jobs", str(2**31)], "--jobs: must be <= 256"),
     (["compare", "planar-arm", "--episodes", "5", "--plan", "--seeds", str(10**18)], "--seeds: must be <= 10000"),
     (["run", "planar-arm", "--algorithm", "saggriac", "--episodes", "5", "--out", ""], "--out: an empty path"),
-    (["run", "planar-arm", "--episodes", "9" * 5000], "--episodes: not a usable integer"),
+    (["run", "planar-arm", "--episodes", "9" * 5000], "--episodes/--steps: not a usable integer"),
     (["view", "poppy-tablet", "--seconds", "inf"], "--seconds: must be > 0 and <= 3600"),
     (["view", "poppy-tablet", "--seconds", "1e18"], "--seconds: must be > 0 and <= 3600"),
     (["run", "planar-arm", "--algorithm", "saggriac"], "the following arguments are required: --episodes"),
