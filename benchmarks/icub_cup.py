@@ -74,7 +74,8 @@ def main() -> None:
     for _ in range(20):
         copy.deepcopy(module)
     copied = (time.perf_counter() - began) / 20
-    print(f"action step, move only: {1 / move:6.2f} steps/s ({1000 * move:.0f} ms: {config.action_period / config.plant_step:.0f} "
+    plant_steps = config.action_period / config.plant_step
+    print(f"action step, move only: {1 / move:6.2f} steps/s ({1000 * move:.0f} ms: {plant_steps:.0f} "
           f"plant steps of {1000 * plant_step:.2f} ms)")
     print(f"action step with perception: {1 / full:6.2f} steps/s ({1000 * full:.0f} ms)")
     print(f"  of which: render {1000 * render:.1f} ms, IncSFA update {1000 * sfa:.2f} ms "
