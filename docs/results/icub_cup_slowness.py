@@ -1,0 +1,78 @@
+"""Why the topple is not the slowest feature of the random walk's eye
+images (docs/results/icub-cup.md), printed: records ``--steps`` random-walk
+steps of the icub-cup world (the observation, the cup's tilt, the node),
+then compares the slowness (mean squared derivative of the standardised
+signal) of the causes -- the cup toppled or not, the hand's node across (i)
+and away (j) -- and the batch SFA solution on the leading principal
+components of the images: which cause each of the three slowest features
+follows, over all steps and within each node (the ROC nodes' view).
+
+    python docs/results/icub_cup_slowness.py [--steps 1500] [--seed 1]
+"""
+
+import argparse
+
+import numpy as np
+
+from drake_curio.experiments.icub_cup.systems import ACTIONS
+from drake_curio.experiments.icub_cup.world import IcubCupConfig, build_icub_cup, experimenter_event, grasp_event, step
+
+
+def record(steps: int, seed: int):
+    world = build_icub_cup(IcubCupConfig(seed=seed))
+    events = [grasp_event(world), experimenter_event(world)]
+    rng = np.random.default_rng((seed, 7))
+    step(world, "Hand-open", events)
+    context = world.simulator.get_context()
+    X, tilt, node = [], [], []
+    for _ in range(steps):
+        step(world, int(rng.integers(len(ACTIONS))), events)
+        X.append(world.diagram.GetOutputPort("observation").Eval(context).copy())
+        tilt.append(world.cup_tilt())
+        node.append(int(world.diagram.GetOutputPort("abstracted_state").Eval(context)[0]))
+    return np.array(X), np.array(tilt), np.array(node)
+
+
+def slowness(s: np.ndarray) -> float:
+    s = (s - s.mean()) / s.std()
+    return float(np.mean(np.diff(s) ** 2))
+
+
+def within(y: np.ndarray, node: np.ndarray) -> np.ndarray:
+    out = y.astype(float).copy()
+    for n in np.unique(node):
+        out[node == n] -= out[node == n].mean()
+    return out
+
+
+def r(a, b) -> float:
+    return abs(float(np.corrcoef(a, b)[0, 1]))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--steps", type=int, default=1500)
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args()
+    X, tilt, node = record(args.steps, args.seed)
+    down = (tilt > np.radians(45)).astype(float)
+    i, j = node // 5, node % 5
+    print(f"{args.steps} steps, cup down {100 * down.mean():.1f} % of them")
+    print(f"slowness of the causes: cup down {slowness(down):.3f}, hand across (i) {slowness(i):.3f}, "
+          f"hand away (j) {slowness(j):.3f}  (smaller is slower)")
+    centred = X - X.mean(axis=0)
+    U, S, _ = np.linalg.svd(centred, full_matrices=False)
+    share = np.cumsum(S**2) / np.sum(S**2)
+    print(f"principal components for 99 % of the image variance: {int(np.searchsorted(share, 0.99)) + 1}")
+    print(f"{'PCs':>5s} {'feature':>8s} {'slowness':>9s} {'r down':>7s} {'r i':>5s} {'r j':>5s} {'r down within nodes':>20s}")
+    for k in (10, 50, 135):
+        Z = U[:, :k] * np.sqrt(len(X))
+        values, vectors = np.linalg.eigh(np.cov(np.diff(Z, axis=0).T))
+        for f in range(3):
+            y = Z @ vectors[:, f]
+            print(f"{k:5d} {f:8d} {values[f]:9.3f} {r(y, down):7.2f} {r(y, i):5.2f} {r(y, j):5.2f} "
+                  f"{r(within(y, node), within(down, node)):20.2f}")
+
+
+if __name__ == "__main__":
+    main()
