@@ -61,7 +61,27 @@ class Rows:
         return copy.copy(self)
 
 
-class IncrementalIndex:
+class _Points:
+    """The points of an index and their ids, in the order added."""
+
+    def __init__(self, dim: int):
+        self.dim = dim
+        self._points = Rows((dim,))
+        self._ids = Rows((), dtype=np.int64)
+
+    def __len__(self) -> int:
+        return len(self._ids)
+
+    @property
+    def points(self) -> np.ndarray:
+        return self._points.view
+
+    @property
+    def ids(self) -> np.ndarray:
+        return self._ids.view
+
+
+class IncrementalIndex(_Points):
     """Points added one at a time, queried for nearest neighbours.
 
     A :class:`scipy.spatial.cKDTree` covers the first ``n_indexed`` points;
@@ -71,15 +91,10 @@ class IncrementalIndex:
     query plus at most a bounded fraction of brute force."""
 
     def __init__(self, dim: int, min_tail: int = 64, rebuild_fraction: float = 0.05):
-        self.dim = dim
-        self._points = Rows((dim,))
-        self._ids = Rows((), dtype=np.int64)
+        super().__init__(dim)
         self._tree: cKDTree | None = None
         self._n_indexed = 0
         self._min_tail, self._fraction = min_tail, rebuild_fraction
-
-    def __len__(self) -> int:
-        return len(self._ids)
 
     def __deepcopy__(self, memo) -> "IncrementalIndex":
         """Copies share the stored rows and the (never modified) tree."""
@@ -94,14 +109,6 @@ class IncrementalIndex:
         if n - self._n_indexed > max(self._min_tail, self._fraction * self._n_indexed):
             self._tree = cKDTree(self._points.view)
             self._n_indexed = n
-
-    @property
-    def points(self) -> np.ndarray:
-        return self._points.view
-
-    @property
-    def ids(self) -> np.ndarray:
-        return self._ids.view
 
     def nearest(self, query, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
         """(distances, ids) of the ``k`` nearest points to ``query`` (fewer if
@@ -135,7 +142,7 @@ class IncrementalIndex:
         return tree.query(queries, k=1)[0]
 
 
-class FlatIndex:
+class FlatIndex(_Points):
     """The interface of :class:`IncrementalIndex`, answered by brute force:
     exact nearest neighbours for high-dimensional points.
 
@@ -149,14 +156,9 @@ class FlatIndex:
     margin = 1e-3
 
     def __init__(self, dim: int):
-        self.dim = dim
-        self._points = Rows((dim,))
+        super().__init__(dim)
         self._single = Rows((dim,), dtype=np.float32)
         self._squares = Rows((), dtype=np.float32)
-        self._ids = Rows((), dtype=np.int64)
-
-    def __len__(self) -> int:
-        return len(self._ids)
 
     def __deepcopy__(self, memo) -> "FlatIndex":
         """Copies share the stored rows (:class:`Rows`)."""
@@ -171,14 +173,6 @@ class FlatIndex:
         self._single.append(point)
         self._squares.append(point @ point)
         self._ids.append(ident)
-
-    @property
-    def points(self) -> np.ndarray:
-        return self._points.view
-
-    @property
-    def ids(self) -> np.ndarray:
-        return self._ids.view
 
     def nearest(self, query, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
         """(distances, ids) of the ``k`` nearest points to ``query`` (fewer if
