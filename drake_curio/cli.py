@@ -190,17 +190,10 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
 
 
 def _trm_build(args) -> int:
-    import time
+    """icub-cup's roadmap, through the registry (the CLI names no experiment package)."""
+    from drake_curio import experiments
 
-    from drake_curio.experiments.icub_cup.roadmap import DATA, build_roadmap, save_roadmap
-
-    began = time.perf_counter()
-    roadmap = build_roadmap()
-    out = args.out or DATA
-    save_roadmap(roadmap, out)
-    spec = roadmap.spec
-    print(f"{out}: {spec.columns} x {spec.rows} nodes solved by {roadmap.solver} in "
-          f"{time.perf_counter() - began:.1f} s, every constraint checked by forward kinematics")
+    print(experiments.get("icub-cup").build_roadmap(args.out))
     return 0
 
 

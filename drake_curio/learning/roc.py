@@ -8,7 +8,12 @@ at the input, so that the clustering follows a non-stationary input at
 once.  The winner moves by max(1 / n_w, beta_amn) of the difference, n_w
 the inputs it has absorbed: a running mean that never forgets slower than
 the amnesic rate beta_amn.  A merge replaces two centres by their
-count-weighted mean.
+count-weighted mean.  "The two most similar" centres (the source's words)
+are taken as the pair whose merge adds least to the squared error, n_a n_b
+/ (n_a + n_b) ||v_a - v_b||^2 (Ward's criterion): a centre left by a few
+early inputs is merged before two well-filled ones, which with N_max = 3
+would otherwise leave the early outlier a slot for good (measured: an
+IncSFA output of +-1 with one early centre at 56).
 
 :class:`RocEstimator` holds one ROC node per abstracted state s^Phi (the
 source: "each abstracted state has an associated ROC implementation node
@@ -66,9 +71,11 @@ class RobustOnlineClustering:
         self.counts = np.append(self.counts, 1.0)
 
     def _merge_closest(self) -> None:
-        gaps = np.linalg.norm(self.centres[:, None] - self.centres[None], axis=2)
-        gaps[np.diag_indices(len(gaps))] = np.inf
-        a, b = np.unravel_index(np.argmin(gaps), gaps.shape)
+        gaps = np.sum((self.centres[:, None] - self.centres[None]) ** 2, axis=2)
+        n = self.counts
+        cost = gaps * np.outer(n, n) / (n[:, None] + n[None])
+        cost[np.diag_indices(len(cost))] = np.inf
+        a, b = np.unravel_index(np.argmin(cost), cost.shape)
         a, b = min(a, b), max(a, b)
         total = self.counts[a] + self.counts[b]
         self.centres[a] = (self.counts[a] * self.centres[a] + self.counts[b] * self.centres[b]) / total

@@ -184,16 +184,25 @@ class IncSFA(TransformerMixin, BaseEstimator):
         return z
 
     def _update_mca(self, zdot: np.ndarray) -> None:
-        """Step 3, sequentially for the n_components minor components."""
+        """Step 3, sequentially for the n_components minor components.  The
+        whitened dimensions beyond K_eff are zero in z, so their derivative
+        is zero too, and they would pass for the slowest directions.  They
+        enter C_j as white noise would, with derivative variance 2 (for a
+        unit-variance z, <(z(t) - z(t-1))^2> = 2 - 2 <z(t) z(t-1)>), which
+        keeps the vectors out of them until they come into use.  Not during
+        the first 10 K samples, while K_eff itself is still settling (a
+        vector pushed out of a dimension then would need long to grow back)."""
         W, eta = self.mca_vectors_, self.mca_rate
-        deflation = np.zeros((len(zdot), len(zdot)))
+        settled = self.n_samples_seen_ >= 10 * len(zdot)
+        unused = (np.arange(len(zdot)) >= self._kept()) & settled
+        deflation = np.diag(np.where(unused, 2.0, 0.0))
         for j in range(W.shape[1]):
             w = W[:, j]
-            Cw = zdot * (zdot @ w) + self.gamma * (deflation @ w)
+            Cw = zdot * (zdot @ w) + deflation @ w
             w = 1.5 * w - eta * Cw - eta * (w @ w) * w
             w /= np.linalg.norm(w)
             W[:, j] = w
-            deflation += np.outer(w, w)
+            deflation += self.gamma * np.outer(w, w)
 
     # -- use ------------------------------------------------------------------
 

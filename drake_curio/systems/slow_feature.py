@@ -29,42 +29,13 @@ matrix (benchmarks/slow_feature.py prints it).
 
 from __future__ import annotations
 
-import copy
-
 import numpy as np
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
+from drake_curio.learning.abstraction import AbstractionModule
 from drake_curio.learning.roc import RocEstimator
 from drake_curio.learning.sfa import IncSFA
-
-
-class AbstractionModule:
-    """One IncSFA-ROC module (Fig. 5 (b)): the slow features, their ROC
-    nodes, and the last output (y, xi)."""
-
-    def __init__(self, sfa: IncSFA, roc: RocEstimator):
-        self.sfa, self.roc = sfa, roc
-        self.output = np.zeros(sfa.n_components)
-        self.error = roc.error
-        self.last_observation: np.ndarray | None = None
-
-    def step(self, x: np.ndarray, state: int, train: bool) -> None:
-        self.last_observation = x
-        if train:
-            self.sfa.partial_fit(x[None])
-        fitted = hasattr(self.sfa, "n_features_in_")
-        self.output = self.sfa.transform(x[None])[0] if fitted else np.zeros(self.sfa.n_components)
-        if train:
-            self.error = self.roc.update(state, self.output)
-        else:
-            self.error = self.roc.error - self.roc.errors[state] + self.roc.estimate(state, self.output)
-
-    def __deepcopy__(self, memo) -> "AbstractionModule":
-        twin = copy.copy(self)
-        twin.sfa, twin.roc = copy.deepcopy(self.sfa, memo), copy.deepcopy(self.roc, memo)
-        twin.output = self.output.copy()
-        return twin
 
 
 class SlowFeatureSystem(LeafSystem):

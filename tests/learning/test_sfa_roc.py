@@ -166,10 +166,31 @@ def test_the_estimator_stores_an_error_per_node_and_sums_them():
 
 def test_a_heavy_winner_still_moves_at_the_amnesic_rate_and_merges_by_weight():
     """Centres 0 (1000 inputs), 10 and 20 (one each); input 1: the winner
-    moves by max(1/1001, 0.05) of the gap, to 0.05; the closest pair (0.05
-    and 10) merges into its count-weighted mean; a centre at 1."""
+    moves by max(1/1001, 0.05) of the gap, to 0.05; the pair whose merge
+    adds least squared error is 10 and 20 (0.5 x 100 = 50 against 1001/1002
+    x 99.0 = 98.9 for 0.05 and 10, though these are closer), merged into
+    their count-weighted mean 15; a centre at 1."""
     node = RobustOnlineClustering(1, max_clusters=3, amnesic=0.05)
     node.centres, node.counts = np.array([[0.0], [10.0], [20.0]]), np.array([1000.0, 1.0, 1.0])
     node.update([1.0])
-    np.testing.assert_allclose(node.centres[:, 0], [(1001 * 0.05 + 10.0) / 1002, 20.0, 1.0])
-    np.testing.assert_allclose(node.counts, [1002, 1, 1])
+    np.testing.assert_allclose(node.centres[:, 0], [0.05, 15.0, 1.0])
+    np.testing.assert_allclose(node.counts, [1001, 2, 1])
+    node.centres, node.counts = np.array([[0.0], [10.0], [20.0]]), np.array([1000.0, 3.0, 1.0])
+    node.update([-30.0])  # the winner to -1.5; then 10 (3 inputs) and 20 (1): 0.75 x 100 = 75, merged by weight
+    np.testing.assert_allclose(node.centres[:, 0], [-1.5, 12.5, -30.0])
+
+
+def test_a_stream_whose_variance_lies_in_one_direction_gives_that_direction_not_a_null_one():
+    """Two patterns in turn (25 samples each) plus 1 % noise: 99 % of the
+    variance lies along one direction, K_eff = 1 of 4, and the slow feature
+    must be the step -- not one of the unused whitened dimensions, whose
+    derivative is zero."""
+    rng = np.random.default_rng(9)
+    A, B = rng.normal(size=8), rng.normal(size=8)
+    t = np.arange(3000)
+    step = (t // 25) % 2
+    X = np.where(step[:, None] == 0, A, B) + 0.01 * rng.normal(size=(3000, 8))
+    sfa = IncSFA(whitening_components=4, random_state=0).partial_fit(X)
+    assert sfa.whitening_dimension_ == 1
+    y = sfa.transform(X)[:, 0]
+    assert correlation(y, step) > 0.99 and y.std() > 0.5

@@ -20,6 +20,20 @@ class IcubCup(Experiment):
     presets = ()
     policies = ("random-walk",)
 
+    def build_roadmap(self, out=None) -> str:
+        """``drake-curio trm build``: solve the roadmap, store it (default:
+        the experiment's data file) and say what was done."""
+        import time
+
+        from drake_curio.experiments.icub_cup.roadmap import DATA, build_roadmap, save_roadmap
+
+        began = time.perf_counter()
+        roadmap = build_roadmap()
+        save_roadmap(roadmap, out or DATA)
+        spec = roadmap.spec
+        return (f"{out or DATA}: {spec.columns} x {spec.rows} nodes solved by {roadmap.solver} in "
+                f"{time.perf_counter() - began:.1f} s, every constraint checked by forward kinematics")
+
     def run_policy(self, policy, config, steps, out, html=False):
         from drake_curio.experiments.icub_cup.perception import run_random_walk
 

@@ -73,3 +73,14 @@ def test_a_roadmap_file_of_another_grid_is_refused():
         Roadmap.from_json(data)
     with pytest.raises(ValueError, match="schema"):
         Roadmap.from_json({**data, "schema": "other"})
+
+
+def test_trm_build_writes_a_roadmap_that_loads_and_holds(tmp_path, capsys, world):
+    from drake_curio.cli import main
+
+    out = tmp_path / "roadmap.json"
+    assert main(["trm", "build", "--out", str(out)]) == 0
+    assert "10 x 5 nodes solved" in capsys.readouterr().out
+    roadmap = load_roadmap(out)
+    for node in ((0, 0), (9, 4), (4, 2)):
+        assert max(violations(world, roadmap.spec, roadmap.poses[node], roadmap.positions[node]).values()) <= TOLERANCE

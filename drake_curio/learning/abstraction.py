@@ -1,0 +1,54 @@
+"""The IncSFA-ROC abstraction module of seed 002 (Fig. 5 (b), Sec. 5.2):
+IncSFA's slow features of the observation, and ROC nodes per abstracted
+state mapping them to clusters, with the estimation error xi that
+Curious Dr. MISFA's curiosity reward and module freezing read.
+
+``step(x, state, train)`` takes one observation: with ``train`` it updates
+IncSFA and then activates the state's ROC node with the slow features
+(:meth:`RocEstimator.update`); without, it only estimates (the node's error
+for the output, nothing learnt: how a frozen module judges an observation,
+the gating of Sec. 5.2).
+"""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+from drake_curio.learning.roc import RocEstimator
+from drake_curio.learning.sfa import IncSFA
+
+
+class AbstractionModule:
+    """One IncSFA-ROC module: the slow features, their ROC nodes, the last
+    output (y, xi) and the observation it came from."""
+
+    def __init__(self, sfa: IncSFA, roc: RocEstimator):
+        self.sfa, self.roc = sfa, roc
+        self.output = np.zeros(sfa.n_components)
+        self.error = roc.error
+        self.last_observation: np.ndarray | None = None
+
+    @property
+    def trained(self) -> bool:
+        """Whether IncSFA has seen any sample."""
+        return hasattr(self.sfa, "n_features_in_")
+
+    def step(self, x: np.ndarray, state: int, train: bool) -> float:
+        """One observation (module docstring); returns xi after it."""
+        self.last_observation = x
+        if train:
+            self.sfa.partial_fit(x[None])
+        self.output = self.sfa.transform(x[None])[0] if self.trained else np.zeros(self.sfa.n_components)
+        if train:
+            self.error = self.roc.update(state, self.output)
+        else:
+            self.error = self.roc.error - self.roc.errors[state] + self.roc.estimate(state, self.output)
+        return self.error
+
+    def __deepcopy__(self, memo) -> "AbstractionModule":
+        twin = copy.copy(self)
+        twin.sfa, twin.roc = copy.deepcopy(self.sfa, memo), copy.deepcopy(self.roc, memo)
+        twin.output = self.output.copy()
+        return twin
