@@ -7,7 +7,10 @@ Curious Dr. MISFA's curiosity reward and module freezing read.
 IncSFA and then activates the state's ROC node with the slow features
 (:meth:`RocEstimator.update`); without, it only estimates (the node's error
 for the output, nothing learnt: how a frozen module judges an observation,
-the gating of Sec. 5.2).
+the gating of Sec. 5.2).  The ROC nodes start once IncSFA has seen
+``warmup`` samples: its first outputs, before the whitening settles, are
+tens of times the later unit-variance ones, and an ROC node of three
+centres would keep one of them for good.
 """
 
 from __future__ import annotations
@@ -24,8 +27,10 @@ class AbstractionModule:
     """One IncSFA-ROC module: the slow features, their ROC nodes, the last
     output (y, xi) and the observation it came from."""
 
-    def __init__(self, sfa: IncSFA, roc: RocEstimator):
-        self.sfa, self.roc = sfa, roc
+    def __init__(self, sfa: IncSFA, roc: RocEstimator, warmup: int = 200):
+        if warmup < 0:
+            raise ValueError(f"AbstractionModule: warmup={warmup}; must be >= 0")
+        self.sfa, self.roc, self.warmup = sfa, roc, warmup
         self.output = np.zeros(sfa.n_components)
         self.error = roc.error
         self.last_observation: np.ndarray | None = None
@@ -41,8 +46,10 @@ class AbstractionModule:
         if train:
             self.sfa.partial_fit(x[None])
         self.output = self.sfa.transform(x[None])[0] if self.trained else np.zeros(self.sfa.n_components)
-        if train:
+        if train and self.sfa.n_samples_seen_ > self.warmup:
             self.error = self.roc.update(state, self.output)
+        elif train:
+            self.error = self.roc.error
         else:
             self.error = self.roc.error - self.roc.errors[state] + self.roc.estimate(state, self.output)
         return self.error
