@@ -1,0 +1,192 @@
+"""Curious Dr. MISFA (seed 002 Sec. 5.2, Fig. 5, Alg. 1): which observation
+stream to encode next, chosen by curiosity.
+
+An internal reinforcement learner lives in an internal environment with
+one state per observation stream (one per exploratory option) and two
+actions, *stay* (the same stream again) and *switch* (another one, drawn
+uniformly): the transition model of eq. 11 is P(j | i, stay) = [i = j],
+P(j | i, switch) = [i != j] / (N - 1).  Each iteration the agent observes
+``tau`` samples of its stream and
+
+1. gating: if a frozen module's mean estimation error on them is under
+   ``delta`` and its slow feature varies on them (as in step 4), the
+   stream is assigned to that module's abstraction; the adaptive module
+   does not learn from it and there is no reward;
+2. otherwise the adaptive module (an IncSFA-ROC
+   :class:`~drake_curio.learning.abstraction.AbstractionModule`) trains on
+   the samples, and the curiosity reward is its progress: the fall of the
+   window-averaged estimation error xi-bar over the iteration (Fig. 5:
+   reward = -d xi / dt), accumulated into R_int(s, s', a) <- (1 - eta)
+   R_int + eta r;
+3. the internal policy is model-based LSPI (:func:`~.lspi.lspi_model`) on
+   P_int and R_int; the next action is epsilon-greedy on it, epsilon
+   decaying by ``decay`` per iteration (Sec. 6: from 1.0, x 0.995);
+4. freezing: when the adaptive module, judged as a frozen one would be
+   (estimating only, on the iteration's samples), has a mean error under
+   ``delta`` and its slow feature varies there (standard deviation at
+   least ``min_output_std``: a constant stream is encoded with no error
+   but gives nothing to abstract), the module is frozen and saved, epsilon
+   is reset and a new adaptive module starts.  The same test gates (step
+   1), so a module frozen on a stream is the one that gates it.  (The
+   window-averaged error while training is not the test: ROC's newest
+   centre sits at the previous input, so on a stream that holds still it
+   is small long before the clusters are learnt.)  The window restarts
+   when the stream changes, so the progress rewarded is the current
+   stream's.
+
+The source's text lost delta, eta, gamma and the window; they are
+parameters here (defaults stated in :class:`MisfaConfig`).
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+from typing import Callable
+
+import numpy as np
+
+from drake_curio.learning.abstraction import AbstractionModule
+from drake_curio.learning.lspi import lspi_model
+
+STAY, SWITCH = 0, 1
+
+
+@dc.dataclass(frozen=True)
+class MisfaConfig:
+    delta: float = 0.1
+    """Estimation-error threshold for freezing and gating.  Measured: white
+    noise through IncSFA into a 3-centre ROC node keeps a windowed error of
+    0.25-0.43; a learnt step-like stream falls to about 0.0-0.05."""
+    tau: int = 50
+    """Samples observed per iteration (the option's duration)."""
+    window: int = 20
+    """Samples in the window average of xi."""
+    eta: float = 0.1
+    """Smoothing of the internal reward."""
+    gamma: float = 0.9
+    """Discount of the internal policy."""
+    epsilon: float = 1.0
+    decay: float = 0.995
+    min_output_std: float = 0.1
+    """The slow feature's spread a frozen module must show on its stream."""
+
+    def __post_init__(self):
+        if not self.min_output_std >= 0:
+            raise ValueError(f"MisfaConfig: min_output_std={self.min_output_std}; must be >= 0")
+        if not self.delta > 0 or self.tau < 1 or self.window < 1 or not 0 < self.eta <= 1 \
+                or not 0 <= self.gamma < 1 or not 0 <= self.epsilon <= 1 or not 0 < self.decay <= 1:
+            raise ValueError(f"MisfaConfig: need delta > 0, tau >= 1, window >= 1, 0 < eta <= 1, 0 <= gamma < 1, "
+                             f"0 <= epsilon <= 1, 0 < decay <= 1; got {self}")
+
+
+def internal_transitions(n: int) -> np.ndarray:
+    """P_int (n, 2, n) of eq. 11."""
+    P = np.zeros((n, 2, n))
+    for i in range(n):
+        P[i, STAY, i] = 1.0
+        if n > 1:
+            P[i, SWITCH] = 1.0 / (n - 1)
+            P[i, SWITCH, i] = 0.0
+        else:
+            P[i, SWITCH, i] = 1.0
+    return P
+
+
+class CuriousDrMisfa:
+    """The algorithm of the module docstring over ``n_streams`` streams;
+    ``make_module()`` returns a fresh adaptive module."""
+
+    def __init__(self, n_streams: int, make_module: Callable[[], AbstractionModule],
+                 config: MisfaConfig = MisfaConfig(), seed=0):
+        if n_streams < 1:
+            raise ValueError(f"CuriousDrMisfa: n_streams={n_streams}; need at least one")
+        self.config, self.n = config, n_streams
+        self.make_module = make_module
+        self.rng = np.random.default_rng(seed)
+        self.P = internal_transitions(n_streams)
+        self.R = np.zeros((n_streams, n_streams, 2))  # R_int(s, s', a)
+        self.state = 0
+        self.epsilon = config.epsilon
+        self.policy = np.zeros(n_streams, dtype=int)
+        self.adaptive = make_module()
+        self.adaptive_samples = 0
+        self._recent: list[float] = []
+        self._trained_on: int | None = None
+        self.frozen: list[tuple[AbstractionModule, int]] = []
+        """(module, the stream it was frozen on), in the order frozen."""
+        self.assigned: dict[int, int] = {}
+        """stream -> index in ``frozen`` of the module that encodes it (the gating)."""
+        self.history: list[dict] = []
+
+    # -- choosing ----------------------------------------------------------------
+    def choose(self) -> tuple[int, int]:
+        """(action, next stream): epsilon-greedy on the internal policy from
+        the current state (step 3)."""
+        action = int(self.rng.integers(2)) if self.rng.random() < self.epsilon else int(self.policy[self.state])
+        if action == STAY or self.n == 1:
+            return action, self.state
+        others = [j for j in range(self.n) if j != self.state]
+        return action, int(self.rng.choice(others))
+
+    # -- learning ----------------------------------------------------------------
+    def observe(self, action: int, stream: int, samples: np.ndarray, states=None) -> dict:
+        """The iteration's ``samples`` (tau, I) of ``stream`` reached by
+        ``action`` (``states``: the abstracted state of each sample, default
+        0): steps 1, 2 and 4, then the policy update; returns what happened."""
+        samples = np.atleast_2d(np.asarray(samples, dtype=float))
+        states = np.zeros(len(samples), dtype=int) if states is None else np.asarray(states, dtype=int)
+        previous, self.state = self.state, stream
+        record = {"stream": stream, "action": action, "reward": 0.0, "gated": None, "frozen": False}
+        gate = self._gate(samples, states)
+        if gate is not None:
+            self.assigned[stream] = gate
+            record["gated"] = gate
+            reward = 0.0
+        else:
+            if stream != self._trained_on:
+                self._recent, self._trained_on = [], stream
+            before = self.windowed_error
+            for x, s in zip(samples, states):
+                self._recent = (self._recent + [self.adaptive.step(x, int(s), True)])[-self.config.window:]
+                self.adaptive_samples += 1
+            reward = before - self.windowed_error if np.isfinite(before) else 0.0
+            if self.adaptive_samples > self.adaptive.warmup and self._encodes(self.adaptive, samples, states) is not None:
+                self.frozen.append((self.adaptive, stream))
+                self.assigned[stream] = len(self.frozen) - 1
+                self.adaptive, self.adaptive_samples = self.make_module(), 0
+                self._recent, self._trained_on = [], None
+                self.epsilon = self.config.epsilon
+                record["frozen"] = True
+        eta = self.config.eta
+        self.R[previous, stream, action] = (1 - eta) * self.R[previous, stream, action] + eta * reward
+        record["reward"] = reward
+        R_sa = np.einsum("iaj,ija->ia", self.P, self.R)  # R(s, a) = sum_j P(j | s, a) R(s, j, a)
+        self.policy, _, _ = lspi_model(self.P, R_sa, self.config.gamma, policy=self.policy)
+        self.epsilon *= self.config.decay
+        self.history.append(record)
+        return record
+
+    @property
+    def windowed_error(self) -> float:
+        """xi-bar: the adaptive module's error averaged over the last ``window`` samples."""
+        return float(np.mean(self._recent)) if self._recent else float("inf")
+
+    def _encodes(self, module: AbstractionModule, samples, states) -> float | None:
+        """The module's mean estimation error on the samples, estimating only,
+        if it is under delta and its slow feature varies there; else None."""
+        errors, outputs = [], []
+        for x, s in zip(samples, states):
+            errors.append(module.step(x, int(s), False))
+            outputs.append(float(module.output[0]))
+        error = float(np.mean(errors))
+        return error if error < self.config.delta and np.std(outputs) >= self.config.min_output_std else None
+
+    def _gate(self, samples, states) -> int | None:
+        """The frozen module that encodes the samples (step 1; the lowest
+        error), if any."""
+        best, best_error = None, np.inf
+        for index, (module, _) in enumerate(self.frozen):
+            error = self._encodes(module, samples, states)
+            if error is not None and error < best_error:
+                best, best_error = index, error
+        return best

@@ -1,0 +1,84 @@
+"""Curious Dr. MISFA (seed 002 Sec. 5.2) on synthetic streams of known difficulty."""
+
+import numpy as np
+import pytest
+
+from drake_curio.learning.abstraction import AbstractionModule
+from drake_curio.learning.misfa import STAY, SWITCH, CuriousDrMisfa, MisfaConfig, internal_transitions
+from drake_curio.learning.roc import RocEstimator
+from drake_curio.learning.sfa import IncSFA
+
+KINDS = ("random", "step", "constant")
+
+
+class Streams:
+    """Three 8-D streams, each with its own clock: white noise; two patterns
+    in turn, 25 samples each, with 1 % noise (learnable); a constant."""
+
+    def __init__(self, seed=0):
+        self.rng = np.random.default_rng(seed)
+        self.A, self.B = self.rng.normal(size=8), self.rng.normal(size=8)
+        self.clock = [0, 0, 0]
+
+    def take(self, stream: int, n: int) -> np.ndarray:
+        t = np.arange(self.clock[stream], self.clock[stream] + n)
+        self.clock[stream] += n
+        kind = KINDS[stream]
+        if kind == "random":
+            return self.rng.normal(size=(n, 8))
+        if kind == "step":
+            return np.where(((t // 25) % 2 == 0)[:, None], self.A, self.B) + 0.01 * self.rng.normal(size=(n, 8))
+        return np.full((n, 8), 0.5)
+
+
+def module():
+    return AbstractionModule(IncSFA(whitening_components=4, random_state=0), RocEstimator(1, 1))
+
+
+def run(iterations=300, seed=0):
+    agent = CuriousDrMisfa(3, module, MisfaConfig(tau=50), seed=seed)
+    streams = Streams(seed)
+    for _ in range(iterations):
+        action, stream = agent.choose()
+        agent.observe(action, stream, streams.take(stream, agent.config.tau))
+    return agent
+
+
+def test_the_internal_transitions_are_eq_11():
+    P = internal_transitions(3)
+    np.testing.assert_array_equal(P[:, STAY], np.eye(3))
+    np.testing.assert_allclose(P[0, SWITCH], [0, 0.5, 0.5])
+    np.testing.assert_allclose(P.sum(axis=2), 1.0)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_the_learnable_stream_is_encoded_first_and_only(seed):
+    """Over 300 iterations only the learnable stream is ever frozen (seed 1
+    freezes it twice: one batch its module judged at delta or above)."""
+    agent = run(seed=seed)
+    kinds = [KINDS[stream] for _, stream in agent.frozen]
+    assert kinds and set(kinds) == {"step"}
+
+
+def test_a_frozen_module_gates_its_stream_and_is_not_retrained():
+    agent = run()
+    module, stream = agent.frozen[0]
+    frozen_at = next(k for k, h in enumerate(agent.history) if h["frozen"])
+    seen = module.sfa.n_samples_seen_
+    later = [h for h in agent.history[frozen_at + 1:] if h["stream"] == stream]
+    assert later and all(h["gated"] == 0 and h["reward"] == 0.0 for h in later)
+    agent.observe(STAY, stream, Streams().take(stream, 50))
+    assert module.sfa.n_samples_seen_ == seen and agent.history[-1]["gated"] == 0
+
+
+def test_epsilon_decays_and_restarts_when_a_module_freezes():
+    agent = run(iterations=60)
+    last = max(k for k, h in enumerate(agent.history) if h["frozen"])
+    assert agent.epsilon == pytest.approx(0.995 ** (60 - last), rel=1e-9)  # 1.0 at the freeze, then x 0.995 each
+
+
+def test_bad_configurations_are_refused():
+    with pytest.raises(ValueError, match="MisfaConfig"):
+        MisfaConfig(delta=0.0)
+    with pytest.raises(ValueError, match="n_streams"):
+        CuriousDrMisfa(0, module)
