@@ -81,4 +81,4 @@ def test_the_chain_walk_moves_as_the_paper_says():
     np.testing.assert_allclose(P[1, 0], [0.9, 0.0, 0.1, 0.0])  # left: mostly left, sometimes right
     np.testing.assert_allclose(P[1, 1], [0.1, 0.0, 0.9, 0.0])
     np.testing.assert_allclose(P[0, 0], [0.9, 0.1, 0.0, 0.0])  # the end holds
-    np.testing.assert_allclose(R[0], [0.0, 0.1])  # arriving in state 1 (rewarded) from 0
+    np.testing.assert_allclose(R[0], [0.1, 0.9])  # from 0, state 1 (rewarded) is reached with 0.1 going left, 0.9 right
