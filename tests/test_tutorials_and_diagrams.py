@@ -43,3 +43,5 @@ def test_diagram_script_writes_graphviz(path, tmp_path, monkeypatch):
     assert text.startswith("digraph") and "plant" in text and "scene_graph" in text
     if path.name == "curious_poppy.py":
         assert "curiosity" in text and "dmp" in text and "tablet" in text
+    if path.name == "icub_cup_world.py":
+        assert all(name in text for name in ("roadmap", "experimenter", "eyes", "slow_features"))
