@@ -1,0 +1,89 @@
+"""Options over the abstracted-state space (seed 002 Secs. 4, 5.1, 5.3).
+
+:class:`RandomWalk`
+    the first exploratory option O^e_1: uniformly random actions.
+:class:`TargetOption`
+    built from a frozen abstraction phi_i (Sec. 5.3).  Its states are the
+    product of the abstracted states s^Phi and the abstraction's discretised
+    feature states S^Phi_phi (the sign of each output, Sec. 6: two per
+    feature).  While an exploratory option runs, the target option estimates
+    a transition model P(s' | s, a) from the (s, a, s') it sees (counts; an
+    (s, a) never tried stays where it is) and a reward model from the
+    variation of the abstraction's output, r(t) = ||y(t) - y(t - 1)||
+    (eq. 12), smoothed per (s, a): R(s, a) <- (1 - alpha) R(s, a) + alpha
+    r(t) (eq. 13).  Its policy maximises the discounted reward (eq. 14) by
+    model-based LSPI; it terminates once it has acted in the state where
+    the largest reward max_(s, a) R was observed -- the bottleneck where
+    the abstraction's output changes, the subgoal of Sec. 3.
+
+The source's alpha and gamma ("a discount factor close to 1") were lost in
+the text; the defaults (0.1 and 0.95) are parameters.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drake_curio.learning.lspi import lspi_model
+
+
+class RandomWalk:
+    """Uniformly random actions (the exploratory option O^e_1)."""
+
+    def __init__(self, n_actions: int, seed=0):
+        self.n_actions, self.rng = n_actions, np.random.default_rng(seed)
+
+    def act(self, state: int) -> int:
+        return int(self.rng.integers(self.n_actions))
+
+
+class TargetOption:
+    """The target option of a frozen abstraction (module docstring) over
+    ``n_states`` abstracted states x ``feature_states`` discretised feature
+    states, ``n_actions`` actions."""
+
+    def __init__(self, n_states: int, feature_states: int, n_actions: int, alpha: float = 0.1,
+                 gamma: float = 0.95):
+        if n_states < 1 or feature_states < 1 or n_actions < 1:
+            raise ValueError(f"TargetOption: need positive sizes, got {n_states}, {feature_states}, {n_actions}")
+        if not 0 < alpha <= 1 or not 0 <= gamma < 1:
+            raise ValueError(f"TargetOption: need 0 < alpha <= 1 and 0 <= gamma < 1, got {alpha}, {gamma}")
+        self.n_states, self.feature_states, self.n_actions = n_states, feature_states, n_actions
+        self.alpha, self.gamma = alpha, gamma
+        S = n_states * feature_states
+        self.counts = np.zeros((S, n_actions, S))
+        self.R = np.zeros((S, n_actions))
+        self.policy = np.zeros(S, dtype=int)
+
+    def state(self, abstracted: int, feature: int) -> int:
+        """The product state of abstracted state and feature state."""
+        return abstracted * self.feature_states + feature
+
+    def observe(self, s: int, a: int, s_next: int, y_before, y_after) -> float:
+        """One transition seen while exploring; returns r(t) of eq. 12."""
+        self.counts[s, a, s_next] += 1
+        r = float(np.linalg.norm(np.asarray(y_after, dtype=float) - np.asarray(y_before, dtype=float)))
+        self.R[s, a] = (1 - self.alpha) * self.R[s, a] + self.alpha * r
+        return r
+
+    def transition_model(self) -> np.ndarray:
+        """P(s' | s, a) from the counts; an untried (s, a) stays in s."""
+        totals = self.counts.sum(axis=2, keepdims=True)
+        P = np.divide(self.counts, totals, out=np.zeros_like(self.counts), where=totals > 0)
+        untried = totals[..., 0] == 0
+        s, a = np.nonzero(untried)
+        P[s, a, s] = 1.0
+        return P
+
+    def solve(self) -> np.ndarray:
+        """The policy of eq. 14 by model-based LSPI on the estimated models."""
+        self.policy, _, _ = lspi_model(self.transition_model(), self.R, self.gamma, policy=self.policy)
+        return self.policy
+
+    @property
+    def termination_state(self) -> int:
+        """The state of the largest estimated reward."""
+        return int(np.unravel_index(np.argmax(self.R), self.R.shape)[0])
+
+    def act(self, s: int) -> int:
+        return int(self.policy[s])
