@@ -1,4 +1,4 @@
-"""Options over the abstracted-state space (seed 002 Secs. 4, 5.1, 5.3).
+"""Options over the abstracted-state space (seed 002 Secs. 4, 5.1, 5.3, 5.4).
 
 :class:`RandomWalk`
     the first exploratory option O^e_1: uniformly random actions.
@@ -15,6 +15,13 @@
     model-based LSPI; it terminates once it has acted in the state where
     the largest reward max_(s, a) R was observed -- the bottleneck where
     the abstraction's output changes, the subgoal of Sec. 3.
+
+:class:`LspiExploration`
+    the error-seeking exploratory option of Sec. 5.1; with a target
+    option's value as its initial reward (:func:`biased_initial_reward`) it
+    is the *biased initialisation and explore* option of Sec. 5.4.
+:class:`PolicyChunkAndExplore`
+    the other reuse of Sec. 5.4: a target option's policy, then exploration.
 
 The source's alpha and gamma ("a discount factor close to 1") were lost in
 the text; the defaults (0.1 and 0.95) are parameters.
@@ -87,3 +94,74 @@ class TargetOption:
 
     def act(self, s: int) -> int:
         return int(self.policy[s])
+
+
+class LspiExploration:
+    """The error-seeking exploratory option of Sec. 5.1 (Fig. 4), over
+    ``n_states`` states and ``n_actions`` actions.  Where the learned
+    abstractions predict the observations (some frozen module's estimation
+    error under delta: the caller says so with ``predictable``), it acts by
+    an LSPI policy on an estimated transition model and a reward that pays
+    high estimation error, R(s, a) <- (1 - alpha) R(s, a) + alpha xi; where
+    they do not (the unseen world), it walks at random.
+
+    ``initial_reward`` (S, A) starts R elsewhere than 0: the *biased
+    initialisation and explore* option of Sec. 5.4 starts it at a target
+    option's normalised value, so that it first explores where that option
+    was rewarded."""
+
+    def __init__(self, n_states: int, n_actions: int, alpha: float = 0.1, gamma: float = 0.95,
+                 initial_reward=None, seed=0):
+        if not 0 < alpha <= 1 or not 0 <= gamma < 1:
+            raise ValueError(f"LspiExploration: need 0 < alpha <= 1 and 0 <= gamma < 1, got {alpha}, {gamma}")
+        self.n_states, self.n_actions, self.alpha, self.gamma = n_states, n_actions, alpha, gamma
+        self.counts = np.zeros((n_states, n_actions, n_states))
+        self.R = np.zeros((n_states, n_actions)) if initial_reward is None else np.array(initial_reward, dtype=float)
+        if self.R.shape != (n_states, n_actions):
+            raise ValueError(f"LspiExploration: initial_reward has shape {self.R.shape}; expected ({n_states}, {n_actions})")
+        self.policy = np.zeros(n_states, dtype=int)
+        self.random = RandomWalk(n_actions, seed)
+        self.solve()
+
+    def observe(self, s: int, a: int, s_next: int, error: float) -> None:
+        self.counts[s, a, s_next] += 1
+        self.R[s, a] = (1 - self.alpha) * self.R[s, a] + self.alpha * float(error)
+
+    def solve(self) -> np.ndarray:
+        totals = self.counts.sum(axis=2, keepdims=True)
+        P = np.divide(self.counts, totals, out=np.zeros_like(self.counts), where=totals > 0)
+        s, a = np.nonzero(totals[..., 0] == 0)
+        P[s, a, s] = 1.0
+        self.policy, _, _ = lspi_model(P, self.R, self.gamma, policy=self.policy)
+        return self.policy
+
+    def act(self, s: int, predictable: bool) -> int:
+        return int(self.policy[s]) if predictable else self.random.act(s)
+
+
+def biased_initial_reward(option: TargetOption) -> np.ndarray:
+    """A target option's Q values scaled to [0, 1]: the initial reward of
+    the biased-initialisation-and-explore option (Sec. 5.4)."""
+    _, Q, _ = lspi_model(option.transition_model(), option.R, option.gamma, policy=option.policy)
+    span = Q.max() - Q.min()
+    return (Q - Q.min()) / span if span > 0 else np.zeros_like(Q)
+
+
+class PolicyChunkAndExplore:
+    """The policy-chunk-and-explore option of Sec. 5.4: the target option's
+    frozen policy until it terminates (it has acted in its termination
+    state), then the exploration policy for the rest of the option."""
+
+    def __init__(self, target: TargetOption, exploration: LspiExploration):
+        self.target, self.exploration = target, exploration
+        self.chunk_done = False
+
+    def begin(self) -> None:
+        self.chunk_done = False
+
+    def act(self, s: int, predictable: bool) -> int:
+        if not self.chunk_done:
+            if s == self.target.termination_state:
+                self.chunk_done = True
+            return self.target.act(s)
+        return self.exploration.act(s, predictable)

@@ -82,3 +82,60 @@ def test_the_models_are_estimated_as_eqs_12_and_13_say():
     np.testing.assert_allclose(P[1, 0], [0.0, 1.0])  # untried: stays
     with pytest.raises(ValueError, match="alpha"):
         TargetOption(2, 1, 2, alpha=0.0)
+
+
+NOVEL = (1, 3)
+"""The node where closing the hand (action 4, 'stay') surprises the learned abstraction."""
+
+
+def novelty_explored(steps=4000, seed=0):
+    from drake_curio.learning.options import LspiExploration
+
+    rng = np.random.default_rng(seed)
+    world = CupGrid(seed)
+    explorer = LspiExploration(SIZE * SIZE, len(MOVES), seed=seed)
+    for _ in range(steps):
+        s, a = world.node, int(rng.integers(len(MOVES)))
+        world.act(a)
+        error = 1.0 if (world.hand == NOVEL and a == 4) else 0.05
+        explorer.observe(s, a, world.node, error)
+    explorer.solve()
+    return explorer
+
+
+def test_lspi_exploration_seeks_high_estimation_error_where_the_world_is_predictable():
+    explorer = novelty_explored()
+    for start in range(SIZE * SIZE):
+        world = CupGrid()
+        world.hand = divmod(start, SIZE)
+        surprised = False
+        for _ in range(12):
+            a = explorer.act(world.node, predictable=True)
+            world.act(a)
+            surprised = surprised or (world.hand == NOVEL and a == 4)
+        assert surprised, f"from {divmod(start, SIZE)} the explorer never closed the hand at {NOVEL}"
+    # Where the world is unpredictable it walks at random instead.
+    actions = [explorer.act(0, predictable=False) for _ in range(500)]
+    assert len(set(actions)) == len(MOVES) and max(np.bincount(actions)) < 150
+
+
+def test_the_reuse_options_start_from_the_target_option():
+    from drake_curio.learning.options import LspiExploration, PolicyChunkAndExplore, biased_initial_reward
+
+    target = explored()
+    initial = biased_initial_reward(target)
+    assert initial.shape == target.R.shape and initial.min() == 0.0 and initial.max() == 1.0
+    biased = LspiExploration(*target.R.shape, initial_reward=initial)
+    term = target.termination_state
+    assert biased.policy[term] == int(np.argmax(target.R[term]))  # before any sample, it goes for the topple
+    chunk = PolicyChunkAndExplore(target, LspiExploration(*target.R.shape, seed=3))
+    world, used = CupGrid(), []
+    chunk.begin()
+    for _ in range(20):
+        s = target.state(world.node, int(world.toppled))
+        a = chunk.act(s, predictable=False)
+        used.append(chunk.chunk_done)
+        world.act(a)
+    assert world.toppled or used[-1]  # the chunk ran to its termination state
+    first = used.index(True)
+    assert first > 0 and all(used[first:])  # the target policy first, then exploration only
