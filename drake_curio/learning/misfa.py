@@ -15,7 +15,9 @@ P(j | i, switch) = [i != j] / (N - 1).  Each iteration the agent observes
 2. otherwise the adaptive module (an IncSFA-ROC
    :class:`~drake_curio.learning.abstraction.AbstractionModule`) trains on
    the samples, and the curiosity reward is its progress: the fall of the
-   window-averaged estimation error xi-bar over the iteration (Fig. 5:
+   window-averaged estimation error xi-bar (xi per ROC node: the sum over
+   nodes of Sec. 5.2 divided by their number, so that one delta serves
+   any number of abstracted states) over the iteration (Fig. 5:
    reward = -d xi / dt), accumulated into R_int(s, s', a) <- (1 - eta)
    R_int + eta r;
 3. the internal policy is model-based LSPI (:func:`~.lspi.lspi_model`) on
@@ -118,6 +120,16 @@ class CuriousDrMisfa:
         """stream -> index in ``frozen`` of the module that encodes it (the gating)."""
         self.history: list[dict] = []
 
+    def add_stream(self) -> int:
+        """A new observation stream (an exploratory option added by reuse,
+        Sec. 5.4): a new internal state, its rewards 0; returns its index."""
+        n = self.n + 1
+        R = np.zeros((n, n, 2))
+        R[: self.n, : self.n] = self.R
+        self.n, self.R, self.P = n, R, internal_transitions(n)
+        self.policy = np.r_[self.policy, 0]
+        return n - 1
+
     # -- choosing ----------------------------------------------------------------
     def choose(self) -> tuple[int, int]:
         """(action, next stream): epsilon-greedy on the internal policy from
@@ -147,7 +159,8 @@ class CuriousDrMisfa:
                 self._recent, self._trained_on = [], stream
             before = self.windowed_error
             for x, s in zip(samples, states):
-                self._recent = (self._recent + [self.adaptive.step(x, int(s), True)])[-self.config.window:]
+                error = self.adaptive.step(x, int(s), True) / len(self.adaptive.roc.nodes)
+                self._recent = (self._recent + [error])[-self.config.window:]
                 self.adaptive_samples += 1
             reward = before - self.windowed_error if np.isfinite(before) else 0.0
             if self.adaptive_samples > self.adaptive.warmup and self._encodes(self.adaptive, samples, states) is not None:
@@ -176,7 +189,7 @@ class CuriousDrMisfa:
         if it is under delta and its slow feature varies there; else None."""
         errors, outputs = [], []
         for x, s in zip(samples, states):
-            errors.append(module.step(x, int(s), False))
+            errors.append(module.step(x, int(s), False) / len(module.roc.nodes))
             outputs.append(float(module.output[0]))
         error = float(np.mean(errors))
         return error if error < self.config.delta and np.std(outputs) >= self.config.min_output_std else None

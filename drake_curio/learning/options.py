@@ -102,8 +102,11 @@ class LspiExploration:
     abstractions predict the observations (some frozen module's estimation
     error under delta: the caller says so with ``predictable``), it acts by
     an LSPI policy on an estimated transition model and a reward that pays
-    high estimation error, R(s, a) <- (1 - alpha) R(s, a) + alpha xi; where
-    they do not (the unseen world), it walks at random.
+    high estimation error, R(s, a) <- (1 - alpha) R(s, a) + alpha xi, plus
+    a novelty bonus, ``bonus`` / sqrt(1 + n(s, a)) for the n(s, a) times a
+    pair was tried (Fig. 4 (b): "novelty bonus + CR"; without it a world
+    predictable everywhere leaves the greedy policy repeating one action);
+    where they do not (the unseen world), it walks at random.
 
     ``initial_reward`` (S, A) starts R elsewhere than 0: the *biased
     initialisation and explore* option of Sec. 5.4 starts it at a target
@@ -111,10 +114,12 @@ class LspiExploration:
     was rewarded."""
 
     def __init__(self, n_states: int, n_actions: int, alpha: float = 0.1, gamma: float = 0.95,
-                 initial_reward=None, seed=0):
+                 initial_reward=None, bonus: float = 0.1, seed=0):
         if not 0 < alpha <= 1 or not 0 <= gamma < 1:
             raise ValueError(f"LspiExploration: need 0 < alpha <= 1 and 0 <= gamma < 1, got {alpha}, {gamma}")
-        self.n_states, self.n_actions, self.alpha, self.gamma = n_states, n_actions, alpha, gamma
+        if not bonus >= 0:
+            raise ValueError(f"LspiExploration: bonus={bonus}; must be >= 0")
+        self.n_states, self.n_actions, self.alpha, self.gamma, self.bonus = n_states, n_actions, alpha, gamma, bonus
         self.counts = np.zeros((n_states, n_actions, n_states))
         self.R = np.zeros((n_states, n_actions)) if initial_reward is None else np.array(initial_reward, dtype=float)
         if self.R.shape != (n_states, n_actions):
@@ -132,7 +137,8 @@ class LspiExploration:
         P = np.divide(self.counts, totals, out=np.zeros_like(self.counts), where=totals > 0)
         s, a = np.nonzero(totals[..., 0] == 0)
         P[s, a, s] = 1.0
-        self.policy, _, _ = lspi_model(P, self.R, self.gamma, policy=self.policy)
+        reward = self.R + self.bonus / np.sqrt(1.0 + totals[..., 0])
+        self.policy, _, _ = lspi_model(P, reward, self.gamma, policy=self.policy)
         return self.policy
 
     def act(self, s: int, predictable: bool) -> int:

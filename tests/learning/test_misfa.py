@@ -82,3 +82,14 @@ def test_bad_configurations_are_refused():
         MisfaConfig(delta=0.0)
     with pytest.raises(ValueError, match="n_streams"):
         CuriousDrMisfa(0, module)
+
+
+def test_a_stream_added_by_reuse_joins_the_internal_environment():
+    agent = run(iterations=20)
+    R = agent.R.copy()
+    index = agent.add_stream()
+    assert index == 3 and agent.n == 4 and agent.R.shape == (4, 4, 2) and agent.P.shape == (4, 2, 4)
+    np.testing.assert_array_equal(agent.R[:3, :3], R)
+    np.testing.assert_allclose(agent.P[0, SWITCH], [0, 1 / 3, 1 / 3, 1 / 3])
+    agent.observe(SWITCH, 3, Streams().take(1, 50))  # the policy covers the new state
+    assert len(agent.policy) == 4

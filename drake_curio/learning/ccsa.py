@@ -1,0 +1,163 @@
+"""Continual Curiosity-driven Skill Acquisition (CCSA, seed 002 Sec. 5,
+Figs. 2 and 6): Curious Dr. MISFA choosing among exploratory options, a
+target option for every abstraction it freezes, and the two reuse options
+each target option adds.
+
+One action step at a time (:meth:`CcsaAgent.act`, :meth:`CcsaAgent.observe`):
+
+* the exploratory option Curious Dr. MISFA chose runs for ``tau`` steps
+  (its termination, Sec. 5.1); its observations x(t), with the abstracted
+  state s^Phi of each, then go to Curious Dr. MISFA as one iteration
+  (gating, training of the adaptive module, curiosity reward, freezing);
+* options act on the augmented state: s^Phi and the discretised output
+  (-1 / +1) of every frozen abstraction (Sec. 5.3: the initiation set is
+  the product state space), so each freeze doubles the state space and
+  options made before it keep their own (smaller) state space;
+* the first exploratory option is LSPI-Exploration over s^Phi, a random
+  walk until an abstraction predicts the observations;
+* a new frozen abstraction gets a :class:`~.options.TargetOption`, whose
+  models every later step feeds (y from the abstraction before and after
+  the step) and which is solved at the end of each option execution.  Its
+  transition model starts from every move seen so far between abstracted
+  states (counted from the first step, "continually estimated", Sec. 5.3),
+  the feature states held; with it come a policy-chunk-and-explore and a
+  biased-initialisation-and-explore option, new streams for Curious Dr.
+  MISFA (Sec. 5.4).
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+from typing import Callable
+
+import numpy as np
+
+from drake_curio.learning.abstraction import AbstractionModule
+from drake_curio.learning.misfa import CuriousDrMisfa, MisfaConfig
+from drake_curio.learning.options import LspiExploration, PolicyChunkAndExplore, TargetOption, biased_initial_reward
+
+
+@dc.dataclass(frozen=True)
+class CcsaConfig:
+    misfa: MisfaConfig = MisfaConfig()
+    """Curious Dr. MISFA's parameters; its ``tau`` is each option's duration in steps."""
+    alpha: float = 0.1
+    """Smoothing of the options' reward estimates (eq. 13)."""
+    gamma: float = 0.95
+    """Discount of the options' policies (eq. 14)."""
+
+
+@dc.dataclass
+class _Option:
+    """An exploratory option and the number of frozen abstractions its state space has."""
+
+    policy: object
+    depth: int
+
+
+class CcsaAgent:
+    """CCSA over ``n_states`` abstracted states and ``n_actions`` actions;
+    ``make_module()`` makes Curious Dr. MISFA's adaptive IncSFA-ROC modules."""
+
+    def __init__(self, n_states: int, n_actions: int, make_module: Callable[[], AbstractionModule],
+                 config: CcsaConfig = CcsaConfig(), seed=0):
+        self.n_states, self.n_actions, self.config = n_states, n_actions, config
+        self.misfa = CuriousDrMisfa(1, make_module, config.misfa, seed=seed)
+        self.options = [_Option(LspiExploration(n_states, n_actions, config.alpha, config.gamma, seed=seed), 0)]
+        self.targets: list[TargetOption] = []
+        self.moves = np.zeros((n_states, n_actions, n_states))
+        """Counts of (s^Phi, a, s^Phi') over every step."""
+        self._rng_seed = seed
+        self._begin_option()
+
+    # -- the augmented state ----------------------------------------------------
+    def features(self, x, s: int) -> list[int]:
+        """The discretised output (0 for -1, 1 for +1) of each frozen abstraction for x at s."""
+        out = []
+        for module, _ in self.misfa.frozen:
+            module.step(np.asarray(x, dtype=float), s, False)
+            out.append(int(module.output[0] >= 0.0))
+        return out
+
+    def augmented(self, s: int, features: list[int], depth: int) -> int:
+        """The state index over s^Phi and the first ``depth`` features."""
+        index = s
+        for bit in features[:depth]:
+            index = index * 2 + bit
+        return index
+
+    def novelty(self, x, s: int) -> float:
+        """The smallest estimation error of the frozen abstractions for x at s
+        (per ROC node; 0 before any is frozen)."""
+        return min((module.step(np.asarray(x, dtype=float), s, False) / len(module.roc.nodes)
+                    for module, _ in self.misfa.frozen), default=0.0)
+
+    def predictable(self, x, s: int) -> bool:
+        """Whether a frozen abstraction predicts x (its estimation error under delta)."""
+        return bool(self.misfa.frozen) and self.novelty(x, s) < self.config.misfa.delta
+
+    # -- acting and learning ----------------------------------------------------
+    def _begin_option(self) -> None:
+        self.action, self.stream = self.misfa.choose()
+        self._xs, self._states, self._steps = [], [], 0
+        option = self.options[self.stream].policy
+        if isinstance(option, PolicyChunkAndExplore):
+            option.begin()
+
+    def act(self, s: int, x) -> int:
+        """The action for abstracted state s and observation x."""
+        option = self.options[self.stream]
+        features = self.features(x, s)
+        return option.policy.act(self.augmented(s, features, option.depth), self.predictable(x, s))
+
+    def observe(self, s: int, x, a: int, s_next: int, x_next) -> dict | None:
+        """The step (s, x) --a--> (s_next, x_next); at the end of an option
+        execution, Curious Dr. MISFA's iteration record."""
+        before, after = self.features(x, s), self.features(x_next, s_next)
+        novelty = self.novelty(x_next, s_next)
+        self.moves[s, a, s_next] += 1
+        for option in self.options:
+            exploration = option.policy.exploration if isinstance(option.policy, PolicyChunkAndExplore) else option.policy
+            if exploration.n_states == self.n_states * 2 ** option.depth:
+                exploration.observe(self.augmented(s, before, option.depth), a,
+                                    self.augmented(s_next, after, option.depth), novelty)
+        for k, target in enumerate(self.targets):
+            module = self.misfa.frozen[k][0]
+            module.step(np.asarray(x, dtype=float), s, False)
+            y_before = module.output.copy()
+            module.step(np.asarray(x_next, dtype=float), s_next, False)
+            target.observe(self.augmented(s, before, k + 1), a, self.augmented(s_next, after, k + 1), y_before,
+                           module.output)
+        self._xs.append(np.asarray(x_next, dtype=float))
+        self._states.append(int(s_next))
+        self._steps += 1
+        if self._steps < self.config.misfa.tau:
+            return None
+        record = self.misfa.observe(self.action, self.stream, np.array(self._xs), np.array(self._states))
+        for option in self.options:
+            exploration = option.policy.exploration if isinstance(option.policy, PolicyChunkAndExplore) else option.policy
+            exploration.solve()
+        for target in self.targets:
+            target.solve()
+        if record["frozen"]:
+            self._add_target()
+        self._begin_option()
+        return record
+
+    def _add_target(self) -> None:
+        """A target option for the abstraction just frozen, and its two reuse options."""
+        depth = len(self.misfa.frozen)
+        target = TargetOption(self.n_states * 2 ** (depth - 1), 2, self.n_actions, self.config.alpha, self.config.gamma)
+        for bits in np.ndindex(*(2,) * depth):  # the moves seen so far, every feature state held
+            rows = [self.augmented(s, list(bits), depth) for s in range(self.n_states)]
+            target.counts[np.ix_(rows, range(self.n_actions), rows)] += self.moves
+        self.targets.append(target)
+        S = self.n_states * 2 ** depth
+        seed = self._rng_seed + 10 * depth
+        chunk = PolicyChunkAndExplore(target, LspiExploration(S, self.n_actions, self.config.alpha, self.config.gamma,
+                                                              seed=seed))
+        biased = LspiExploration(S, self.n_actions, self.config.alpha, self.config.gamma,
+                                 initial_reward=biased_initial_reward(target), seed=seed + 1)
+        for policy in (chunk, biased):
+            self.options.append(_Option(policy, depth))
+            self.misfa.add_stream()
