@@ -180,6 +180,7 @@ class IncSFA(TransformerMixin, BaseEstimator):
         k = self._kept()
         if k:
             lam = np.maximum(eigenvalues[:k], 1e-12)
+            u = np.asarray(u, dtype=self.pca_vectors_.dtype)  # a float32 matrix times a float64 vector copies the matrix
             z[:k] = (self.pca_vectors_[:k] @ u) / (lam * np.sqrt(lam))  # (u . vhat_i) / sqrt(lambda_i)
         return z
 
@@ -222,7 +223,7 @@ class IncSFA(TransformerMixin, BaseEstimator):
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if X.shape[1] != self.n_features_in_:
             raise ValueError(f"IncSFA.transform: X has {X.shape[1]} features; fitted on {self.n_features_in_}")
-        return np.array([self._whiten(x - self.mean_) for x in X]) @ self.mca_vectors_
+        return np.array([self._whiten(x - self.mean_) for x in X.astype(self.dtype, copy=False)]) @ self.mca_vectors_
 
     def fit(self, X, y=None) -> "IncSFA":
         """One pass of :meth:`partial_fit` over X from a fresh start."""
