@@ -26,7 +26,6 @@ from drake_curio.learning.sfa import IncSFA  # noqa: E402
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--steps", type=int, default=10_000)
-    parser.add_argument("--profile", action="store_true", help="print where the time goes")
     args = parser.parse_args()
     rng = np.random.default_rng(0)
     A, B = rng.uniform(size=15_000), rng.uniform(size=15_000)
