@@ -15,7 +15,7 @@ Written to the run directory: ``steps.jsonl`` (one line per step, appended
 as it ends: the action, the node, the cup's tilt, y, xi, the abstraction),
 ``summary.json``, the figures of seed 002 Figs. 8 (a: the left eye's images
 around the first topple; b: the slow feature over time; c: the ROC error,
-its moving average and delta) and 9 (a: the ROC cluster centres over the
+its moving average and delta, per ROC node) and 9 (a: the ROC cluster centres over the
 grid), and with ``--html`` a Meshcat replay of the first
 :data:`REPLAY_STEPS` steps.
 """
@@ -33,6 +33,7 @@ from drake_curio.atomic import write_atomic
 from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.experiments.icub_cup.world import (
     IcubCupConfig, build_icub_cup, experimenter_event, grasp_event, step)
+from drake_curio.learning.misfa import MisfaConfig
 from drake_curio.learning.roc import RocEstimator
 from drake_curio.learning.sfa import IncSFA
 from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
@@ -40,8 +41,8 @@ from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
 STEPS_FILE = "steps.jsonl"
 REPLAY_STEPS = 300
 TOPPLED = np.radians(45.0)
-DELTA = 0.3
-"""The estimation-error threshold delta drawn in Fig. 8c (the source's value was lost in the text)."""
+DELTA = MisfaConfig().delta
+"""The threshold drawn in Fig. 8c: Curious Dr. MISFA's delta, against the error per ROC node."""
 
 
 @dc.dataclass
@@ -154,7 +155,7 @@ def _figures(records, images, module, config, spec, out: Path) -> list[Path]:
 
     steps = np.array([r["step"] for r in records])
     y = np.array([r["y"] for r in records])
-    xi = np.array([r["xi"] for r in records])
+    xi = np.array([r["xi"] for r in records]) / len(module.roc.nodes)  # per node, as Curious Dr. MISFA reads it
     tilt = np.degrees([r["tilt"] for r in records])
     files = []
     rows, columns = config.eye_size
@@ -179,11 +180,11 @@ def _figures(records, images, module, config, spec, out: Path) -> list[Path]:
     ema = np.zeros_like(xi)
     for k, value in enumerate(xi):
         ema[k] = value if k == 0 else 0.95 * ema[k - 1] + 0.05 * value
-    ax2.plot(steps, xi, lw=0.6, label="estimation error xi")
+    ax2.plot(steps, xi, lw=0.6, label="estimation error xi per ROC node")
     ax2.plot(steps, ema, lw=1.2, label="moving average (0.05)")
     ax2.axhline(DELTA, color="k", ls="--", lw=0.8, label=f"delta = {DELTA}")
     ax2.set_xlabel("step")
-    ax2.set_ylabel("xi")
+    ax2.set_ylabel("xi / nodes")
     ax2.legend(fontsize=8)
     ax2.set_title("(c) ROC estimation error")
     files.append(save(figure, out / "fig8bc_feature_and_error.png"))
