@@ -287,7 +287,9 @@ def _experiments(args) -> int:
     for name in experiments.names():
         experiment = experiments.get(name)
         print(f"{name:14s} {experiment.description}")
-        print(f"{'':14s} modes: {', '.join(experiment.modes)}; algorithms: {', '.join(experiment.presets)}")
+        algorithms = ", ".join(experiment.presets) or "none yet"
+        print(f"{'':14s} modes: {', '.join(experiment.modes)}; algorithms: {algorithms}; "
+              f"policies: {', '.join(experiment.policies)}")
     return 0
 
 
