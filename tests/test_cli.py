@@ -243,3 +243,10 @@ def test_bad_options_are_refused_in_one_line(argv, message, capsys, tmp_path, mo
     err = capsys.readouterr().err
     assert exit_.value.code == 2 and message in err and len(err.strip().splitlines()) == 1, err
     assert list(tmp_path.iterdir()) == []  # nothing written, not even into the current directory
+
+
+def test_the_experiments_listing_names_modes_algorithms_and_policies(capsys):
+    assert main(["experiments"]) == 0
+    out = capsys.readouterr().out
+    assert "modes: dynamic; algorithms: none yet; policies: random-walk" in out
+    assert "algorithms: random, saggriac, imitation, sgim-actscl; policies: random" in out
