@@ -380,7 +380,7 @@ def _run(args) -> int:
         summary = run_learner(experiment, world, learner, args.episodes, out, eval_every=args.eval_every or 100,
                               progress=_Progress(), resume=args.resume,
                               checkpoint_every=args.checkpoint_every or 100)
-        _print_learning_summary(summary, out)
+        _print_learning_summary(summary, out, stepwise=experiment.style == "stepwise")
         return 0
     given = [flag for flag, value in (("--resume", args.resume or None), ("--config", args.config),
                                       ("--eval-every", args.eval_every), ("--checkpoint-every", args.checkpoint_every))
@@ -431,17 +431,21 @@ def _configs(experiment, args):
     return world, learner
 
 
-def _print_learning_summary(summary, out: Path) -> None:
-    """The one-screen summary at the end of a learning run."""
+def _print_learning_summary(summary, out: Path, stepwise: bool = False) -> None:
+    """The one-screen summary at the end of a learning run (a stepwise run
+    has no task spaces or strategies: its steps and evaluation columns)."""
     n = summary.episodes
-    began = "" if summary.resumed_at is None else f" (continued from execution {summary.resumed_at})"
-    print(f"{out}: {n} executions{began}, {summary.seconds:.1f} s here")
-    print(f"  reached a task space  {summary.reached} ({100 * summary.reached / n:.1f} %)")
-    for title, counts in (("strategies", summary.strategies), ("task spaces", summary.task_spaces)):
-        shares = ", ".join(f"{k} {100 * v / n:.0f} %" for k, v in sorted(counts.items()))
-        print(f"  {title:20s}  {shares}")
-    errors = ", ".join(f"{k} {v:.4f}" for k, v in summary.final_errors.items())
-    print(f"  final evaluation      {errors}  (mean distance to the evaluation sets, seed 001 Fig. 5)")
+    unit = "steps" if stepwise else "executions"
+    began = "" if summary.resumed_at is None else f" (continued from {unit[:-1]} {summary.resumed_at})"
+    print(f"{out}: {n} {unit}{began}, {summary.seconds:.1f} s here")
+    if not stepwise:
+        print(f"  reached a task space  {summary.reached} ({100 * summary.reached / n:.1f} %)")
+        for title, counts in (("strategies", summary.strategies), ("task spaces", summary.task_spaces)):
+            shares = ", ".join(f"{k} {100 * v / n:.0f} %" for k, v in sorted(counts.items()))
+            print(f"  {title:20s}  {shares}")
+    values = ", ".join(f"{k} {v:.4f}" if not stepwise else f"{k} {v:g}" for k, v in summary.final_errors.items())
+    what = "" if stepwise else "  (mean distance to the evaluation sets, seed 001 Fig. 5)"
+    print(f"  final evaluation      {values}{what}")
     for path in summary.files:
         print(f"  {path}")
 

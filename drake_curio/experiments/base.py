@@ -34,7 +34,8 @@ Two interaction styles (``style``) share the runner:
               :mod:`drake_curio.learning.agents`), the world has ``sense()``,
               ``act(m)`` and a ``state`` property (JSON values, settable: its
               physical state and its noise, for checkpoints), and
-              :meth:`evaluate` gives every evaluation column.
+              :meth:`evaluate` gives every evaluation column;
+              :meth:`step_record` is the log line of a step.
 """
 
 from __future__ import annotations
@@ -118,6 +119,19 @@ class Experiment:
         the loaded runs of each algorithm (dicts with "config", "episodes",
         "evaluation", ...: :func:`drake_curio.runner.report.load_run`)."""
         return []
+
+    def step_record(self, agent, world, s, m, predicted, observed) -> dict:
+        """A stepwise run's log line for one step (beyond "episode", "reached"
+        and "wall_seconds"): by default the sensation, the command, the
+        prediction, the next sensation and the prediction error.  An
+        experiment whose sensation is large (pixels) logs what it chooses."""
+        return {
+            "s": np.round(s, 9).tolist(),
+            "m": np.round(np.asarray(m, dtype=float), 9).tolist(),
+            "predicted": np.round(np.asarray(predicted, dtype=float), 9).tolist(),
+            "observed": np.round(observed, 9).tolist(),
+            "error": round(float(np.linalg.norm(np.asarray(predicted) - observed)), 9),
+        }
 
     def write_replay(self, world, thetas, path: Path) -> bool:
         """A self-contained Meshcat page replaying ``thetas``; False when the

@@ -16,6 +16,7 @@ centres would keep one of them for good.
 from __future__ import annotations
 
 import copy
+import dataclasses as dc
 
 import numpy as np
 
@@ -59,3 +60,23 @@ class AbstractionModule:
         twin.sfa, twin.roc = copy.deepcopy(self.sfa, memo), copy.deepcopy(self.roc, memo)
         twin.output = self.output.copy()
         return twin
+
+
+@dc.dataclass(frozen=True)
+class ModuleFactory:
+    """Makes Curious Dr. MISFA's adaptive modules: IncSFA with one slow
+    feature (seed 002 Sec. 6: "the output dimension is set to 1") and an
+    ROC node of ``max_clusters`` centres per abstracted state.  A value, not
+    a closure, so that a learner holding it can be checkpointed
+    (:mod:`~drake_curio.learning.snapshot`)."""
+
+    n_states: int
+    whitening_components: int = 20
+    max_clusters: int = 3
+    dtype: str = "float64"
+    warmup: int = 200
+    seed: int = 0
+
+    def __call__(self) -> AbstractionModule:
+        sfa = IncSFA(whitening_components=self.whitening_components, dtype=self.dtype, random_state=self.seed)
+        return AbstractionModule(sfa, RocEstimator(self.n_states, 1, max_clusters=self.max_clusters), self.warmup)

@@ -23,11 +23,24 @@ One action step at a time (:meth:`CcsaAgent.act`, :meth:`CcsaAgent.observe`):
   the feature states held; with it come a policy-chunk-and-explore and a
   biased-initialisation-and-explore option, new streams for Curious Dr.
   MISFA (Sec. 5.4).
+
+An external reward (Sec. 6.3: dropping the cup at a target node), given to
+:meth:`CcsaAgent.observe`, is added to the exploratory options' reward, so
+an option that reaches it learns to reach it again.  ``curiosity=False`` is
+the agent without intrinsic motivation the source compares with: no
+Curious Dr. MISFA (no abstraction is learnt, so no target or reuse option
+is made), one exploratory option over s^Phi whose reward is the external
+reward alone, without novelty bonus, walking at random until it has been
+rewarded once and then by its LSPI policy.
+
+:class:`CcsaStepwise` is the agent on the stepwise interface of
+:mod:`~drake_curio.learning.agents`.
 """
 
 from __future__ import annotations
 
 import dataclasses as dc
+import pickle
 from typing import Callable
 
 import numpy as np
@@ -45,6 +58,8 @@ class CcsaConfig:
     """Smoothing of the options' reward estimates (eq. 13)."""
     gamma: float = 0.95
     """Discount of the options' policies (eq. 14)."""
+    curiosity: bool = True
+    """False: the agent without intrinsic motivation (module docstring)."""
 
 
 @dc.dataclass
@@ -63,7 +78,11 @@ class CcsaAgent:
                  config: CcsaConfig = CcsaConfig(), seed=0):
         self.n_states, self.n_actions, self.config = n_states, n_actions, config
         self.misfa = CuriousDrMisfa(1, make_module, config.misfa, seed=seed)
-        self.options = [_Option(LspiExploration(n_states, n_actions, config.alpha, config.gamma, seed=seed), 0)]
+        bonus = 0.1 if config.curiosity else 0.0
+        self.options = [_Option(LspiExploration(n_states, n_actions, config.alpha, config.gamma, bonus=bonus,
+                                                seed=seed), 0)]
+        self.external = 0.0
+        """The external reward received so far."""
         self.targets: list[TargetOption] = []
         self.moves = np.zeros((n_states, n_actions, n_states))
         """Counts of (s^Phi, a, s^Phi') over every step."""
@@ -93,12 +112,15 @@ class CcsaAgent:
                     for module, _ in self.misfa.frozen), default=0.0)
 
     def predictable(self, x, s: int) -> bool:
-        """Whether a frozen abstraction predicts x (its estimation error under delta)."""
+        """Whether a frozen abstraction predicts x (its estimation error under
+        delta); without curiosity, whether an external reward was received."""
+        if not self.config.curiosity:
+            return self.external > 0
         return bool(self.misfa.frozen) and self.novelty(x, s) < self.config.misfa.delta
 
     # -- acting and learning ----------------------------------------------------
     def _begin_option(self) -> None:
-        self.action, self.stream = self.misfa.choose()
+        self.action, self.stream = self.misfa.choose() if self.config.curiosity else (0, 0)
         self._xs, self._states, self._steps = [], [], 0
         option = self.options[self.stream].policy
         if isinstance(option, PolicyChunkAndExplore):
@@ -110,17 +132,19 @@ class CcsaAgent:
         features = self.features(x, s)
         return option.policy.act(self.augmented(s, features, option.depth), self.predictable(x, s))
 
-    def observe(self, s: int, x, a: int, s_next: int, x_next) -> dict | None:
-        """The step (s, x) --a--> (s_next, x_next); at the end of an option
-        execution, Curious Dr. MISFA's iteration record."""
+    def observe(self, s: int, x, a: int, s_next: int, x_next, external: float = 0.0) -> dict | None:
+        """The step (s, x) --a--> (s_next, x_next) with its ``external``
+        reward; at the end of an option execution, Curious Dr. MISFA's
+        iteration record (without curiosity, the options' update only)."""
         before, after = self.features(x, s), self.features(x_next, s_next)
-        novelty = self.novelty(x_next, s_next)
+        self.external += float(external)
+        reward = float(external) + (self.novelty(x_next, s_next) if self.config.curiosity else 0.0)
         self.moves[s, a, s_next] += 1
         for option in self.options:
             exploration = option.policy.exploration if isinstance(option.policy, PolicyChunkAndExplore) else option.policy
             if exploration.n_states == self.n_states * 2 ** option.depth:
                 exploration.observe(self.augmented(s, before, option.depth), a,
-                                    self.augmented(s_next, after, option.depth), novelty)
+                                    self.augmented(s_next, after, option.depth), reward)
         for k, target in enumerate(self.targets):
             module = self.misfa.frozen[k][0]
             module.step(np.asarray(x, dtype=float), s, False)
@@ -128,12 +152,16 @@ class CcsaAgent:
             module.step(np.asarray(x_next, dtype=float), s_next, False)
             target.observe(self.augmented(s, before, k + 1), a, self.augmented(s_next, after, k + 1), y_before,
                            module.output)
-        self._xs.append(np.asarray(x_next, dtype=float))
-        self._states.append(int(s_next))
+        if self.config.curiosity:
+            self._xs.append(np.asarray(x_next, dtype=float))
+            self._states.append(int(s_next))
         self._steps += 1
         if self._steps < self.config.misfa.tau:
             return None
-        record = self.misfa.observe(self.action, self.stream, np.array(self._xs), np.array(self._states))
+        if self.config.curiosity:
+            record = self.misfa.observe(self.action, self.stream, np.array(self._xs), np.array(self._states))
+        else:
+            record = {"stream": self.stream, "action": self.action, "reward": 0.0, "gated": None, "frozen": False}
         for option in self.options:
             exploration = option.policy.exploration if isinstance(option.policy, PolicyChunkAndExplore) else option.policy
             exploration.solve()
@@ -161,3 +189,42 @@ class CcsaAgent:
         for policy in (chunk, biased):
             self.options.append(_Option(policy, depth))
             self.misfa.add_stream()
+
+
+class CcsaStepwise:
+    """A :class:`CcsaAgent` on the stepwise interface (act / observe,
+    :mod:`~drake_curio.learning.agents`).  The sensation is [s^Phi, external
+    reward, x]: the abstracted state, the reward the last step earned and
+    the observation; the command is [action]; the prediction is [the
+    abstracted state the agent's move counts expect next] (the state itself
+    for a move never tried).  ``last`` is Curious Dr. MISFA's record of the
+    last step, None when no option ended there.
+
+    ``state()`` is the whole agent pickled into one byte array: its IncSFA
+    and ROC modules, options, models and generators hold more parts than a
+    JSON layout would be worth keeping in step with, and a checkpoint must
+    restore every one of them exactly."""
+
+    def __init__(self, agent: CcsaAgent):
+        self.agent, self.last = agent, None
+
+    def act(self, s):
+        state, x = int(s[0]), np.asarray(s[2:])
+        a = self.agent.act(state, x)
+        seen = self.agent.moves[state, a]
+        expected = int(np.argmax(seen)) if seen.sum() > 0 else state
+        return np.array([float(a)]), np.array([float(expected)])
+
+    def observe(self, s, m, s_predicted, s_observed) -> None:
+        self.last = self.agent.observe(int(s[0]), np.asarray(s[2:]), int(m[0]), int(s_observed[0]),
+                                       np.asarray(s_observed[2:]), external=float(s_observed[1]))
+
+    def state(self) -> tuple[dict, dict[str, np.ndarray]]:
+        blob = pickle.dumps((self.agent, self.last), protocol=pickle.HIGHEST_PROTOCOL)
+        return {"frozen": len(self.agent.misfa.frozen)}, {"ccsa": np.frombuffer(blob, dtype=np.uint8)}
+
+    def restore(self, values: dict, arrays) -> None:
+        agent, last = pickle.loads(np.asarray(arrays["ccsa"], dtype=np.uint8).tobytes())
+        if not isinstance(agent, CcsaAgent):
+            raise ValueError(f"the checkpoint's agent is a {type(agent).__name__}, not a CcsaAgent")
+        self.agent, self.last = agent, last

@@ -144,7 +144,9 @@ class CuriousDrMisfa:
     def observe(self, action: int, stream: int, samples: np.ndarray, states=None) -> dict:
         """The iteration's ``samples`` (tau, I) of ``stream`` reached by
         ``action`` (``states``: the abstracted state of each sample, default
-        0): steps 1, 2 and 4, then the policy update; returns what happened."""
+        0): steps 1, 2 and 4, then the policy update; returns what happened
+        (for an iteration that trained, also the adaptive module's output y
+        and error xi per node after each sample, and its sample count)."""
         samples = np.atleast_2d(np.asarray(samples, dtype=float))
         states = np.zeros(len(samples), dtype=int) if states is None else np.asarray(states, dtype=int)
         previous, self.state = self.state, stream
@@ -158,10 +160,14 @@ class CuriousDrMisfa:
             if stream != self._trained_on:
                 self._recent, self._trained_on = [], stream
             before = self.windowed_error
+            outputs, errors = [], []
             for x, s in zip(samples, states):
                 error = self.adaptive.step(x, int(s), True) / len(self.adaptive.roc.nodes)
                 self._recent = (self._recent + [error])[-self.config.window:]
                 self.adaptive_samples += 1
+                outputs.append(float(self.adaptive.output[0]))
+                errors.append(error)
+            record.update(outputs=outputs, errors=errors, module_samples=self.adaptive_samples)
             reward = before - self.windowed_error if np.isfinite(before) else 0.0
             if self.adaptive_samples > self.adaptive.warmup and self._encodes(self.adaptive, samples, states) is not None:
                 self.frozen.append((self.adaptive, stream))

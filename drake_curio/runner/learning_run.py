@@ -382,8 +382,9 @@ class Episodic:
 
 class Stepwise:
     """A stepwise experiment's run (seed 004 Fig. 3.7): at every step the agent
-    acts on what it senses and observes what follows (one log line per step:
-    s, m, the prediction, the observation).  The world's ``state`` (JSON
+    acts on what it senses and observes what follows (one log line per step,
+    :meth:`Experiment.step_record`: by default s, m, the prediction, the
+    observation).  The world's ``state`` (JSON
     values: its physical state and its noise) and the agent's go into the
     checkpoint."""
 
@@ -399,16 +400,8 @@ class Stepwise:
         s = self.s
         m, predicted, observed = agents.step(self.agent, self.world, s)
         self.s = observed
-        return {
-            "episode": step,
-            "s": np.round(s, 9).tolist(),
-            "m": np.round(np.asarray(m, dtype=float), 9).tolist(),
-            "predicted": np.round(np.asarray(predicted, dtype=float), 9).tolist(),
-            "observed": np.round(observed, 9).tolist(),
-            "error": round(float(np.linalg.norm(np.asarray(predicted) - observed)), 9),
-            "reached": True,
-            "wall_seconds": round(time.perf_counter() - began, 6),
-        }
+        return {"episode": step, **self.experiment.step_record(self.agent, self.world, s, m, predicted, observed),
+                "reached": True, "wall_seconds": round(time.perf_counter() - began, 6)}
 
     def evaluate(self, n: int) -> dict[str, float]:
         return self.experiment.evaluate(self.agent, self.config, seeds.evaluation(self.config.seed, n))

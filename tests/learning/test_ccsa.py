@@ -1,16 +1,17 @@
 """CCSA (seed 002 Sec. 5) on a grid world whose observations show only the cup."""
 
+import copy
+import json
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from drake_curio.learning.abstraction import AbstractionModule
-from drake_curio.learning.ccsa import CcsaAgent, CcsaConfig
+from drake_curio.learning.abstraction import ModuleFactory
+from drake_curio.learning.ccsa import CcsaAgent, CcsaConfig, CcsaStepwise
 from drake_curio.learning.misfa import MisfaConfig
-from drake_curio.learning.roc import RocEstimator
-from drake_curio.learning.sfa import IncSFA
+from drake_curio.learning.snapshot import rebuild, snapshot
 
 sys.path.insert(0, str(Path(__file__).parent))
 from test_options import CUP, MOVES, SIZE, CupGrid  # noqa: E402
@@ -25,9 +26,7 @@ def run(steps: int, seed: int = 0):
     rng = np.random.default_rng(seed)
     A, B = rng.normal(size=8), rng.normal(size=8)
     world = CupGrid(seed)
-    agent = CcsaAgent(SIZE * SIZE, len(MOVES),
-                      lambda: AbstractionModule(IncSFA(whitening_components=4, random_state=seed),
-                                                RocEstimator(SIZE * SIZE, 1)),
+    agent = CcsaAgent(SIZE * SIZE, len(MOVES), ModuleFactory(SIZE * SIZE, whitening_components=4, seed=seed),
                       CcsaConfig(misfa=MisfaConfig(tau=50)), seed=seed)
     x = observation(world, rng, A, B)
     toppled = []
@@ -66,3 +65,60 @@ def test_ccsa_learns_the_topple_abstraction_and_a_topple_skill(seed):
             if world.toppled:
                 break
         assert world.toppled, f"from node {divmod(start, SIZE)} the topple skill did not topple the cup"
+
+
+def _go_on(agent, world, rng, A, B, steps):
+    """Steps more of run(): the actions taken and Curious Dr. MISFA's records."""
+    x, actions, records = observation(world, rng, A, B), [], []
+    for _ in range(steps):
+        s = world.node
+        a = agent.act(s, x)
+        world.act(a)
+        x_next = observation(world, rng, A, B)
+        records.append(agent.observe(s, x, a, world.node, x_next))
+        actions.append(a)
+        x = x_next
+    return actions, records
+
+
+def test_a_rebuilt_agent_goes_on_as_the_original():
+    """After 2620 steps (an abstraction frozen, reuse options made, an
+    option half run), the agent rebuilt from its snapshot acts and learns
+    exactly as the original on the same 400 further steps."""
+    agent, world, (A, B, rng) = run(2620, seed=0)
+    assert agent.misfa.frozen and agent._steps > 0
+    values, arrays = snapshot(agent)
+    twin = rebuild(json.loads(json.dumps(values)), arrays)
+    assert twin is not agent and twin.options[1].policy.target is twin.targets[0]  # one object, shared, as before
+    world_twin, rng_twin = copy.deepcopy(world), copy.deepcopy(rng)
+    assert _go_on(agent, world, rng, A, B, 400) == _go_on(twin, world_twin, rng_twin, A, B, 400)
+    assert np.array_equal(agent.misfa.R, twin.misfa.R) and agent.misfa.epsilon == twin.misfa.epsilon
+
+
+def test_snapshot_refuses_what_a_checkpoint_cannot_hold():
+    agent = CcsaAgent(4, 2, lambda: None)
+    with pytest.raises(TypeError, match="root.misfa.make_module is a builtins.function"):
+        snapshot(agent)
+    with pytest.raises(ValueError, match="outside drake_curio.learning"):
+        rebuild({"root": {"object": "os:system", "id": 0, "attributes": {}}}, {})
+
+
+def test_the_stepwise_agent_reads_its_sensation_and_round_trips():
+    """CcsaStepwise: sensation [s, external reward, x]; the external reward
+    reaches the agent; state() / restore() give an agent that acts alike."""
+    rng = np.random.default_rng(3)
+    stepwise = CcsaStepwise(CcsaAgent(SIZE * SIZE, len(MOVES), ModuleFactory(SIZE * SIZE, whitening_components=4),
+                                      CcsaConfig(misfa=MisfaConfig(tau=5))))
+    s = np.r_[3, 0.0, rng.normal(size=8)]
+    for k in range(12):
+        m, predicted = stepwise.act(s)
+        assert m.shape == (1,) and predicted.shape == (1,) and 0 <= m[0] < len(MOVES)
+        s_next = np.r_[(s[0] + 1) % (SIZE * SIZE), 1.0 if k == 4 else 0.0, rng.normal(size=8)]
+        stepwise.observe(s, m, predicted, s_next)
+        s = s_next
+    assert stepwise.agent.external == 1.0 and stepwise.last is None and len(stepwise.agent.misfa.history) == 2
+    values, arrays = stepwise.state()
+    twin = CcsaStepwise(CcsaAgent(SIZE * SIZE, len(MOVES), ModuleFactory(SIZE * SIZE)))
+    twin.restore(json.loads(json.dumps(values)), arrays)
+    for _ in range(5):
+        assert np.array_equal(twin.act(s)[0], stepwise.act(s)[0])

@@ -1,14 +1,58 @@
 """The icub-cup experiment (seed 002, CCSA) on the Experiment interface.
 
-This issue's part is the world and its perception: the only policy is the
-random walk over the roadmap (:mod:`.perception`); the learner (Curious Dr.
-MISFA, LSPI, options) comes with the next part, so there are no presets yet.
+Algorithms (``drake-curio run icub-cup --algorithm A --steps N``):
+
+``ccsa``          the CCSA agent (:mod:`drake_curio.learning.ccsa`) from one
+                  exploratory option over the 10 x 5 roadmap (Sec. 6);
+``no-curiosity``  the same agent without intrinsic motivation (Sec. 6.3's
+                  comparison): one exploratory option rewarded by the
+                  external task only.
+
+The world is :class:`~.environment.IcubCupEnvironment` (the external
+reward: the cup dropped at a target node).  A step's log line is the
+action, the hand's node, the cup's tilt, the grasp, the external reward,
+the option running and, where an option ended, Curious Dr. MISFA's
+iteration: the stream, stay/switch, the curiosity reward, the gating, a
+freeze, the adaptive module's y and xi per sample (Figs. 8b-c), the
+internal reward R_int(s, a) (Fig. 11b) and the target options' policies
+(Figs. 9b-c, 12g).  The policy ``random-walk`` is the perception demo
+(:mod:`.perception`).
 """
 
 from __future__ import annotations
 
+import dataclasses as dc
+
+import numpy as np
+
 from drake_curio.experiments.base import Experiment
 from drake_curio.experiments.icub_cup.world import IcubCupConfig
+
+PRESETS = ("ccsa", "no-curiosity")
+
+
+@dc.dataclass(frozen=True)
+class CcsaLearnerConfig:
+    algorithm: str = "ccsa"
+    tau: int = 50
+    """Steps per option execution (Curious Dr. MISFA's iteration)."""
+    delta: float = 0.1
+    """Estimation-error threshold per ROC node, for freezing and gating."""
+    window: int = 20
+    whitening_components: int = 20
+    """IncSFA's at most K whitened components (the source: 99 % of the variance, "typically 5-10")."""
+
+    def __post_init__(self):
+        if self.algorithm not in PRESETS:
+            raise ValueError(f"CcsaLearnerConfig.algorithm={self.algorithm!r}; allowed: {', '.join(PRESETS)}")
+        if self.whitening_components < 1:
+            raise ValueError(f"CcsaLearnerConfig.whitening_components={self.whitening_components}; must be >= 1")
+        self.misfa()  # its own checks
+
+    def misfa(self):
+        from drake_curio.learning.misfa import MisfaConfig
+
+        return MisfaConfig(delta=self.delta, tau=self.tau, window=self.window)
 
 
 class IcubCup(Experiment):
@@ -16,8 +60,9 @@ class IcubCup(Experiment):
     description = "iCub, table and a light cup the hand topples; slow features from the eye cameras (seed 002)"
     style = "stepwise"
     config_type = IcubCupConfig
+    learner_config_type = CcsaLearnerConfig
     modes = ("dynamic",)
-    presets = ()
+    presets = PRESETS
     policies = ("random-walk",)
 
     def build_roadmap(self, out=None) -> str:
@@ -38,6 +83,60 @@ class IcubCup(Experiment):
         from drake_curio.experiments.icub_cup.perception import run_random_walk
 
         return run_random_walk(config, steps, out, html=html)
+
+    # -- the learner and its world ----------------------------------------------------
+    def make_world(self, config):
+        from drake_curio.experiments.icub_cup.environment import IcubCupEnvironment
+
+        return IcubCupEnvironment(config)
+
+    def make_learner(self, config, learner_config, seed):
+        from drake_curio.experiments.icub_cup.roadmap import load_roadmap
+        from drake_curio.experiments.icub_cup.systems import ACTIONS
+        from drake_curio.learning.abstraction import ModuleFactory
+        from drake_curio.learning.ccsa import CcsaAgent, CcsaConfig, CcsaStepwise
+
+        spec = load_roadmap().spec
+        n = spec.columns * spec.rows
+        seed = int(np.random.SeedSequence(seed).generate_state(1)[0])  # IncSFA takes an integer seed
+        factory = ModuleFactory(n, whitening_components=learner_config.whitening_components, dtype="float32",
+                                seed=seed)
+        ccsa = CcsaConfig(misfa=learner_config.misfa(), curiosity=learner_config.algorithm == "ccsa")
+        return CcsaStepwise(CcsaAgent(n, len(ACTIONS), factory, ccsa, seed=seed))
+
+    def step_record(self, agent, world, s, m, predicted, observed) -> dict:
+        from drake_curio.experiments.icub_cup.systems import ACTIONS
+
+        ccsa = agent.agent
+        record = {"s": int(s[0]), "action": ACTIONS[int(m[0])], "s_next": int(observed[0]),
+                  "predicted": int(predicted[0]), "node": list(world.node()),
+                  "tilt": round(world.world.cup_tilt(), 6), "grasped": world.world.grasped(),
+                  "reward": float(observed[1]), "option": ccsa.stream, "misfa": None}
+        last = agent.last
+        if last is not None:
+            misfa = ccsa.misfa
+            R_sa = np.einsum("iaj,ija->ia", misfa.P, misfa.R)
+            record["misfa"] = {
+                **{k: last[k] for k in ("stream", "action", "gated", "frozen")},
+                "reward": round(float(last["reward"]), 9),
+                "y": np.round(last.get("outputs", []), 6).tolist(),
+                "xi": np.round(last.get("errors", []), 6).tolist(),
+                "module_samples": last.get("module_samples"),
+                "internal_reward": np.round(R_sa, 9).tolist(),
+                "epsilon": round(misfa.epsilon, 9),
+                "policies": [target.policy.tolist() for target in ccsa.targets],
+            }
+        return record
+
+    def evaluate(self, agent, config, seed) -> dict[str, float]:
+        ccsa = agent.agent
+        return {"frozen_abstractions": float(len(ccsa.misfa.frozen)), "options": float(len(ccsa.options)),
+                "external_reward": float(ccsa.external), "misfa_iterations": float(len(ccsa.misfa.history))}
+
+    def run_figures(self, records, config, out, label):
+        from drake_curio.experiments.icub_cup.figures import ccsa_figures
+
+        return ccsa_figures(records, out, label)
 
 
 EXPERIMENT = IcubCup()

@@ -1,0 +1,103 @@
+"""The iCub-cup world as a stepwise environment (sense / act / state) for
+the runner, and the external task of seed 002 Sec. 6.3.
+
+``sense()`` is [s^Phi, external reward, x]: the hand's node as an
+abstracted state, the external reward the last action earned, and the two
+eyes' 15 000 grey values.  ``act([a])`` is one action step
+(:func:`~.world.step`) followed by the world events at its end, so that
+what is sensed after an action is the world that action made (a hand just
+closed holds the cup, a cup let go is dropped).
+
+The external task: the cup dropped -- let go by an opening hand while held
+-- at one of ``TARGETS`` earns 1.  The source lists five grid nodes around
+(6, .) whose second digits were lost in the text, a node and its four
+neighbours; here they are the node (6, 2) and its neighbours, across the
+table from the cup's place.
+
+``state`` holds everything that changes (JSON values): the simulated time,
+every discrete state of the Diagram (the plant's q and v, the roadmap
+controller's, the experimenter's), the grasp, the grasp event's memory,
+the counts and the last reward; setting it makes the world go on exactly as
+the one it was read from.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drake_curio.experiments.icub_cup.systems import ACTIONS
+from drake_curio.experiments.icub_cup.world import (IcubCupConfig, build_icub_cup, experimenter_event, grasp_event,
+                                                    set_grasp, step)
+
+TARGETS = ((6, 2), (6, 1), (6, 3), (5, 2), (7, 2))
+"""The nodes (i, j) where dropping the cup is rewarded (module docstring)."""
+TOPPLED = float(np.radians(45.0))
+COUNTS = ("topples", "grasp_attempts", "grasps", "drops", "placed")
+
+
+class IcubCupEnvironment:
+    def __init__(self, config: IcubCupConfig = IcubCupConfig(), perception=None):
+        self.world = build_icub_cup(config, perception=perception)
+        self.events = [grasp_event(self.world), experimenter_event(self.world)]
+        self._grasp = self.events[0]
+        diagram = self.world.diagram
+        self._node, self._state = diagram.GetOutputPort("node"), diagram.GetOutputPort("abstracted_state")
+        self._observation = diagram.GetOutputPort("observation")
+        self.counts = dict.fromkeys(COUNTS, 0)
+        self.reward = 0.0
+        self.act([ACTIONS.index("Hand-open")])  # the first period: from home to the start node
+        self.counts = dict.fromkeys(COUNTS, 0)
+
+    @property
+    def context(self):
+        return self.world.simulator.get_context()
+
+    def node(self) -> tuple[int, int]:
+        i, j = self._node.Eval(self.context)
+        return int(i), int(j)
+
+    def sense(self) -> np.ndarray:
+        context = self.context
+        return np.r_[self._state.Eval(context)[0], self.reward, self._observation.Eval(context)]
+
+    def act(self, m) -> None:
+        action = int(m[0])
+        world, context = self.world, self.world.simulator.get_mutable_context()
+        held, down = world.grasped(), world.cup_tilt() > TOPPLED
+        step(world, action, self.events)
+        k = int(round(context.get_time() / world.config.action_period))
+        for event in self.events:  # at the step's end (they are no-ops when the next step starts)
+            event(context, k)
+        now_held = world.grasped()
+        self.counts["grasp_attempts"] += ACTIONS[action] == "Hand-close" and not held
+        self.counts["grasps"] += now_held and not held
+        self.counts["topples"] += world.cup_tilt() > TOPPLED and not down
+        dropped = held and not now_held
+        self.counts["drops"] += dropped
+        self.reward = 1.0 if dropped and self.node() in TARGETS else 0.0
+        self.counts["placed"] += self.reward > 0
+
+    @property
+    def state(self) -> dict:
+        context = self.context
+        discrete = context.get_discrete_state()
+        return {"time": context.get_time(),
+                "discrete": [discrete.get_vector(i).CopyToVector().tolist() for i in range(discrete.num_groups())],
+                "grasped": self.world.grasped(), "hand_was_closed": bool(self._grasp.was_closed),
+                "counts": dict(self.counts), "reward": self.reward}
+
+    @state.setter
+    def state(self, values: dict) -> None:
+        context = self.world.simulator.get_mutable_context()
+        groups = values["discrete"]
+        if len(groups) != context.num_discrete_state_groups():
+            raise ValueError(f"the world state has {len(groups)} discrete groups, this world "
+                             f"{context.num_discrete_state_groups()}")
+        context.SetTime(float(values["time"]))
+        for i, group in enumerate(groups):
+            context.SetDiscreteState(i, np.asarray(group, dtype=float))
+        set_grasp(self.world, context, bool(values["grasped"]))
+        self._grasp.was_closed = bool(values["hand_was_closed"])
+        self.counts = {key: int(values["counts"][key]) for key in COUNTS}
+        self.reward = float(values["reward"])
+        self.world.simulator.Initialize()

@@ -1,0 +1,115 @@
+"""Figures of a CCSA run on the iCub cup (seed 002 Figs. 8b-c, 9b-c, 11b,
+12g), drawn from its log (steps.jsonl lines: :meth:`.experiment.IcubCup.step_record`).
+
+``ccsa_events.png``     topples, grasps, drops and external rewards so far, over steps
+``fig8bc_modules.png``  the adaptive modules' slow feature y and error xi per
+                        ROC node over module time (samples since each was
+                        created), delta, and where modules froze
+``fig11b_internal_reward.png``  Curious Dr. MISFA's R_int(s, a) over its iterations
+``fig9bc_policies.png`` each target option's last policy as arrows on the
+                        grid, per feature state (a circle: Hand-close, a
+                        cross: Hand-open)
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+ARROWS = {"North": (0, 1), "East": (-1, 0), "South": (0, -1), "West": (1, 0)}
+ACTION_NAMES = ("North", "East", "South", "West", "Hand-close", "Hand-open")
+
+
+def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
+    from drake_curio.figures import plt, save
+    from drake_curio.learning.misfa import MisfaConfig
+
+    out = Path(out)
+    files = []
+    steps = np.arange(1, len(records) + 1)
+    tilt = np.array([r["tilt"] for r in records])
+    grasped = np.array([r["grasped"] for r in records], dtype=bool)
+    reward = np.array([r["reward"] for r in records])
+    down = tilt > np.radians(45.0)
+    figure, ax = plt.subplots(figsize=(8, 3))
+    for name, events in (("topples", down & ~np.r_[False, down[:-1]]), ("grasps", grasped & ~np.r_[False, grasped[:-1]]),
+                         ("drops", ~grasped & np.r_[False, grasped[:-1]]), ("external rewards", reward > 0)):
+        ax.plot(steps, np.cumsum(events), label=f"{name} ({int(events.sum())})")
+    ax.set_xlabel("step")
+    ax.set_ylabel("so far")
+    ax.set_title(f"{label}: what the hand did to the cup")
+    ax.legend(fontsize=8)
+    files.append(save(figure, out / "ccsa_events.png"))
+
+    iterations = [(k, r["misfa"]) for k, r in enumerate(records) if r.get("misfa")]
+    trained = [(k, m) for k, m in iterations if m["y"]]
+    if trained:
+        delta = MisfaConfig().delta
+        figure, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
+        module, start = 0, 0
+        for k, m in trained:
+            n = len(m["y"])
+            t = np.arange(m["module_samples"] - n + 1, m["module_samples"] + 1)
+            if t[0] == 1 and k != trained[0][0]:
+                module += 1
+            colour = f"C{module % 10}"
+            ax1.plot(t, m["y"], lw=0.6, color=colour)
+            ax2.plot(t, m["xi"], lw=0.6, color=colour)
+            if m["frozen"]:
+                for ax in (ax1, ax2):
+                    ax.axvline(t[-1], color=colour, ls=":", lw=0.8)
+        ax1.set_ylabel("y (slow feature)")
+        ax1.set_title(f"(b) adaptive modules' IncSFA output over module time ({module + 1} modules; dotted: frozen)")
+        ax2.axhline(delta, color="k", ls="--", lw=0.8, label=f"delta = {delta}")
+        ax2.set_ylabel("xi per ROC node")
+        ax2.set_xlabel("module time (samples)")
+        ax2.set_title("(c) ROC estimation error")
+        ax2.legend(fontsize=8)
+        files.append(save(figure, out / "fig8bc_modules.png"))
+    if iterations:
+        figure, ax = plt.subplots(figsize=(8, 3))
+        size = max(len(m["internal_reward"]) for _, m in iterations)
+        for stream in range(size):
+            for action, name in enumerate(("stay", "switch")):
+                values = [m["internal_reward"][stream][action] if stream < len(m["internal_reward"]) else np.nan
+                          for _, m in iterations]
+                ax.plot(range(1, len(iterations) + 1), values, lw=0.8, label=f"s_int {stream + 1}, {name}")
+        ax.set_xlabel("Curious Dr. MISFA iteration")
+        ax.set_ylabel("R_int(s, a)")
+        ax.set_title("(11b) internal reward")
+        ax.legend(fontsize=7, ncol=2)
+        files.append(save(figure, out / "fig11b_internal_reward.png"))
+        policies = iterations[-1][1]["policies"]
+        if policies:
+            files.append(_policy_figure(policies, out, plt, save))
+    return files
+
+
+def _policy_figure(policies, out, plt, save):
+    """Figs. 9b-c / 12g: each target option's policy over (node, feature states)."""
+    from drake_curio.experiments.icub_cup.roadmap import load_roadmap
+
+    spec = load_roadmap().spec
+    panels = [(k, bits) for k, policy in enumerate(policies) for bits in np.ndindex(*(2,) * (k + 1))]
+    figure, axes = plt.subplots(1, len(panels), figsize=(3.2 * len(panels), 3.2), squeeze=False)
+    for ax, (k, bits) in zip(axes[0], panels):
+        policy = np.asarray(policies[k])
+        for i in range(spec.columns):
+            for j in range(spec.rows):
+                index = i * spec.rows + j
+                for bit in bits:
+                    index = index * 2 + bit
+                name = ACTION_NAMES[int(policy[index])]
+                if name in ARROWS:
+                    di, dj = ARROWS[name]
+                    ax.arrow(i, j, 0.35 * di, 0.35 * dj, head_width=0.15, length_includes_head=True)
+                else:
+                    ax.plot(i, j, "o" if name == "Hand-close" else "x", color="tab:red", ms=6, mfc="none")
+        ax.set_xlim(-0.7, spec.columns - 0.3)
+        ax.set_ylim(-0.7, spec.rows - 0.3)
+        ax.set_aspect("equal")
+        ax.set_title(f"target option {k + 1}, features {''.join('+' if b else '-' for b in bits)}", fontsize=8)
+        ax.set_xlabel("S_x (node i)")
+    axes[0][0].set_ylabel("S_y (node j)")
+    return save(figure, Path(out) / "fig9bc_policies.png")
