@@ -30,8 +30,8 @@ an option that reaches it learns to reach it again.  ``curiosity=False`` is
 the agent without intrinsic motivation the source compares with: no
 Curious Dr. MISFA (no abstraction is learnt, so no target or reuse option
 is made), one exploratory option over s^Phi whose reward is the external
-reward alone, without novelty bonus, walking at random until it has been
-rewarded once and then by its LSPI policy.
+reward alone, without novelty bonus, acting by its LSPI policy where its
+model leads to a reward (the value there is positive) and at random elsewhere.
 
 :class:`CcsaStepwise` is the agent on the stepwise interface of
 :mod:`~drake_curio.learning.agents`.
@@ -113,9 +113,11 @@ class CcsaAgent:
 
     def predictable(self, x, s: int) -> bool:
         """Whether a frozen abstraction predicts x (its estimation error under
-        delta); without curiosity, whether an external reward was received."""
-        if not self.config.curiosity:
-            return self.external > 0
+        delta); without curiosity, whether the exploration option's value at
+        s is positive (its model leads from s to an external reward)."""
+        if not self.config.curiosity:  # where its model knows a way to the reward
+            option = self.options[0].policy
+            return bool(option.Q[s].max() > 0)
         return bool(self.misfa.frozen) and self.novelty(x, s) < self.config.misfa.delta
 
     # -- acting and learning ----------------------------------------------------

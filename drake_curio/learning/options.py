@@ -138,7 +138,7 @@ class LspiExploration:
         s, a = np.nonzero(totals[..., 0] == 0)
         P[s, a, s] = 1.0
         reward = self.R + self.bonus / np.sqrt(1.0 + totals[..., 0])
-        self.policy, _, _ = lspi_model(P, reward, self.gamma, policy=self.policy)
+        self.policy, self.Q, _ = lspi_model(P, reward, self.gamma, policy=self.policy)
         return self.policy
 
     def act(self, s: int, predictable: bool) -> int:

@@ -5,6 +5,8 @@ Ports
   input  ``sensation``   S(t), what the robot senses now (vector)
   output ``motor``       M(t), the command chosen at the last step (vector)
   output ``prediction``  S^(t+1), the agent's prediction for its command
+                         (``p_len`` values, by default the sensation's
+                         size; an agent may predict a part of it)
 
 Every ``period`` seconds a periodic unrestricted update is one step of the
 loop of seed 004 Fig. 3.7: the agent observes the step that just ended
@@ -32,17 +34,18 @@ class _Held:
 
 
 class StepwiseController(LeafSystem):
-    def __init__(self, agent: StepwiseAgent, s_len: int, m_len: int, period: float):
+    def __init__(self, agent: StepwiseAgent, s_len: int, m_len: int, period: float, p_len: int | None = None):
         super().__init__()
         if not period > 0:
             raise ValueError(f"StepwiseController: period={period}; must be > 0")
-        self.period, self._s_len, self._m_len = period, s_len, m_len
+        p_len = s_len if p_len is None else p_len
+        self.period, self._s_len, self._m_len, self._p_len = period, s_len, m_len, p_len
         self._sensation = self.DeclareVectorInputPort("sensation", s_len)
         self._held = self.DeclareAbstractState(Value[object](_Held(agent)))
-        self._command = self.DeclareDiscreteState(np.zeros(m_len + s_len))
+        self._command = self.DeclareDiscreteState(np.zeros(m_len + p_len))
         state_only = {self.xd_ticket()}
         self.DeclareVectorOutputPort("motor", m_len, self._calc_motor, prerequisites_of_calc=state_only)
-        self.DeclareVectorOutputPort("prediction", s_len, self._calc_prediction, prerequisites_of_calc=state_only)
+        self.DeclareVectorOutputPort("prediction", p_len, self._calc_prediction, prerequisites_of_calc=state_only)
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
         self.DeclareForcedUnrestrictedUpdateEvent(self._update)
 
@@ -56,9 +59,9 @@ class StepwiseController(LeafSystem):
             held.agent.observe(*held.step, s_now)
         m, s_predicted = held.agent.act(s_now)
         m, s_predicted = np.asarray(m, dtype=float), np.asarray(s_predicted, dtype=float)
-        if m.shape != (self._m_len,) or s_predicted.shape != (self._s_len,):
+        if m.shape != (self._m_len,) or s_predicted.shape != (self._p_len,):
             raise ValueError(f"StepwiseController: act returned shapes {m.shape} and {s_predicted.shape}; "
-                             f"expected ({self._m_len},) and ({self._s_len},)")
+                             f"expected ({self._m_len},) and ({self._p_len},)")
         held.step = (s_now, m, s_predicted)
         state.get_mutable_discrete_state(self._command).SetFromVector(np.r_[m, s_predicted])
 

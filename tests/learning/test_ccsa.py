@@ -122,3 +122,21 @@ def test_the_stepwise_agent_reads_its_sensation_and_round_trips():
     twin.restore(json.loads(json.dumps(values)), arrays)
     for _ in range(5):
         assert np.array_equal(twin.act(s)[0], stepwise.act(s)[0])
+
+
+def test_without_curiosity_the_agent_walks_at_random_until_rewarded_then_seeks_the_reward():
+    """curiosity=False: no Curious Dr. MISFA iteration, no abstraction; an
+    external reward for North at the centre node makes the policy take
+    North there and lead to the centre from its neighbours."""
+    centre, north = 12, MOVES.index((0, 1))
+    agent = CcsaAgent(SIZE * SIZE, len(MOVES), lambda: None, CcsaConfig(misfa=MisfaConfig(tau=20), curiosity=False))
+    world, x = CupGrid(0), np.zeros(2)
+    for _ in range(3000):
+        s = world.node
+        a = agent.act(s, x)
+        world.act(a)
+        agent.observe(s, x, a, world.node, x, external=1.0 if (s, a) == (centre, north) else 0.0)
+    assert agent.misfa.history == [] and agent.misfa.frozen == [] and len(agent.options) == 1
+    policy = agent.options[0].policy.policy
+    assert policy[centre] == north
+    assert agent.external > 50  # once found, sought again

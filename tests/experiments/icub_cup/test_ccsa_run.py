@@ -1,0 +1,146 @@
+"""The CCSA experiment on the iCub cup: the world as a stepwise environment
+(its state, the external reward), the agent as a system alone, and a run
+through the runner that is killed and continued."""
+
+import json
+
+import numpy as np
+import pytest
+from test_world import FAST, place_cup_in_the_hand
+
+from drake_curio.experiments import get
+from drake_curio.experiments.icub_cup.environment import TARGETS, IcubCupEnvironment
+from drake_curio.experiments.icub_cup.experiment import CcsaLearnerConfig
+from drake_curio.experiments.icub_cup.systems import ACTIONS
+from drake_curio.learning.abstraction import ModuleFactory
+from drake_curio.learning.ccsa import CcsaAgent, CcsaConfig, CcsaStepwise
+from drake_curio.learning.misfa import MisfaConfig
+from drake_curio.runner.files import EPISODES_FILE
+from drake_curio.runner.learning_run import EVALUATION_FILE, run_learner
+from drake_curio.systems.stepwise_controller import StepwiseController
+
+A = {name: [ACTIONS.index(name)] for name in ACTIONS}
+
+
+def walk(environment, actions):
+    for name in actions:
+        environment.act(A[name])
+
+
+def _fresh_copy(environment):
+    """A newly built world set to ``environment``'s state (through JSON)."""
+    twin = IcubCupEnvironment(FAST)
+    twin.state = json.loads(json.dumps(environment.state))
+    return twin
+
+
+def test_a_world_state_read_after_a_topple_goes_on_exactly_in_a_fresh_world():
+    """Read with the cup down and the experimenter waiting to restore it,
+    set into a newly built world: the same actions give the same images,
+    poses and counts, the restoration at the same step."""
+    first = IcubCupEnvironment(FAST)
+    walk(first, ["North", "North"] + ["West"] * 6)
+    assert first.counts["topples"] == 1
+    second = _fresh_copy(first)
+    for name in ["East"] * 6 + ["South"]:
+        first.act(A[name])
+        second.act(A[name])
+        np.testing.assert_array_equal(first.sense(), second.sense())
+        assert first.state == second.state
+    assert first.world.cup_tilt() < 0.05  # put back, in both
+
+
+def test_a_hand_closed_before_the_cup_came_does_not_grasp_it_after_a_restore():
+    """The grasp event's memory is part of the state: a hand that closed
+    before the cup was put in it holds nothing, in the world read and in
+    its fresh copy alike."""
+    first = IcubCupEnvironment(FAST)
+    walk(first, ["Hand-close"])
+    place_cup_in_the_hand(first.world)
+    second = _fresh_copy(first)
+    for environment in (first, second):
+        walk(environment, ["Hand-close"])
+        assert not environment.world.grasped()
+
+
+def test_dropping_the_held_cup_at_a_target_node_earns_the_external_reward():
+    environment = IcubCupEnvironment(FAST)
+    world = environment.world
+    place_cup_in_the_hand(world)
+    walk(environment, ["Hand-close"])
+    assert world.grasped() and environment.counts["grasps"] == 1 and environment.sense()[1] == 0
+    i, j = environment.node()
+    target = TARGETS[0]
+    walk(environment, ["West" if target[0] > i else "East"] * abs(target[0] - i))
+    walk(environment, ["North" if target[1] > j else "South"] * abs(target[1] - j))
+    assert environment.node() == target and world.grasped()
+    walk(environment, ["Hand-open"])
+    assert not world.grasped() and environment.sense()[1] == 1.0 and environment.counts["placed"] == 1
+    walk(environment, ["Hand-open"])
+    assert environment.sense()[1] == 0.0  # paid once, for the drop
+
+
+def test_a_drop_away_from_the_targets_earns_nothing():
+    environment = IcubCupEnvironment(FAST)
+    place_cup_in_the_hand(environment.world)
+    walk(environment, ["Hand-close"])
+    assert environment.node() not in TARGETS
+    walk(environment, ["Hand-open"])
+    assert environment.counts["drops"] == 1 and environment.sense()[1] == 0.0
+
+
+def test_the_ccsa_agent_system_alone():
+    """The agent in a StepwiseController: each event observes the step that
+    ended (its move counts and external reward) and sets the motor to an action."""
+    agent = CcsaStepwise(CcsaAgent(50, len(ACTIONS), ModuleFactory(50, whitening_components=3),
+                                   CcsaConfig(misfa=MisfaConfig(tau=5))))
+    controller = StepwiseController(agent, s_len=2 + 6, m_len=1, period=0.5, p_len=1)
+    context = controller.CreateDefaultContext()
+    sensation = controller.GetInputPort("sensation")
+    rng = np.random.default_rng(0)
+    sensation.FixValue(context, np.r_[7, 0.0, rng.normal(size=6)])
+    controller.ExecuteForcedEvents(context)
+    a = int(controller.GetOutputPort("motor").Eval(context)[0])
+    assert 0 <= a < len(ACTIONS) and controller.GetOutputPort("prediction").Eval(context)[0] == 7  # never tried
+    sensation.FixValue(context, np.r_[12, 1.0, rng.normal(size=6)])
+    controller.ExecuteForcedEvents(context)
+    held = controller.agent(context).agent
+    assert held.moves.sum() == 1 and held.moves[7, a, 12] == 1 and held.external == 1.0
+    for _ in range(4):  # the option's tau = 5 steps end: one Curious Dr. MISFA iteration
+        sensation.FixValue(context, np.r_[12, 0.0, rng.normal(size=6)])
+        controller.ExecuteForcedEvents(context)
+    assert len(controller.agent(context).agent.misfa.history) == 1
+
+
+SMALL = CcsaLearnerConfig(tau=10, whitening_components=4)
+
+
+class Killed(Exception):
+    pass
+
+
+def _run(out, steps, **kwargs):
+    return run_learner(get("icub-cup"), FAST, SMALL, steps, out, eval_every=20, checkpoint_every=15, **kwargs)
+
+
+def _lines(path):
+    return [{k: v for k, v in json.loads(line).items() if k != "wall_seconds"} for line in path.open()]
+
+
+def test_a_killed_ccsa_run_continues_with_identical_files(tmp_path):
+    whole = _run(tmp_path / "whole", 40)
+    assert whole.final_errors["misfa_iterations"] == 4
+
+    def kill(n, total):
+        if n == 26:
+            raise Killed
+
+    with pytest.raises(Killed):
+        _run(tmp_path / "cut", 40, progress=kill)
+    assert len(_lines(tmp_path / "cut" / EPISODES_FILE)) == 26
+    resumed = _run(tmp_path / "cut", 40, resume=True)
+    assert resumed.resumed_at == 15  # from the checkpoint; steps 16-26 replayed and checked
+    assert _lines(tmp_path / "cut" / EPISODES_FILE) == _lines(tmp_path / "whole" / EPISODES_FILE)
+    assert (tmp_path / "cut" / EVALUATION_FILE).read_text() == (tmp_path / "whole" / EVALUATION_FILE).read_text()
+    record = next(r for r in _lines(tmp_path / "whole" / EPISODES_FILE) if r["misfa"])
+    assert len(record["misfa"]["y"]) == 10 and "pixels" not in record and set(record) >= {"action", "node", "tilt"}
