@@ -259,7 +259,7 @@ def _run_grid(args, jobs, out: Path) -> int:
 
         runs = [load_run(d) for d in finished]
         page = write_report(runs, out / "report")
-        print(_table(summary_table(runs)))
+        print(_table(summary_table(runs, experiment.style == "stepwise")))
         print(f"report: {page}" + (f" (over the {len(finished)} finished jobs)" if failed else ""))
     return 0 if not failed else 1
 

@@ -56,7 +56,10 @@ def by_algorithm(runs) -> dict[str, list[dict]]:
     return dict(sorted(groups.items()))
 
 
-def error_figure(runs, column="overall"):
+def error_figure(runs, column="overall", stepwise: bool = False):
+    """An evaluation column over the run, mean and spread per algorithm: on
+    a log scale the episodic runs' distances, on a linear one a stepwise
+    run's counts."""
     figure, axes = plt.subplots(figsize=(6.4, 4))
     for algorithm, group in by_algorithm(runs).items():
         x = group[0]["evaluation"]["episode"]
@@ -65,9 +68,13 @@ def error_figure(runs, column="overall"):
         std = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(mean)
         axes.plot(x, mean, label=f"{algorithm} (n={len(ys)})")
         axes.fill_between(x, mean - std, mean + std, alpha=0.2)
-    axes.set_yscale("log")
-    axes.set_xlabel("executions")
-    axes.set_ylabel(f"mean distance to the evaluation set ({column})")
+    if stepwise:
+        axes.set_xlabel("steps")
+        axes.set_ylabel(column.replace("_", " "))
+    else:
+        axes.set_yscale("log")
+        axes.set_xlabel("executions")
+        axes.set_ylabel(f"mean distance to the evaluation set ({column})")
     axes.legend(fontsize=8)
     return figure
 
@@ -132,18 +139,24 @@ def synergy_figure(runs, algorithm):
     return figure
 
 
-def summary_table(runs) -> list[dict]:
+def summary_table(runs, stepwise: bool = False) -> list[dict]:
     """Per algorithm: the final evaluation columns and the share of
     executions reaching a task space, mean ± standard deviation over runs
     (ddof 1), and Welch's t-test p-value of the final overall distance
     against the algorithm lowest on it (the first column where there is no
-    overall one)."""
+    overall one).  For stepwise runs (counts, not distances): each column's
+    mean ± standard deviation and every run's value, seed by seed."""
     from scipy.stats import ttest_ind
 
     groups = by_algorithm(runs)
     columns = [k for k in next(iter(groups.values()))[0]["evaluation"] if k != "episode"]
     finals = {a: {k: np.array([run["evaluation"][k][-1] for run in group]) for k in columns}
               for a, group in groups.items()}
+    if stepwise:
+        return [{"algorithm": algorithm, "runs": len(group),
+                 **{k: f"{v.mean():g} ± {_std(v):g} ({' / '.join(f'{x:g}' for x in v)})"
+                    for k, v in finals[algorithm].items()}}
+                for algorithm, group in groups.items()]
     main = "overall" if "overall" in columns else columns[0]  # the column the learners are ranked by
     lowest = min(finals, key=lambda a: finals[a][main].mean())
     rows = []
@@ -236,7 +249,9 @@ def write_report(runs: list[dict], out: Path) -> Path:
     experiment = experiments.get(names[0])
     groups = by_algorithm(runs)
     columns = [k for k in runs[0]["evaluation"] if k != "episode"]
-    figures = {f"error_{column}.png": error_figure(runs, column) for column in columns}
+    stepwise = experiment.style == "stepwise"
+    figures = {f"{'evaluation' if stepwise else 'error'}_{column}.png": error_figure(runs, column, stepwise)
+               for column in columns}
     chooser = choosing_algorithm(runs)
     tables = {}
     if chooser is not None:
@@ -260,6 +275,6 @@ def write_report(runs: list[dict], out: Path) -> Path:
     choices = "".join(f"<h2>{chooser}: {field} per 500 executions</h2>{_html_table(rows)}"
                       for field, rows in tables.items() if rows)
     page = (f"<!doctype html><meta charset='utf-8'><title>drake-curio report</title>"
-            f"<h1>{html.escape(experiment.name)}: {len(runs)} runs</h1>{_html_table(summary_table(runs))}{choices}{images}")
+            f"<h1>{html.escape(experiment.name)}: {len(runs)} runs</h1>{_html_table(summary_table(runs, stepwise))}{choices}{images}")
     write_atomic(out / "report.html", page)
     return out / "report.html"

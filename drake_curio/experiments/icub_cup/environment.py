@@ -10,9 +10,11 @@ closed holds the cup, a cup let go is dropped).
 
 The external task: the cup dropped -- let go by an opening hand while held
 -- at one of ``TARGETS`` earns 1.  The source lists five grid nodes around
-(6, .) whose second digits were lost in the text, a node and its four
-neighbours; here they are the node (6, 2) and its neighbours, across the
-table from the cup's place.
+(6, .) whose other digits were lost in the text, a node and its four
+neighbours, and has the cup dropped near where it was picked up earn
+nothing.  Here they are the node (4, 1) and its neighbours: the cup stands
+at node (7, 3), so a target is at least three moves from where the cup is
+picked up.
 
 ``state`` holds everything that changes (JSON values): the simulated time,
 every discrete state of the Diagram (the plant's q and v, the roadmap
@@ -27,9 +29,9 @@ import numpy as np
 
 from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.experiments.icub_cup.world import (IcubCupConfig, build_icub_cup, experimenter_event, grasp_event,
-                                                    set_grasp, step)
+                                                    hand_closed, set_grasp, step)
 
-TARGETS = ((6, 2), (6, 1), (6, 3), (5, 2), (7, 2))
+TARGETS = ((4, 1), (3, 1), (5, 1), (4, 0), (4, 2))
 """The nodes (i, j) where dropping the cup is rewarded (module docstring)."""
 TOPPLED = float(np.radians(45.0))
 COUNTS = ("topples", "grasp_attempts", "grasps", "drops", "placed")
@@ -96,7 +98,9 @@ class IcubCupEnvironment:
         context.SetTime(float(values["time"]))
         for i, group in enumerate(groups):
             context.SetDiscreteState(i, np.asarray(group, dtype=float))
-        set_grasp(self.world, context, bool(values["grasped"]))
+        held, closed = bool(values["grasped"]), hand_closed(self.world, context)
+        set_grasp(self.world, context, held, closed)
+        self._grasp.applied = (held, closed)
         self._grasp.was_closed = bool(values["hand_was_closed"])
         self.counts = {key: int(values["counts"][key]) for key in COUNTS}
         self.reward = float(values["reward"])

@@ -138,5 +138,10 @@ class IcubCup(Experiment):
 
         return ccsa_figures(records, out, label)
 
+    def report_figures(self, groups):
+        from drake_curio.experiments.icub_cup.figures import report_figures
+
+        return report_figures(groups)
+
 
 EXPERIMENT = IcubCup()

@@ -113,3 +113,40 @@ def _policy_figure(policies, out, plt, save):
         ax.set_xlabel("S_x (node i)")
     axes[0][0].set_ylabel("S_y (node j)")
     return save(figure, Path(out) / "fig9bc_policies.png")
+
+
+def first_reward(records: list[dict]) -> int | None:
+    """The step (1-based) of the first external reward, None without one."""
+    return next((k + 1 for k, r in enumerate(records) if r["reward"] > 0), None)
+
+
+def report_figures(groups: dict[str, list[dict]]) -> list[tuple[str, str, object]]:
+    """Across runs: the steps to the first external reward per run (a run
+    without one drawn at its length, hollow), and each run's topples and
+    grasps over steps."""
+    from drake_curio.figures import plt
+
+    figure, ax = plt.subplots(figsize=(6, 3))
+    for row, (algorithm, runs) in enumerate(groups.items()):
+        for run in runs:
+            records = run["episodes"]
+            first = first_reward(records)
+            ax.plot(first or len(records), row, "o", color=f"C{row}", mfc=None if first else "none", ms=8)
+    ax.set_yticks(range(len(groups)), list(groups))
+    ax.set_xlabel("steps to the first external reward (hollow: none within the run)")
+    panels = [("first_external_reward", "steps to the first external reward, per run", figure)]
+    figure, axes = plt.subplots(1, 2, figsize=(10, 3.2))
+    for row, (algorithm, runs) in enumerate(groups.items()):
+        for n, run in enumerate(runs):
+            tilt = np.array([r["tilt"] for r in run["episodes"]])
+            grasped = np.array([r["grasped"] for r in run["episodes"]], dtype=bool)
+            down = tilt > np.radians(45.0)
+            label = algorithm if n == 0 else None
+            axes[0].plot(np.cumsum(down & ~np.r_[False, down[:-1]]), color=f"C{row}", lw=0.8, label=label)
+            axes[1].plot(np.cumsum(grasped & ~np.r_[False, grasped[:-1]]), color=f"C{row}", lw=0.8, label=label)
+    for ax, what in zip(axes, ("topples", "grasps")):
+        ax.set_xlabel("step")
+        ax.set_ylabel(f"{what} so far")
+        ax.legend(fontsize=8)
+    panels.append(("topples_and_grasps", "topples and grasps over steps, each run", figure))
+    return panels

@@ -19,6 +19,16 @@ standing on the table by about 1 cm; while it holds, contact between the
 hand (and forearm) and the cup is filtered out in the context (the hand's hull stands
 for the fingers and would otherwise push against the weld).
 
+The open hand (``open_hand_admits_cup``, the default): the hand's hull has
+no gap where an open hand's spread fingers would let the cup in, so with
+it a hand moving onto the cup's node always topples the cup before it is
+around it, and no grasp of a standing cup is possible (measured: seed
+002's Sec. 6.2 needs one).  So while the hand is open, contact between
+the hand (not the forearm) and the cup is filtered out too: the open hand
+passes around the cup, the forearm and a closed hand push it.  The filter
+follows the hand at each step's start, with the grasp; a Hand-close or
+Hand-open step does not move the hand, so the step's lag does not show.
+
 The world events (drake_curio.systems.world_events) run at the start of
 every action step, before the controller reads the next action: the grasp,
 then the experimenter's restoration of the cup.
@@ -65,6 +75,8 @@ class IcubCupConfig:
     """Seconds between the cup's fall and its restoration, drawn uniformly."""
     mode: str = "dynamic"
     """The only mode: the plant simulated with contact."""
+    open_hand_admits_cup: bool = True
+    """An open hand passes around the cup (module docstring); False: the hand's hull pushes it, open or closed."""
 
     def __post_init__(self):
         if not 0 < self.plant_step <= 0.01:
@@ -222,33 +234,53 @@ def can_grasp(world: IcubCupWorld, context=None) -> bool:
     return tilt(X_WC) < GRASP_TILT and across <= GRASP_REACH[0] and low <= above <= high
 
 
-def set_grasp(world: IcubCupWorld, context, held: bool) -> None:
-    """Switch the weld and the hand-cup contact filter (module docstring)."""
+def set_grasp(world: IcubCupWorld, context, held: bool, closed: bool = True) -> None:
+    """Switch the weld, and the hand-cup contact filter for a hand that
+    holds the cup or (:attr:`IcubCupConfig.open_hand_admits_cup`) is open
+    (module docstring)."""
+    plant = world.plant
+    plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), world.grasp, held)
+    if held:
+        _filter(world, context, ("r_hand", "r_forearm"), True)
+    else:
+        _filter(world, context, ("r_forearm",), False)
+        _filter(world, context, ("r_hand",), world.config.open_hand_admits_cup and not closed)
+
+
+def _filter(world: IcubCupWorld, context, bodies, excluded: bool) -> None:
+    """Contact between ``bodies`` and the cup off (``excluded``) or on."""
     from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
 
     plant, scene_graph = world.plant, world.station.scene_graph
-    plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), world.grasp, held)
-    hand = GeometrySet([g for body in ("r_hand", "r_forearm")
-                        for g in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(body))])
+    hand = GeometrySet([g for body in bodies for g in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(body))])
     cup = GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("cup")))
     declaration = CollisionFilterDeclaration()
-    declaration = declaration.ExcludeBetween(hand, cup) if held else declaration.AllowBetween(hand, cup)
+    declaration = declaration.ExcludeBetween(hand, cup) if excluded else declaration.AllowBetween(hand, cup)
     scene_graph.collision_filter_manager(scene_graph.GetMyMutableContextFromRoot(context)).Apply(declaration)
+
+
+def hand_closed(world: IcubCupWorld, context) -> bool:
+    return world.diagram.GetOutputPort("hand_closed").Eval(context)[0] > 0.5
 
 
 def grasp_event(world: IcubCupWorld):
     """The world event of the grasp: a hand that has closed since the last
-    step grasps the cup if :func:`can_grasp`; an open hand lets go."""
+    step grasps the cup if :func:`can_grasp`; an open hand lets go; the
+    contact filter follows the hand (:func:`set_grasp`)."""
     def event(context, step) -> None:
-        closed = world.diagram.GetOutputPort("hand_closed").Eval(context)[0] > 0.5
+        closed = hand_closed(world, context)
         held = world.grasped(context)
         if not closed and held:
-            set_grasp(world, context, False)
+            held = False
         elif closed and not held and not event.was_closed and can_grasp(world, context):
-            set_grasp(world, context, True)
+            held = True
+        if (held, closed) != event.applied:
+            set_grasp(world, context, held, closed)
+            event.applied = (held, closed)
         event.was_closed = closed
 
     event.was_closed = False
+    event.applied = (False, True)  # as built: no weld, contact on
     return event
 
 

@@ -39,7 +39,7 @@ def test_a_world_state_read_after_a_topple_goes_on_exactly_in_a_fresh_world():
     set into a newly built world: the same actions give the same images,
     poses and counts, the restoration at the same step."""
     first = IcubCupEnvironment(FAST)
-    walk(first, ["North", "North"] + ["West"] * 6)
+    walk(first, ["Hand-close", "North", "North"] + ["West"] * 6)
     assert first.counts["topples"] == 1
     second = _fresh_copy(first)
     for name in ["East"] * 6 + ["South"]:

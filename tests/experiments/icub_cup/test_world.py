@@ -1,6 +1,8 @@
 """The iCub-cup world (seed 002 Sec. 6): roadmap moves, toppling by contact,
 the experimenter, the grasp and the eye observation."""
 
+import dataclasses as dc
+
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
@@ -39,7 +41,7 @@ def test_actions_move_the_hand_from_node_to_node_on_the_roadmap():
 
 def test_the_hand_topples_the_cup_by_contact_and_the_experimenter_puts_it_back():
     world = build_icub_cup(FAST)
-    run(world, ["Hand-open", "North", "North"])  # to the far row, beside the cup's column
+    run(world, ["Hand-open", "Hand-close", "North", "North"])  # a fist, to the far row, beside the cup's column
     events = run(world, ["West"] * 6)  # along the far row, through the cup's place
     assert np.degrees(world.cup_tilt()) > 45
     context = world.simulator.get_context()
@@ -55,7 +57,7 @@ def test_the_hand_topples_the_cup_by_contact_and_the_experimenter_puts_it_back()
 def test_the_experimenters_delays_repeat_with_the_seed():
     def delay(seed):
         world = build_icub_cup(IcubCupConfig(eye_size=(15, 20), block=1, seed=seed))
-        run(world, ["Hand-open", "North", "North"] + ["West"] * 6)
+        run(world, ["Hand-open", "Hand-close", "North", "North"] + ["West"] * 6)
         x = world.experimenter.GetMyContextFromRoot(world.simulator.get_context()).get_discrete_state_vector().value()
         return x[1] - x[0]
 
@@ -137,3 +139,24 @@ def test_the_eye_observation_is_luma_averaged_over_blocks():
     np.testing.assert_allclose(out[6:], [0.299, 0, 0, 0, 0, 0], atol=1e-12)
     with pytest.raises(ValueError, match="block=4 must divide"):
         EyeObservation(6, 6, block=4)
+
+
+def test_an_open_hand_passes_around_the_cup_and_a_fist_topples_it():
+    """open_hand_admits_cup: along the same path through the cup's place an
+    open hand leaves the cup standing and a closed one topples it; with the
+    option off the open hand's hull topples it too."""
+    def tilt_after(config, hand):
+        world = build_icub_cup(config)
+        run(world, ["Hand-open", hand, "North", "North"] + ["West"] * 6)  # the first step goes to the start
+        return np.degrees(world.cup_tilt())
+
+    assert tilt_after(FAST, "Hand-open") < 5 and tilt_after(FAST, "Hand-close") > 45
+    assert tilt_after(dc.replace(FAST, open_hand_admits_cup=False), "Hand-open") > 45
+
+
+def test_an_open_hand_moved_onto_the_standing_cup_grasps_it_when_it_closes():
+    world = build_icub_cup(FAST)
+    events = run(world, ["Hand-open"] + ["West"] * 4 + ["North"])  # from the start node (3, 2) onto (7, 3)
+    assert node(world) == (7, 3) and np.degrees(world.cup_tilt()) < 2
+    run(world, ["Hand-close", "East"], events)
+    assert world.grasped() and world.cup_pose().translation()[2] > world.cup_place.translation()[2]
