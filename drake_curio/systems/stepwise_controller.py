@@ -8,11 +8,14 @@ Ports
                          (``p_len`` values, by default the sensation's
                          size; an agent may predict a part of it)
 
-Every ``period`` seconds a periodic unrestricted update is one step of the
+Every ``period`` seconds from ``offset`` (default 0) a periodic unrestricted update is one step of the
 loop of seed 004 Fig. 3.7: the agent observes the step that just ended
 (``observe(s, m, s_predicted, s_observed)`` with s_observed the sensation
 now) and acts on the sensation now (``act(s) -> m, s_predicted``).  The first
-event, at t = 0, only acts.  The agent lives in abstract state (Drake copies
+event, at t = ``offset``, only acts.  A system that reads ``motor`` in a discrete
+update at the same instant (the iCub-cup RoadmapController) reads the new
+command: Drake's Simulator applies a time's unrestricted updates before it
+computes its discrete ones.  The agent lives in abstract state (Drake copies
 it at every event: keep its copy cheap, as the episodic learner does), the
 command and the prediction in discrete state.
 """
@@ -34,7 +37,8 @@ class _Held:
 
 
 class StepwiseController(LeafSystem):
-    def __init__(self, agent: StepwiseAgent, s_len: int, m_len: int, period: float, p_len: int | None = None):
+    def __init__(self, agent: StepwiseAgent, s_len: int, m_len: int, period: float, p_len: int | None = None,
+                 offset: float = 0.0):
         super().__init__()
         if not period > 0:
             raise ValueError(f"StepwiseController: period={period}; must be > 0")
@@ -46,7 +50,9 @@ class StepwiseController(LeafSystem):
         state_only = {self.xd_ticket()}
         self.DeclareVectorOutputPort("motor", m_len, self._calc_motor, prerequisites_of_calc=state_only)
         self.DeclareVectorOutputPort("prediction", p_len, self._calc_prediction, prerequisites_of_calc=state_only)
-        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+        if not offset >= 0:
+            raise ValueError(f"StepwiseController: offset={offset}; must be >= 0")
+        self.DeclarePeriodicUnrestrictedUpdateEvent(period, offset, self._update)
         self.DeclareForcedUnrestrictedUpdateEvent(self._update)
 
     def agent(self, context) -> StepwiseAgent:

@@ -154,11 +154,19 @@ def _grasp_weld(added: list):
     return hook
 
 
-def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None) -> IcubCupWorld:
+def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None, agent=None) -> IcubCupWorld:
     """The world's Diagram and its Simulator.  ``perception``: a
     SlowFeatureSystem fed the observation and the abstracted state, its
     ``gate`` exported as the Diagram's input ``gate``, its outputs exported
-    under their names."""
+    under their names.  ``agent``: a stepwise agent closing the loop (the
+    CCSA agent, :class:`~drake_curio.learning.ccsa.CcsaStepwise`) in a
+    :class:`~drake_curio.systems.stepwise_controller.StepwiseController`
+    named ``agent``: its sensation [s^Phi, 0, observation] (this Diagram has
+    no external task: the reward entry is 0), its motor the roadmap's action,
+    its event at each action step's start, where the roadmap reads the action,
+    from the end of the first period (the move from home to the start node;
+    drive it with :func:`run_closed_loop`); the Diagram then has no
+    ``action`` input."""
     roadmap = load_roadmap()
     added = []
     station = build_station(_scenario(config), weld_uncontrolled=True, before_finalize=_grasp_weld(added))
@@ -185,7 +193,23 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None) -> 
     builder.Connect(station_system.GetOutputPort("body_poses"), experimenter.GetInputPort("body_poses"))
     builder.Connect(station_system.GetOutputPort("left_eye.color_image"), observation.GetInputPort("left_image"))
     builder.Connect(station_system.GetOutputPort("right_eye.color_image"), observation.GetInputPort("right_image"))
-    builder.ExportInput(controller.GetInputPort("action"), "action")
+    if agent is None:
+        builder.ExportInput(controller.GetInputPort("action"), "action")
+    else:
+        from pydrake.systems.primitives import ConstantVectorSource, Multiplexer
+
+        from drake_curio.systems.stepwise_controller import StepwiseController
+
+        size = observation.GetOutputPort("observation").size()
+        stepwise = builder.AddNamedSystem("agent", StepwiseController(agent, 2 + size, 1, config.action_period,
+                                                                      p_len=1, offset=config.action_period))
+        sensation = builder.AddNamedSystem("sensation", Multiplexer([1, 1, size]))
+        no_reward = builder.AddNamedSystem("no_external_reward", ConstantVectorSource([0.0]))
+        builder.Connect(controller.GetOutputPort("abstracted_state"), sensation.get_input_port(0))
+        builder.Connect(no_reward.get_output_port(), sensation.get_input_port(1))
+        builder.Connect(observation.GetOutputPort("observation"), sensation.get_input_port(2))
+        builder.Connect(sensation.get_output_port(), stepwise.GetInputPort("sensation"))
+        builder.Connect(stepwise.GetOutputPort("motor"), controller.GetInputPort("action"))
     for port in ("node", "abstracted_state", "hand_closed"):
         builder.ExportOutput(controller.GetOutputPort(port), port)
     builder.ExportOutput(observation.GetOutputPort("observation"), "observation")
@@ -203,7 +227,8 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None) -> 
     world = IcubCupWorld(config, diagram, station, controller, experimenter, observation, grasp, place)
     world.simulator = Simulator(diagram)
     context = world.simulator.get_mutable_context()
-    diagram.GetInputPort("action").FixValue(context, [0.0])
+    if agent is None:
+        diagram.GetInputPort("action").FixValue(context, [0.0])
     if perception is not None:
         diagram.GetInputPort("gate").FixValue(context, [1.0])
     plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), grasp, False)
@@ -313,3 +338,14 @@ def step(world: IcubCupWorld, action: int | str, events) -> None:
         event(context, k)
     world.diagram.GetInputPort("action").FixValue(context, [float(index)])
     simulator.AdvanceTo((k + 1) * world.config.action_period)
+
+
+def run_closed_loop(world: IcubCupWorld, steps: int, events) -> None:
+    """Drive a world built with an ``agent`` for ``steps`` action steps: at
+    each step's start the world events, then (the Simulator's events at that
+    instant) the agent's step and the roadmap's reading of its action, as
+    :func:`step` does for an action given from outside
+    (:func:`~drake_curio.systems.world_events.run_episodes`)."""
+    from drake_curio.systems.world_events import run_episodes
+
+    run_episodes(world.simulator, world.config.action_period, steps, events)

@@ -144,3 +144,47 @@ def test_a_killed_ccsa_run_continues_with_identical_files(tmp_path):
     assert (tmp_path / "cut" / EVALUATION_FILE).read_text() == (tmp_path / "whole" / EVALUATION_FILE).read_text()
     record = next(r for r in _lines(tmp_path / "whole" / EPISODES_FILE) if r["misfa"])
     assert len(record["misfa"]["y"]) == 10 and "pixels" not in record and set(record) >= {"action", "node", "tilt"}
+
+
+def _moved(s, a, columns=10, rows=5):
+    """The abstracted state the RoadmapController goes to from s by action a."""
+    from drake_curio.experiments.icub_cup.systems import STEPS
+
+    i, j = divmod(s, rows)
+    if ACTIONS[a] in STEPS:
+        di, dj = STEPS[ACTIONS[a]]
+        i, j = min(max(i + di, 0), columns - 1), min(max(j + dj, 0), rows - 1)
+    return i * rows + j
+
+
+def test_the_agent_in_the_closed_loop_diagram_acts_as_through_the_runner():
+    """The agent inside the world's Diagram (a StepwiseController whose
+    motor drives the roadmap) and the same agent stepped from outside
+    (IcubCupEnvironment, the runner's path) take the same actions and
+    count the same moves; every move counted, (s, a) -> s', is the
+    roadmap's move for a from s."""
+    from drake_curio.experiments.icub_cup.world import build_icub_cup, experimenter_event, grasp_event, run_closed_loop
+
+    def agent():
+        return CcsaStepwise(CcsaAgent(50, len(ACTIONS), ModuleFactory(50, whitening_components=3),
+                                      CcsaConfig(misfa=MisfaConfig(tau=10)), seed=4))
+
+    world = build_icub_cup(FAST, agent=agent())
+    run_closed_loop(world, 26, [grasp_event(world), experimenter_event(world)])
+    held = world.diagram.GetSubsystemByName("agent")
+    inside = held.agent(held.GetMyContextFromRoot(world.simulator.get_context())).agent
+    outside = agent()
+    environment = IcubCupEnvironment(FAST)  # its first step, from home to the start node, is the Diagram's first period
+    s = environment.sense()
+    for _ in range(24):
+        m, predicted = outside.act(s)
+        environment.act(m)
+        s_next = environment.sense()
+        outside.observe(s, m, predicted, s_next)
+        s = s_next
+    assert inside.moves.sum() == 24  # events at 1, ..., 25 periods: the first acts only
+    np.testing.assert_array_equal(inside.moves, outside.agent.moves)
+    counted = np.argwhere(inside.moves > 0)
+    assert len({(s, a) for s, a, _ in counted}) > 5
+    for s, a, s_next in counted:
+        assert s_next == _moved(s, a), f"{ACTIONS[a]} from {divmod(s, 5)} counted as reaching {divmod(s_next, 5)}"
