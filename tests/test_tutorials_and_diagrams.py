@@ -46,3 +46,5 @@ def test_diagram_script_writes_graphviz(path, tmp_path, monkeypatch):
         assert "curiosity" in text and "dmp" in text and "tablet" in text
     if path.name == "icub_cup_world.py":
         assert all(name in text for name in ("roadmap", "experimenter", "eyes", "slow_features"))
+    if path.name == "icub_cup_ccsa.py":
+        assert all(name in text for name in ("roadmap", "experimenter", "eyes", "agent", "sensation"))
