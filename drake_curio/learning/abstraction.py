@@ -72,11 +72,14 @@ class ModuleFactory:
 
     n_states: int
     whitening_components: int = 20
+    mca_rate: float = 0.1
+    """IncSFA's MCA learning rate (seed 002 Sec. 6: 0.1)."""
     max_clusters: int = 3
     dtype: str = "float64"
     warmup: int = 200
     seed: int = 0
 
     def __call__(self) -> AbstractionModule:
-        sfa = IncSFA(whitening_components=self.whitening_components, dtype=self.dtype, random_state=self.seed)
+        sfa = IncSFA(whitening_components=self.whitening_components, mca_rate=self.mca_rate, dtype=self.dtype,
+                     random_state=self.seed)
         return AbstractionModule(sfa, RocEstimator(self.n_states, 1, max_clusters=self.max_clusters), self.warmup)

@@ -41,12 +41,16 @@ class CcsaLearnerConfig:
     window: int = 20
     whitening_components: int = 20
     """IncSFA's at most K whitened components (the source: 99 % of the variance, "typically 5-10")."""
+    mca_rate: float = 0.1
+    """IncSFA's MCA learning rate (the source's 0.1; docs/results/icub-cup.md measures 0.01 beside it)."""
 
     def __post_init__(self):
         if self.algorithm not in PRESETS:
             raise ValueError(f"CcsaLearnerConfig.algorithm={self.algorithm!r}; allowed: {', '.join(PRESETS)}")
         if self.whitening_components < 1:
             raise ValueError(f"CcsaLearnerConfig.whitening_components={self.whitening_components}; must be >= 1")
+        if not 0 < self.mca_rate < 0.5:
+            raise ValueError(f"CcsaLearnerConfig.mca_rate={self.mca_rate}; must be in (0, 0.5)")
         self.misfa()  # its own checks
 
     def misfa(self):
@@ -99,8 +103,8 @@ class IcubCup(Experiment):
         spec = load_roadmap().spec
         n = spec.columns * spec.rows
         seed = int(np.random.SeedSequence(seed).generate_state(1)[0])  # IncSFA takes an integer seed
-        factory = ModuleFactory(n, whitening_components=learner_config.whitening_components, dtype="float32",
-                                seed=seed)
+        factory = ModuleFactory(n, whitening_components=learner_config.whitening_components,
+                                mca_rate=learner_config.mca_rate, dtype="float32", seed=seed)
         ccsa = CcsaConfig(misfa=learner_config.misfa(), curiosity=learner_config.algorithm == "ccsa")
         return CcsaStepwise(CcsaAgent(n, len(ACTIONS), factory, ccsa, seed=seed))
 
