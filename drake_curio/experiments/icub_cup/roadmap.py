@@ -363,11 +363,16 @@ def _adjacent(spec: RoadmapSpec, node):
     return [(a, b) for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)) if 0 <= a < spec.columns and 0 <= b < spec.rows]
 
 
+def palm_in_world(plant, plant_context) -> np.ndarray:
+    """The palm centre (PALM on the right hand) in the world, at the plant context's pose."""
+    return plant.GetFrameByName("r_hand").CalcPoseInWorld(plant_context) @ np.asarray(PALM)
+
+
 def _palm_at(world: RoadmapWorld, q: np.ndarray) -> np.ndarray:
     full = world.home.copy()
     full[world.indices] = q
     world.plant.SetPositions(world.context, full)
-    return _frames(world)[0].CalcPoseInWorld(world.context) @ np.asarray(PALM)
+    return palm_in_world(world.plant, world.context)
 
 
 def save_roadmap(roadmap: Roadmap, path: Path = DATA) -> None:

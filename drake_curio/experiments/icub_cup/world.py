@@ -43,7 +43,8 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_curio.experiments.icub_cup.roadmap import LEARNING_JOINTS, PALM, PALM_NORMAL, load_roadmap, solve_order
+from drake_curio.experiments.icub_cup.roadmap import (LEARNING_JOINTS, PALM, PALM_NORMAL, load_roadmap, palm_in_world,
+                                                      solve_order)
 from drake_curio.experiments.icub_cup.systems import ACTIONS, EyeObservation, Experimenter, RoadmapController, tilt
 from drake_curio.scenes.scenario import load_scenario
 from drake_curio.scenes.station import Station, build_station
@@ -239,14 +240,13 @@ def _nearest_node(roadmap, station: Station) -> tuple[int, int]:
     """The node whose palm position is nearest the home pose's palm."""
     plant = station.plant
     context = plant.CreateDefaultContext()
-    palm = plant.GetFrameByName("r_hand").CalcPoseInWorld(context) @ np.asarray(PALM)
+    palm = palm_in_world(plant, context)
     return min(np.ndindex(roadmap.spec.columns, roadmap.spec.rows),
                key=lambda node: np.linalg.norm(roadmap.positions[node] - palm))
 
 
 def palm_position(world: IcubCupWorld, context=None) -> np.ndarray:
-    plant = world.plant
-    return plant.GetFrameByName("r_hand").CalcPoseInWorld(world.plant_context(context)) @ np.asarray(PALM)
+    return palm_in_world(world.plant, world.plant_context(context))
 
 
 def can_grasp(world: IcubCupWorld, context=None) -> bool:
