@@ -47,18 +47,30 @@ def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
     if trained:
         delta = MisfaConfig().delta
         figure, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
-        module, start = 0, 0
+        modules = []  # per module: module time, y, xi, the module time it froze at (None if not)
         for k, m in trained:
             n = len(m["y"])
             t = np.arange(m["module_samples"] - n + 1, m["module_samples"] + 1)
-            if t[0] == 1 and k != trained[0][0]:
-                module += 1
-            colour = f"C{module % 10}"
-            ax1.plot(t, m["y"], lw=0.6, color=colour)
-            ax2.plot(t, m["xi"], lw=0.6, color=colour)
+            if not modules or t[0] == 1:
+                modules.append([[], [], [], None])
+            current = modules[-1]
+            current[0].extend(t)
+            current[1].extend(m["y"])
+            current[2].extend(m["xi"])
             if m["frozen"]:
+                current[3] = int(t[-1])
+        for index, (t, y, xi, frozen) in enumerate(modules):
+            colour = f"C{index % 10}"
+            ema = np.zeros(len(xi))
+            for q, value in enumerate(xi):
+                ema[q] = value if q == 0 else 0.95 * ema[q - 1] + 0.05 * value
+            ax1.plot(t, y, lw=0.6, color=colour)
+            ax2.plot(t, xi, lw=0.5, color=colour, alpha=0.6)
+            ax2.plot(t, ema, lw=1.2, color=colour, ls="--", label="moving average (0.05)" if index == 0 else None)
+            if frozen is not None:
                 for ax in (ax1, ax2):
-                    ax.axvline(t[-1], color=colour, ls=":", lw=0.8)
+                    ax.axvline(frozen, color=colour, ls=":", lw=0.8)
+        module = len(modules) - 1
         ax1.set_ylabel("y (slow feature)")
         ax1.set_title(f"(b) adaptive modules' IncSFA output over module time ({module + 1} modules; dotted: frozen)")
         ax2.axhline(delta, color="k", ls="--", lw=0.8, label=f"delta = {delta}")

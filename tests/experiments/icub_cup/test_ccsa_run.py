@@ -130,6 +130,7 @@ def _lines(path):
 def test_a_killed_ccsa_run_continues_with_identical_files(tmp_path):
     whole = _run(tmp_path / "whole", 40)
     assert whole.final_errors["misfa_iterations"] == 4
+    assert {"ccsa_events.png", "fig8bc_modules.png", "fig11b_internal_reward.png"} <= {p.name for p in whole.files}
 
     def kill(n, total):
         if n == 26:
