@@ -14,8 +14,9 @@ action, the hand's node, the cup's tilt, the grasp, the external reward,
 the option running and, where an option ended, Curious Dr. MISFA's
 iteration: the stream, stay/switch, the curiosity reward, the gating, a
 freeze, the adaptive module's y and xi per sample (Figs. 8b-c), the
-internal reward R_int(s, a) (Fig. 11b) and the target options' policies
-(Figs. 9b-c, 12g).  The policy ``random-walk`` is the perception demo
+internal reward R_int(s, a) (Fig. 11b), the target options' policies
+(Figs. 9b-c, 12g) and, at a freeze, the frozen module's ROC centres per
+abstracted state (Fig. 9a).  The policy ``random-walk`` is the perception demo
 (:mod:`.perception`).
 """
 
@@ -130,6 +131,9 @@ class IcubCup(Experiment):
                 "epsilon": round(misfa.epsilon, 9),
                 "policies": [target.policy.tolist() for target in ccsa.targets],
             }
+            if last["frozen"]:  # the frozen module's ROC centres per abstracted state (Fig. 9a)
+                module = misfa.frozen[-1][0]
+                record["misfa"]["centres"] = [np.round(node.centres[:, 0], 6).tolist() for node in module.roc.nodes]
         return record
 
     def evaluate(self, agent, config, seed) -> dict[str, float]:

@@ -6,6 +6,7 @@
                         ROC node over module time (samples since each was
                         created), delta, and where modules froze
 ``fig11b_internal_reward.png``  Curious Dr. MISFA's R_int(s, a) over its iterations
+``fig9a_cluster_centres.png``  each frozen module's ROC centres over the grid
 ``fig9bc_policies.png`` each target option's last policy as arrows on the
                         grid, per feature state (a circle: Hand-close, a
                         cross: Hand-open)
@@ -92,6 +93,9 @@ def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
         ax.set_title("(11b) internal reward")
         ax.legend(fontsize=7, ncol=2)
         files.append(save(figure, out / "fig11b_internal_reward.png"))
+        frozen = [m["centres"] for _, m in iterations if m.get("centres")]
+        if frozen:
+            files.append(_centres_figure(frozen, out, plt, save))
         policies = iterations[-1][1]["policies"]
         if policies:
             files.append(_policy_figure(policies, out, plt, save))
@@ -162,3 +166,22 @@ def report_figures(groups: dict[str, list[dict]]) -> list[tuple[str, str, object
         ax.legend(fontsize=8)
     panels.append(("topples_and_grasps", "topples and grasps over steps, each run", figure))
     return panels
+
+
+def _centres_figure(frozen, out, plt, save):
+    """Fig. 9a: each frozen module's ROC cluster centres over the grid, coloured by their sign."""
+    from drake_curio.experiments.icub_cup.roadmap import load_roadmap
+
+    rows = load_roadmap().spec.rows
+    figure = plt.figure(figsize=(5 * len(frozen), 4.5))
+    for k, centres in enumerate(frozen):
+        ax = figure.add_subplot(1, len(frozen), k + 1, projection="3d")
+        for index, node in enumerate(centres):
+            i, j = divmod(index, rows)
+            for c in node:
+                ax.scatter(i, j, c, c="tab:red" if c >= 0 else "gold", s=12)
+        ax.set_xlabel("S_x (node i)")
+        ax.set_ylabel("S_y (node j)")
+        ax.set_zlabel("y")
+        ax.set_title(f"(9a) module {k + 1}: ROC centres", fontsize=9)
+    return save(figure, Path(out) / "fig9a_cluster_centres.png")
