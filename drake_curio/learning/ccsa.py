@@ -30,8 +30,11 @@ an option that reaches it learns to reach it again.  ``curiosity=False`` is
 the agent without intrinsic motivation the source compares with: no
 Curious Dr. MISFA (no abstraction is learnt, so no target or reuse option
 is made), one exploratory option over s^Phi whose reward is the external
-reward alone, without novelty bonus, acting by its LSPI policy where its
-model leads to a reward (the value there is positive) and at random elsewhere.
+reward alone, without novelty bonus.  Each option execution it exploits
+with probability 1 - epsilon (epsilon from 1.0, x 0.995 per execution:
+Curious Dr. MISFA's schedule, Sec. 6), and then acts by its LSPI policy
+where its model leads to a reward (the value there is positive), at random
+elsewhere; otherwise it walks at random.
 
 :class:`CcsaStepwise` is the agent on the stepwise interface of
 :mod:`~drake_curio.learning.agents`.
@@ -87,6 +90,8 @@ class CcsaAgent:
         self.moves = np.zeros((n_states, n_actions, n_states))
         """Counts of (s^Phi, a, s^Phi') over every step."""
         self._rng_seed = seed
+        self._rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(1)[0])
+        self._epsilon, self._exploit = config.misfa.epsilon, False
         self._begin_option()
 
     # -- the augmented state ----------------------------------------------------
@@ -113,16 +118,21 @@ class CcsaAgent:
 
     def predictable(self, x, s: int) -> bool:
         """Whether a frozen abstraction predicts x (its estimation error under
-        delta); without curiosity, whether the exploration option's value at
-        s is positive (its model leads from s to an external reward)."""
-        if not self.config.curiosity:  # where its model knows a way to the reward
-            option = self.options[0].policy
-            return bool(option.Q[s].max() > 0)
+        delta); without curiosity, whether this option execution exploits
+        and the exploration option's value at s is positive (its model leads
+        from s to an external reward)."""
+        if not self.config.curiosity:  # exploiting, where its model knows a way to the reward
+            return self._exploit and bool(self.options[0].policy.Q[s].max() > 0)
         return bool(self.misfa.frozen) and self.novelty(x, s) < self.config.misfa.delta
 
     # -- acting and learning ----------------------------------------------------
     def _begin_option(self) -> None:
-        self.action, self.stream = self.misfa.choose() if self.config.curiosity else (0, 0)
+        if self.config.curiosity:
+            self.action, self.stream = self.misfa.choose()
+        else:  # epsilon-greedy per option execution, epsilon on Curious Dr. MISFA's schedule (Sec. 6)
+            self.action, self.stream = 0, 0
+            self._exploit = self._rng.random() >= self._epsilon
+            self._epsilon *= self.config.misfa.decay
         self._xs, self._states, self._steps = [], [], 0
         option = self.options[self.stream].policy
         if isinstance(option, PolicyChunkAndExplore):
