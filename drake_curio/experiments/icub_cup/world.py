@@ -90,8 +90,15 @@ class IcubCupConfig:
             raise ValueError(f"IcubCupConfig.mode={self.mode!r}; allowed: dynamic")
         if self.seed < 0:
             raise ValueError(f"IcubCupConfig.seed={self.seed}; must be >= 0")
-        if min(self.eye_size) < 4 or self.block < 1:
-            raise ValueError(f"IcubCupConfig: eye_size={self.eye_size} and block={self.block}; need >= 4 and >= 1")
+        rows, columns = self.eye_size
+        if not (4 <= rows <= 480 and 4 <= columns <= 640 and 1 <= self.block <= 8):
+            raise ValueError(f"IcubCupConfig: eye_size={self.eye_size} and block={self.block}; need 4 <= rows <= 480, "
+                             f"4 <= columns <= 640 and 1 <= block <= 8")
+        low, high = self.experimenter_delay
+        if not 0 <= low <= high <= 600:
+            raise ValueError(f"IcubCupConfig.experimenter_delay={self.experimenter_delay}; need 0 <= low <= high <= 600 s")
+        if self.action_period > 10:
+            raise ValueError(f"IcubCupConfig.action_period={self.action_period}; must be at most 10 s")
 
 
 @dc.dataclass
