@@ -233,10 +233,10 @@ def _compare(args) -> int:
     with compare.comparing(out):
         plan = compare.write_jobs(out, jobs)
         print(f"{len(jobs)} jobs in {plan}")
-        return 0 if args.plan else _run_grid(args, jobs, out)
+        return 0 if args.plan else _run_grid(args, jobs, out, stepwise=experiment.style == "stepwise")
 
 
-def _run_grid(args, jobs, out: Path) -> int:
+def _run_grid(args, jobs, out: Path, stepwise: bool = False) -> int:
     """Run a compare's jobs, print each as it ends, then report the finished ones."""
     from drake_curio.runner import compare
 
@@ -259,7 +259,7 @@ def _run_grid(args, jobs, out: Path) -> int:
 
         runs = [load_run(d) for d in finished]
         page = write_report(runs, out / "report")
-        print(_table(summary_table(runs, experiment.style == "stepwise")))
+        print(_table(summary_table(runs, stepwise)))
         print(f"report: {page}" + (f" (over the {len(finished)} finished jobs)" if failed else ""))
     return 0 if not failed else 1
 
