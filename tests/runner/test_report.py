@@ -59,3 +59,9 @@ def test_the_p_value_is_welchs_for_unequal_spreads_and_run_counts():
     student = 2 * student_t.sf(abs(t_pooled), a.size + b.size - 2)
     assert f"{welch:.3f}" != f"{student:.3f}"
     assert row["overall vs lowest (Welch p)"] == f"{welch:.3f}"
+
+
+def test_a_stepwise_summary_gives_every_runs_value_beside_mean_and_spread():
+    runs = [fake_run("ccsa", [], v) for v in (1.0, 3.0, 2.0)]
+    (row,) = summary_table(runs, stepwise=True)
+    assert row["overall"] == "2 ± 1 (1 / 3 / 2)" and row["runs"] == 3 and "reached" not in row
