@@ -43,7 +43,6 @@ elsewhere; otherwise it walks at random.
 from __future__ import annotations
 
 import dataclasses as dc
-import pickle
 from typing import Callable
 
 import numpy as np
@@ -51,6 +50,7 @@ import numpy as np
 from drake_curio.learning.abstraction import AbstractionModule
 from drake_curio.learning.misfa import CuriousDrMisfa, MisfaConfig
 from drake_curio.learning.options import LspiExploration, PolicyChunkAndExplore, TargetOption, biased_initial_reward
+from drake_curio.learning.snapshot import rebuild, snapshot
 
 
 @dc.dataclass(frozen=True)
@@ -209,19 +209,22 @@ class CcsaStepwise:
     reward, x]: the abstracted state, the reward the last step earned and
     the observation; the command is [action]; the prediction is [the
     abstracted state the agent's move counts expect next] (the state itself
-    for a move never tried).  ``last`` is Curious Dr. MISFA's record of the
-    last step, None when no option ended there.
+    for a move never tried).  ``option`` is the option that chose the last
+    action; ``last`` Curious Dr. MISFA's record of the last step, None when
+    no option ended there.
 
-    ``state()`` is the whole agent pickled into one byte array: its IncSFA
-    and ROC modules, options, models and generators hold more parts than a
-    JSON layout would be worth keeping in step with, and a checkpoint must
-    restore every one of them exactly."""
+    ``state()`` is the whole agent as a :func:`~.snapshot.snapshot` (JSON
+    values and arrays, no pickle): its IncSFA and ROC modules, options,
+    models and generators hold more parts than a hand-written layout would
+    be worth keeping in step with, and a checkpoint must restore every one
+    of them exactly."""
 
     def __init__(self, agent: CcsaAgent):
-        self.agent, self.last = agent, None
+        self.agent, self.last, self.option = agent, None, agent.stream
 
     def act(self, s):
         state, x = int(s[0]), np.asarray(s[2:])
+        self.option = self.agent.stream
         a = self.agent.act(state, x)
         seen = self.agent.moves[state, a]
         expected = int(np.argmax(seen)) if seen.sum() > 0 else state
@@ -232,11 +235,10 @@ class CcsaStepwise:
                                        np.asarray(s_observed[2:]), external=float(s_observed[1]))
 
     def state(self) -> tuple[dict, dict[str, np.ndarray]]:
-        blob = pickle.dumps((self.agent, self.last), protocol=pickle.HIGHEST_PROTOCOL)
-        return {"frozen": len(self.agent.misfa.frozen)}, {"ccsa": np.frombuffer(blob, dtype=np.uint8)}
+        return snapshot((self.agent, self.last, self.option))
 
     def restore(self, values: dict, arrays) -> None:
-        agent, last = pickle.loads(np.asarray(arrays["ccsa"], dtype=np.uint8).tobytes())
-        if not isinstance(agent, CcsaAgent):
-            raise ValueError(f"the checkpoint's agent is a {type(agent).__name__}, not a CcsaAgent")
-        self.agent, self.last = agent, last
+        restored = rebuild(values, arrays)
+        if not (isinstance(restored, tuple) and len(restored) == 3 and isinstance(restored[0], CcsaAgent)):
+            raise ValueError("the checkpoint's agent is not a CcsaAgent with its last record and option")
+        self.agent, self.last, self.option = restored

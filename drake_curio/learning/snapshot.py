@@ -8,16 +8,19 @@ JSON for the structure and the scalars, one array per ndarray.
 * None, bool, int, str, float (non-finite ones too), numpy scalars;
 * lists, tuples, dicts (any keys it knows), ndarrays (dtype kept);
 * numpy Generators (their bit generator's state);
-* instances of classes defined in ``drake_curio.learning`` (dataclasses
-  included), attribute by attribute; an object reached twice is stored
-  once and rebuilt as one object (a reuse option and the target option it
-  shares).
+* instances of classes defined at the top level of a ``drake_curio.learning``
+  module (dataclasses included), attribute by attribute; such an object
+  reached twice is stored once and rebuilt as one object (a reuse option
+  and the target option it shares).  Arrays and containers reached twice
+  come back as copies (no learner here shares one).
 
-Anything else (a lambda, an open file, a class from elsewhere) is a
-TypeError naming where it was found, so a learner that grows such an
-attribute fails its checkpoint test instead of writing a checkpoint that
-cannot be read.  :func:`rebuild` creates only classes of
-``drake_curio.learning`` and never runs their ``__init__``.
+Anything else (a lambda, an open file, a class from elsewhere, a subclass
+of int, tuple, list or dict such as a namedtuple) is a TypeError naming
+where it was found, so a learner that grows such an attribute fails its
+checkpoint test instead of writing a checkpoint that cannot be read.
+:func:`rebuild` creates only such classes (the class's own module must be
+the one named) and numpy's bit generators, and never runs an
+``__init__``; values it cannot read are a ValueError.
 """
 
 from __future__ import annotations
@@ -39,9 +42,9 @@ def snapshot(root) -> tuple[dict, dict[str, np.ndarray]]:
     def encode(value, where):
         if isinstance(value, np.generic):
             return {"scalar": value.dtype.str, "value": encode(value.item(), where)}
-        if value is None or isinstance(value, (bool, int, str)):
+        if value is None or type(value) in (bool, int, str):
             return value
-        if isinstance(value, float):
+        if type(value) is float:
             return value if math.isfinite(value) else {"float": repr(value)}
         if isinstance(value, np.ndarray):
             if value.dtype == object:
@@ -49,16 +52,18 @@ def snapshot(root) -> tuple[dict, dict[str, np.ndarray]]:
             key = f"a{len(arrays)}"
             arrays[key] = value
             return {"array": key}
-        if isinstance(value, list):
+        if type(value) is list:
             return [encode(v, f"{where}[{i}]") for i, v in enumerate(value)]
-        if isinstance(value, tuple):
+        if type(value) is tuple:
             return {"tuple": [encode(v, f"{where}[{i}]") for i, v in enumerate(value)]}
-        if isinstance(value, dict):
+        if type(value) is dict:
             return {"dict": [[encode(k, f"{where} key"), encode(v, f"{where}[{k!r}]")] for k, v in value.items()]}
-        if isinstance(value, np.random.Generator):
+        if type(value) is np.random.Generator:
+            if value.bit_generator.state["bit_generator"] not in BIT_GENERATORS:
+                raise TypeError(f"snapshot: {where} draws from a {value.bit_generator.state['bit_generator']}")
             return {"generator": value.bit_generator.state}
         cls = type(value)
-        if not cls.__module__.startswith(PACKAGE) or not hasattr(value, "__dict__"):
+        if not _ours(cls) or not hasattr(value, "__dict__"):
             raise TypeError(f"snapshot: {where} is a {cls.__module__}.{cls.__qualname__}, which a checkpoint cannot hold")
         if id(value) in seen:
             return {"ref": seen[id(value)]}
@@ -73,6 +78,24 @@ def snapshot(root) -> tuple[dict, dict[str, np.ndarray]]:
 def rebuild(values: dict, arrays) -> object:
     """The object graph :func:`snapshot` described; a ValueError when the
     values are not such a description or name a class outside the package."""
+    try:
+        return _rebuild(values, arrays)
+    except ValueError:
+        raise
+    except (KeyError, TypeError, AttributeError, IndexError, ImportError, RecursionError) as error:
+        raise ValueError(f"snapshot: cannot be rebuilt ({type(error).__name__}: {error})") from None
+
+
+BIT_GENERATORS = ("PCG64", "PCG64DXSM", "MT19937", "Philox", "SFC64")
+
+
+def _ours(cls) -> bool:
+    """A class defined at the top level of a module of the package."""
+    module = cls.__module__
+    return (module == PACKAGE or module.startswith(PACKAGE + ".")) and "." not in cls.__qualname__
+
+
+def _rebuild(values: dict, arrays) -> object:
     made: dict[int, object] = {}
 
     def decode(value):
@@ -94,6 +117,8 @@ def rebuild(values: dict, arrays) -> object:
             return {_hashable(decode(k)): decode(v) for k, v in value["dict"]}
         if "generator" in value:
             state = value["generator"]
+            if state.get("bit_generator") not in BIT_GENERATORS:
+                raise ValueError(f"snapshot: unknown bit generator {state.get('bit_generator')!r}")
             generator = np.random.Generator(getattr(np.random, state["bit_generator"])())
             generator.bit_generator.state = state
             return generator
@@ -101,11 +126,11 @@ def rebuild(values: dict, arrays) -> object:
             return made[value["ref"]]
         if "object" in value:
             module, _, name = value["object"].partition(":")
-            if not module.startswith(PACKAGE + ".") and module != PACKAGE:
+            if not (module == PACKAGE or module.startswith(PACKAGE + ".")) or not name.isidentifier():
                 raise ValueError(f"snapshot: class {value['object']} is outside {PACKAGE}")
-            cls = importlib.import_module(module)
-            for part in name.split("."):
-                cls = getattr(cls, part)
+            cls = getattr(importlib.import_module(module), name, None)
+            if not isinstance(cls, type) or cls.__module__ != module or not _ours(cls):
+                raise ValueError(f"snapshot: {value['object']} is not a class defined in {module}")
             instance = object.__new__(cls)
             made[value["id"]] = instance
             instance.__dict__.update({k: decode(v) for k, v in value["attributes"].items()})

@@ -96,11 +96,36 @@ def test_a_rebuilt_agent_goes_on_as_the_original():
 
 
 def test_snapshot_refuses_what_a_checkpoint_cannot_hold():
+    import collections
+
     agent = CcsaAgent(4, 2, lambda: None)
     with pytest.raises(TypeError, match="root.misfa.make_module is a builtins.function"):
         snapshot(agent)
-    with pytest.raises(ValueError, match="outside drake_curio.learning"):
-        rebuild({"root": {"object": "os:system", "id": 0, "attributes": {}}}, {})
+    with pytest.raises(TypeError, match="root.pair is a .*Pair"):
+        agent.misfa.make_module = ModuleFactory(4)
+        agent.pair = collections.namedtuple("Pair", "a b")(1, 2)
+        snapshot(agent)
+
+
+@pytest.mark.parametrize("name, says", [
+    ("os:system", "outside drake_curio.learning"),
+    ("drake_curio.learning.ccsa:pickle._Unpickler", "outside drake_curio.learning"),  # no dotted paths
+    ("drake_curio.learning.snapshot:importlib", "not a class defined in"),
+    ("drake_curio.learning.ccsa:AbstractionModule", "not a class defined in"),  # imported there, defined elsewhere
+    ("drake_curio.learning.nothing:X", "cannot be rebuilt"),
+])
+def test_rebuild_makes_only_classes_defined_in_the_learning_package(name, says):
+    with pytest.raises(ValueError, match=says):
+        rebuild({"root": {"object": name, "id": 0, "attributes": {}}}, {})
+
+
+def test_rebuild_refuses_unknown_generators_and_malformed_values():
+    with pytest.raises(ValueError, match="unknown bit generator 'seed'"):
+        rebuild({"root": {"generator": {"bit_generator": "seed"}}}, {})
+    with pytest.raises(ValueError, match="cannot be rebuilt"):
+        rebuild({"root": {"array": "a9"}}, {})
+    with pytest.raises(ValueError, match="cannot read"):
+        rebuild({"root": {"what": 1}}, {})
 
 
 def test_the_stepwise_agent_reads_its_sensation_and_round_trips():
@@ -118,10 +143,19 @@ def test_the_stepwise_agent_reads_its_sensation_and_round_trips():
         s = s_next
     assert stepwise.agent.external == 1.0 and stepwise.last is None and len(stepwise.agent.misfa.history) == 2
     values, arrays = stepwise.state()
+    assert "pickle" not in json.dumps(values) and all(a.dtype != np.uint8 for a in arrays.values())
     twin = CcsaStepwise(CcsaAgent(SIZE * SIZE, len(MOVES), ModuleFactory(SIZE * SIZE)))
     twin.restore(json.loads(json.dumps(values)), arrays)
-    for _ in range(5):
-        assert np.array_equal(twin.act(s)[0], stepwise.act(s)[0])
+    for k in range(12):  # acting and learning go on alike, Curious Dr. MISFA's iterations included
+        s_next = np.r_[(s[0] + 3) % (SIZE * SIZE), 0.0, rng.normal(size=8)]
+        for agent in (stepwise, twin):
+            m, predicted = agent.act(s)
+            agent.observe(s, m, predicted, s_next)
+        assert np.array_equal(twin.act(s)[0], stepwise.act(s)[0]) and twin.option == stepwise.option
+        s = s_next
+    assert len(twin.agent.misfa.history) == 4 and np.array_equal(twin.agent.misfa.R, stepwise.agent.misfa.R)
+    with pytest.raises(ValueError, match="not a CcsaAgent"):
+        twin.restore(*snapshot((1, 2, 3)))
 
 
 def test_without_curiosity_the_agent_walks_at_random_until_rewarded_then_seeks_the_reward():

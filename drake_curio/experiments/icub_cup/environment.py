@@ -38,8 +38,8 @@ COUNTS = ("topples", "grasp_attempts", "grasps", "drops", "placed")
 
 
 class IcubCupEnvironment:
-    def __init__(self, config: IcubCupConfig = IcubCupConfig(), perception=None):
-        self.world = build_icub_cup(config, perception=perception)
+    def __init__(self, config: IcubCupConfig = IcubCupConfig()):
+        self.world = build_icub_cup(config)
         self.events = [grasp_event(self.world), experimenter_event(self.world)]
         self._grasp = self.events[0]
         diagram = self.world.diagram
@@ -65,13 +65,13 @@ class IcubCupEnvironment:
     def act(self, m) -> None:
         action = int(m[0])
         world, context = self.world, self.world.simulator.get_mutable_context()
-        held, down = world.grasped(), world.cup_tilt() > TOPPLED
+        held, down, was_open = world.grasped(), world.cup_tilt() > TOPPLED, not hand_closed(world, context)
         step(world, action, self.events)
         k = int(round(context.get_time() / world.config.action_period))
         for event in self.events:  # at the step's end (they are no-ops when the next step starts)
             event(context, k)
         now_held = world.grasped()
-        self.counts["grasp_attempts"] += ACTIONS[action] == "Hand-close" and not held
+        self.counts["grasp_attempts"] += ACTIONS[action] == "Hand-close" and was_open and not held
         self.counts["grasps"] += now_held and not held
         self.counts["topples"] += world.cup_tilt() > TOPPLED and not down
         dropped = held and not now_held
@@ -90,14 +90,20 @@ class IcubCupEnvironment:
 
     @state.setter
     def state(self, values: dict) -> None:
+        """Set the world to a state read from one of the same configuration;
+        a ValueError (one line) for values that are not such a state."""
         context = self.world.simulator.get_mutable_context()
-        groups = values["discrete"]
-        if len(groups) != context.num_discrete_state_groups():
-            raise ValueError(f"the world state has {len(groups)} discrete groups, this world "
-                             f"{context.num_discrete_state_groups()}")
-        context.SetTime(float(values["time"]))
-        for i, group in enumerate(groups):
-            context.SetDiscreteState(i, np.asarray(group, dtype=float))
+        groups, time = values["discrete"], float(values["time"])
+        period = self.world.config.action_period
+        if not (np.isfinite(time) and time >= 0 and abs(time / period - round(time / period)) < 1e-9):
+            raise ValueError(f"the world state's time {time!r} is not a whole number of action periods ({period} s)")
+        sizes = [context.get_discrete_state().get_vector(i).size() for i in range(context.num_discrete_state_groups())]
+        arrays = [np.asarray(group, dtype=float) for group in groups]
+        if [a.shape for a in arrays] != [(n,) for n in sizes] or not all(np.isfinite(a).all() for a in arrays):
+            raise ValueError(f"the world state's discrete groups are not {len(sizes)} finite vectors of sizes {sizes}")
+        context.SetTime(time)
+        for i, group in enumerate(arrays):
+            context.SetDiscreteState(i, group)
         held, closed = bool(values["grasped"]), hand_closed(self.world, context)
         set_grasp(self.world, context, held, closed)
         self._grasp.applied = (held, closed)

@@ -11,8 +11,8 @@ Algorithms (``drake-curio run icub-cup --algorithm A --steps N``):
 The world is :class:`~.environment.IcubCupEnvironment` (the external
 reward: the cup dropped at a target node).  A step's log line is the
 action, the hand's node, the cup's tilt, the grasp, the external reward,
-the option running and, where an option ended, Curious Dr. MISFA's
-iteration: the stream, stay/switch, the curiosity reward, the gating, a
+the option that chose the action and, where an option ended (with
+curiosity), Curious Dr. MISFA's iteration: the stream, stay/switch, the curiosity reward, the gating, a
 freeze, the adaptive module's y and xi per sample (Figs. 8b-c), the
 internal reward R_int(s, a) (Fig. 11b), the target options' policies
 (Figs. 9b-c, 12g) and, at a freeze, the frozen module's ROC centres per
@@ -116,9 +116,9 @@ class IcubCup(Experiment):
         record = {"s": int(s[0]), "action": ACTIONS[int(m[0])], "s_next": int(observed[0]),
                   "predicted": int(predicted[0]), "node": list(world.node()),
                   "tilt": round(world.world.cup_tilt(), 6), "grasped": world.world.grasped(),
-                  "reward": float(observed[1]), "option": ccsa.stream, "misfa": None}
+                  "reward": float(observed[1]), "option": agent.option, "misfa": None}
         last = agent.last
-        if last is not None:
+        if last is not None and ccsa.config.curiosity:
             misfa = ccsa.misfa
             R_sa = np.einsum("iaj,ija->ia", misfa.P, misfa.R)
             record["misfa"] = {
@@ -129,6 +129,7 @@ class IcubCup(Experiment):
                 "module_samples": last.get("module_samples"),
                 "internal_reward": np.round(R_sa, 9).tolist(),
                 "epsilon": round(misfa.epsilon, 9),
+                "delta": ccsa.config.misfa.delta,
                 "policies": [target.policy.tolist() for target in ccsa.targets],
             }
             if last["frozen"]:  # the frozen module's ROC centres per abstracted state (Fig. 9a)

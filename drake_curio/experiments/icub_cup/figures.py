@@ -46,7 +46,7 @@ def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
     iterations = [(k, r["misfa"]) for k, r in enumerate(records) if r.get("misfa")]
     trained = [(k, m) for k, m in iterations if m["y"]]
     if trained:
-        delta = MisfaConfig().delta
+        delta = trained[-1][1].get("delta", MisfaConfig().delta)
         figure, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
         modules = []  # per module: module time, y, xi, the module time it froze at (None if not)
         for k, m in trained:

@@ -63,6 +63,32 @@ def test_a_hand_closed_before_the_cup_came_does_not_grasp_it_after_a_restore():
         assert not environment.world.grasped()
 
 
+def test_a_world_state_read_while_the_cup_is_held_goes_on_exactly_in_a_fresh_world():
+    """Read with the weld on and contact filtered: the copy carries the cup
+    to a target node and drops it for the reward, as the world read does."""
+    first = IcubCupEnvironment(FAST)
+    place_cup_in_the_hand(first.world)
+    walk(first, ["Hand-close"])
+    assert first.world.grasped()
+    second = _fresh_copy(first)
+    assert second.world.grasped()
+    for name in ["East"] * 3 + ["South"] + ["Hand-open"]:
+        for environment in (first, second):
+            environment.act(A[name])
+        np.testing.assert_array_equal(first.sense(), second.sense())
+        assert first.state == second.state
+
+
+def test_a_world_state_that_is_not_this_worlds_is_refused_in_one_line():
+    environment = IcubCupEnvironment(FAST)
+    values = environment.state
+    for bad, says in (({**values, "time": float("nan")}, "whole number of action periods"),
+                      ({**values, "time": 0.3}, "whole number of action periods"),
+                      ({**values, "discrete": values["discrete"][:2]}, "finite vectors of sizes")):
+        with pytest.raises(ValueError, match=says):
+            environment.state = bad
+
+
 def test_dropping_the_held_cup_at_a_target_node_earns_the_external_reward():
     environment = IcubCupEnvironment(FAST)
     world = environment.world
