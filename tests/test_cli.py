@@ -248,5 +248,20 @@ def test_bad_options_are_refused_in_one_line(argv, message, capsys, tmp_path, mo
 def test_the_experiments_listing_names_modes_algorithms_and_policies(capsys):
     assert main(["experiments"]) == 0
     out = capsys.readouterr().out
-    assert "modes: dynamic; algorithms: none yet; policies: random-walk" in out
+    assert "modes: dynamic; algorithms: ccsa, no-curiosity; policies: random-walk" in out
     assert "algorithms: random, saggriac, imitation, sgim-actscl; policies: random" in out
+
+
+def test_an_experiment_without_algorithms_is_listed_as_having_none_yet(capsys):
+    from drake_curio import experiments
+    from drake_curio.experiments.base import Experiment
+
+    class Bare(Experiment):
+        name, description, modes, presets, policies = "bare", "no learner yet (test)", ("exact",), (), ("walk",)
+
+    experiments.register(Bare())
+    try:
+        assert main(["experiments"]) == 0
+    finally:
+        experiments.unregister("bare")
+    assert "modes: exact; algorithms: none yet; policies: walk" in capsys.readouterr().out

@@ -31,12 +31,14 @@ context = world.simulator.get_context()
 
 # %% [markdown]
 # ## Walk to the far row, then along it through the cup
-# The first step goes from home to the roadmap's start node. North twice
-# reaches the row beyond the cup; West along it hits the cup, which
-# topples: nothing scripts that, it is the plant's contact.
+# The first step goes from home to the roadmap's start node (its action is
+# not read). The hand closes to a fist -- an open hand passes around the
+# cup (`open_hand_admits_cup`) -- and North twice reaches the row beyond the
+# cup; West along it hits the cup, which topples: nothing scripts that, it
+# is the plant's contact.
 
 # %%
-for action in ["Hand-open", "North", "North"] + ["West"] * 5:
+for action in ["Hand-open", "Hand-close", "North", "North"] + ["West"] * 5:
     step(world, action, events)
     node = world.diagram.GetOutputPort("node").Eval(context)
     y = world.diagram.GetOutputPort("slow_features").Eval(context)[0]
@@ -56,4 +58,4 @@ module = perception.module(perception.GetMyContextFromRoot(context))
 visited = [i for i, node in enumerate(module.roc.nodes) if len(node)]
 print(f"IncSFA has seen {module.sfa.n_samples_seen_} samples and whitens {module.sfa.whitening_dimension_} "
       f"components; ROC nodes visited: {visited}")
-assert module.sfa.n_samples_seen_ == 8 and len(visited) == 0  # one image a step; ROC starts after 200
+assert module.sfa.n_samples_seen_ == 9 and len(visited) == 0  # one image a step; ROC starts after 200

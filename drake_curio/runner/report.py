@@ -274,7 +274,8 @@ def write_report(runs: list[dict], out: Path) -> Path:
     )
     choices = "".join(f"<h2>{chooser}: {field} per 500 executions</h2>{_html_table(rows)}"
                       for field, rows in tables.items() if rows)
+    summary = _html_table(summary_table(runs, stepwise))
     page = (f"<!doctype html><meta charset='utf-8'><title>drake-curio report</title>"
-            f"<h1>{html.escape(experiment.name)}: {len(runs)} runs</h1>{_html_table(summary_table(runs, stepwise))}{choices}{images}")
+            f"<h1>{html.escape(experiment.name)}: {len(runs)} runs</h1>{summary}{choices}{images}")
     write_atomic(out / "report.html", page)
     return out / "report.html"

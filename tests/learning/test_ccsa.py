@@ -146,7 +146,7 @@ def test_the_stepwise_agent_reads_its_sensation_and_round_trips():
     assert "pickle" not in json.dumps(values) and all(a.dtype != np.uint8 for a in arrays.values())
     twin = CcsaStepwise(CcsaAgent(SIZE * SIZE, len(MOVES), ModuleFactory(SIZE * SIZE)))
     twin.restore(json.loads(json.dumps(values)), arrays)
-    for k in range(12):  # acting and learning go on alike, Curious Dr. MISFA's iterations included
+    for _ in range(12):  # acting and learning go on alike, Curious Dr. MISFA's iterations included
         s_next = np.r_[(s[0] + 3) % (SIZE * SIZE), 0.0, rng.normal(size=8)]
         for agent in (stepwise, twin):
             m, predicted = agent.act(s)

@@ -49,7 +49,7 @@ def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
         delta = trained[-1][1].get("delta", MisfaConfig().delta)
         figure, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
         modules = []  # per module: module time, y, xi, the module time it froze at (None if not)
-        for k, m in trained:
+        for _, m in trained:
             n = len(m["y"])
             t = np.arange(m["module_samples"] - n + 1, m["module_samples"] + 1)
             if not modules or t[0] == 1:
@@ -143,7 +143,7 @@ def report_figures(groups: dict[str, list[dict]]) -> list[tuple[str, str, object
     from drake_curio.figures import plt
 
     figure, ax = plt.subplots(figsize=(6, 3))
-    for row, (algorithm, runs) in enumerate(groups.items()):
+    for row, runs in enumerate(groups.values()):
         for run in runs:
             records = run["episodes"]
             first = first_reward(records)
