@@ -72,6 +72,20 @@ class _Option:
     policy: object
     depth: int
 
+    @property
+    def exploration(self) -> LspiExploration:
+        """The option's LSPI-Exploration (a policy-chunk option's exploring part)."""
+        return self.policy.exploration if isinstance(self.policy, PolicyChunkAndExplore) else self.policy
+
+
+def augmented_state(s: int, features, depth: int) -> int:
+    """The state index over s^Phi and the first ``depth`` discretised
+    features (0 / 1; Sec. 5.3's product state space): s 2^depth + the bits."""
+    index = s
+    for bit in features[:depth]:
+        index = index * 2 + bit
+    return index
+
 
 class CcsaAgent:
     """CCSA over ``n_states`` abstracted states and ``n_actions`` actions;
@@ -102,13 +116,6 @@ class CcsaAgent:
             module.step(np.asarray(x, dtype=float), s, False)
             out.append(int(module.output[0] >= 0.0))
         return out
-
-    def augmented(self, s: int, features: list[int], depth: int) -> int:
-        """The state index over s^Phi and the first ``depth`` features."""
-        index = s
-        for bit in features[:depth]:
-            index = index * 2 + bit
-        return index
 
     def novelty(self, x, s: int) -> float:
         """The smallest estimation error of the frozen abstractions for x at s
@@ -142,7 +149,7 @@ class CcsaAgent:
         """The action for abstracted state s and observation x."""
         option = self.options[self.stream]
         features = self.features(x, s)
-        return option.policy.act(self.augmented(s, features, option.depth), self.predictable(x, s))
+        return option.policy.act(augmented_state(s, features, option.depth), self.predictable(x, s))
 
     def observe(self, s: int, x, a: int, s_next: int, x_next, external: float = 0.0) -> dict | None:
         """The step (s, x) --a--> (s_next, x_next) with its ``external``
@@ -153,16 +160,16 @@ class CcsaAgent:
         reward = float(external) + (self.novelty(x_next, s_next) if self.config.curiosity else 0.0)
         self.moves[s, a, s_next] += 1
         for option in self.options:
-            exploration = option.policy.exploration if isinstance(option.policy, PolicyChunkAndExplore) else option.policy
+            exploration = option.exploration
             if exploration.n_states == self.n_states * 2 ** option.depth:
-                exploration.observe(self.augmented(s, before, option.depth), a,
-                                    self.augmented(s_next, after, option.depth), reward)
+                exploration.observe(augmented_state(s, before, option.depth), a,
+                                    augmented_state(s_next, after, option.depth), reward)
         for k, target in enumerate(self.targets):
             module = self.misfa.frozen[k][0]
             module.step(np.asarray(x, dtype=float), s, False)
             y_before = module.output.copy()
             module.step(np.asarray(x_next, dtype=float), s_next, False)
-            target.observe(self.augmented(s, before, k + 1), a, self.augmented(s_next, after, k + 1), y_before,
+            target.observe(augmented_state(s, before, k + 1), a, augmented_state(s_next, after, k + 1), y_before,
                            module.output)
         if self.config.curiosity:
             self._xs.append(np.asarray(x_next, dtype=float))
@@ -175,8 +182,7 @@ class CcsaAgent:
         else:
             record = {"stream": self.stream, "action": self.action, "reward": 0.0, "gated": None, "frozen": False}
         for option in self.options:
-            exploration = option.policy.exploration if isinstance(option.policy, PolicyChunkAndExplore) else option.policy
-            exploration.solve()
+            option.exploration.solve()
         for target in self.targets:
             target.solve()
         if record["frozen"]:
@@ -189,7 +195,7 @@ class CcsaAgent:
         depth = len(self.misfa.frozen)
         target = TargetOption(self.n_states * 2 ** (depth - 1), 2, self.n_actions, self.config.alpha, self.config.gamma)
         for bits in np.ndindex(*(2,) * depth):  # the moves seen so far, every feature state held
-            rows = [self.augmented(s, list(bits), depth) for s in range(self.n_states)]
+            rows = [augmented_state(s, list(bits), depth) for s in range(self.n_states)]
             target.counts[np.ix_(rows, range(self.n_actions), rows)] += self.moves
         self.targets.append(target)
         S = self.n_states * 2 ** depth

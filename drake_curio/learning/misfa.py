@@ -179,11 +179,15 @@ class CuriousDrMisfa:
         eta = self.config.eta
         self.R[previous, stream, action] = (1 - eta) * self.R[previous, stream, action] + eta * reward
         record["reward"] = reward
-        R_sa = np.einsum("iaj,ija->ia", self.P, self.R)  # R(s, a) = sum_j P(j | s, a) R(s, j, a)
-        self.policy, _, _ = lspi_model(self.P, R_sa, self.config.gamma, policy=self.policy)
+        self.policy, _, _ = lspi_model(self.P, self.internal_reward, self.config.gamma, policy=self.policy)
         self.epsilon *= self.config.decay
         self.history.append(record)
         return record
+
+    @property
+    def internal_reward(self) -> np.ndarray:
+        """R_int(s, a) = sum_j P(j | s, a) R_int(s, j, a), what the internal policy maximises (Fig. 11b)."""
+        return np.einsum("iaj,ija->ia", self.P, self.R)
 
     @property
     def windowed_error(self) -> float:

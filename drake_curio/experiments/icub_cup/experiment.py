@@ -120,14 +120,13 @@ class IcubCup(Experiment):
         last = agent.last
         if last is not None and ccsa.config.curiosity:
             misfa = ccsa.misfa
-            R_sa = np.einsum("iaj,ija->ia", misfa.P, misfa.R)
             record["misfa"] = {
                 **{k: last[k] for k in ("stream", "action", "gated", "frozen")},
                 "reward": round(float(last["reward"]), 9),
                 "y": np.round(last.get("outputs", []), 6).tolist(),
                 "xi": np.round(last.get("errors", []), 6).tolist(),
                 "module_samples": last.get("module_samples"),
-                "internal_reward": np.round(R_sa, 9).tolist(),
+                "internal_reward": np.round(misfa.internal_reward, 9).tolist(),
                 "epsilon": round(misfa.epsilon, 9),
                 "delta": ccsa.config.misfa.delta,
                 "policies": [target.policy.tolist() for target in ccsa.targets],
