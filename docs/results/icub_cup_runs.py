@@ -15,15 +15,17 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_curio.experiments.icub_cup.figures import events, first_reward
+from drake_curio.experiments.icub_cup.systems import TOPPLED
+
 CUP_NODE = [7, 3]
 
 
 def summary(directory: Path) -> dict:
     config = json.loads((directory / "config.json").read_text())
     records = [json.loads(line) for line in (directory / "episodes.jsonl").open()]
-    tilt = np.array([r["tilt"] for r in records])
+    happened = events(records)
     grasped = np.array([r["grasped"] for r in records], dtype=bool)
-    down = tilt > np.radians(45.0)
     before = np.r_[False, grasped[:-1]]
     open_before, hand_open = [], True  # the hand starts open
     for r in records:
@@ -35,19 +37,18 @@ def summary(directory: Path) -> dict:
     curious = config["learner"]["algorithm"] == "ccsa"
     iterations = [(k, r["misfa"]) for k, r in enumerate(records) if r["misfa"] and curious]
     trained = [m for _, m in iterations if m["xi"]]
-    rewards = [k + 1 for k, r in enumerate(records) if r["reward"] > 0]
     return {
         "run": directory.name,
         "algorithm": config["learner"]["algorithm"],
         "mca_rate": config["learner"].get("mca_rate", 0.1),
         "seed": config["world"]["seed"],
         "steps": len(records),
-        "topples": int(np.sum(down & ~np.r_[False, down[:-1]])),
+        "topples": int(happened["topples"].sum()),
         "grasps / attempts at the cup": f"{sum(grasped[k] for k in attempts)} / {len(attempts)}",
-        "grasps": int(np.sum(grasped & ~before)),
-        "drops": int(np.sum(~grasped & before)),
-        "external rewards": len(rewards),
-        "first external reward (step)": rewards[0] if rewards else "none",
+        "grasps": int(happened["grasps"].sum()),
+        "drops": int(happened["drops"].sum()),
+        "external rewards": int(happened["external rewards"].sum()),
+        "first external reward (step)": first_reward(records) or "none",
         "MISFA iterations": len(iterations),
         "gated": sum(m["gated"] is not None for _, m in iterations),
         "frozen at step": ", ".join(str(k + 1) for k, m in iterations if m["frozen"]) or "none",
@@ -75,7 +76,7 @@ def follows(records) -> str:
         rows.extend(records[k - n + 1: k + 1])
         if m["frozen"]:
             y = np.array(ys[-500:])
-            down = np.array([q["tilt"] > np.radians(45.0) for q in rows[-500:]], dtype=float)
+            down = np.array([q["tilt"] > TOPPLED for q in rows[-500:]], dtype=float)
             column = np.array([q["node"][0] for q in rows[-500:]], dtype=float)
             row = np.array([q["node"][1] for q in rows[-500:]], dtype=float)
 

@@ -18,25 +18,29 @@ from pathlib import Path
 
 import numpy as np
 
-ARROWS = {"North": (0, 1), "East": (-1, 0), "South": (0, -1), "West": (1, 0)}
-ACTION_NAMES = ("North", "East", "South", "West", "Hand-close", "Hand-open")
+from drake_curio.experiments.icub_cup.systems import ACTIONS, STEPS, TOPPLED
+
+
+def events(records: list[dict]) -> dict[str, np.ndarray]:
+    """Per step of a log, whether the cup toppled (its tilt passed TOPPLED),
+    was grasped, was dropped, and whether the step earned an external reward."""
+    down = np.array([r["tilt"] > TOPPLED for r in records], dtype=bool)
+    grasped = np.array([r["grasped"] for r in records], dtype=bool)
+    was_down, was_grasped = np.r_[False, down[:-1]], np.r_[False, grasped[:-1]]
+    return {"topples": down & ~was_down, "grasps": grasped & ~was_grasped, "drops": ~grasped & was_grasped,
+            "external rewards": np.array([r["reward"] > 0 for r in records], dtype=bool)}
 
 
 def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
-    from drake_curio.figures import plt, save
+    from drake_curio.figures import moving_average, plt, save
     from drake_curio.learning.misfa import MisfaConfig
 
     out = Path(out)
     files = []
     steps = np.arange(1, len(records) + 1)
-    tilt = np.array([r["tilt"] for r in records])
-    grasped = np.array([r["grasped"] for r in records], dtype=bool)
-    reward = np.array([r["reward"] for r in records])
-    down = tilt > np.radians(45.0)
     figure, ax = plt.subplots(figsize=(8, 3))
-    for name, events in (("topples", down & ~np.r_[False, down[:-1]]), ("grasps", grasped & ~np.r_[False, grasped[:-1]]),
-                         ("drops", ~grasped & np.r_[False, grasped[:-1]]), ("external rewards", reward > 0)):
-        ax.plot(steps, np.cumsum(events), label=f"{name} ({int(events.sum())})")
+    for name, happened in events(records).items():
+        ax.plot(steps, np.cumsum(happened), label=f"{name} ({int(happened.sum())})")
     ax.set_xlabel("step")
     ax.set_ylabel("so far")
     ax.set_title(f"{label}: what the hand did to the cup")
@@ -62,9 +66,7 @@ def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
                 current[3] = int(t[-1])
         for index, (t, y, xi, frozen) in enumerate(modules):
             colour = f"C{index % 10}"
-            ema = np.zeros(len(xi))
-            for q, value in enumerate(xi):
-                ema[q] = value if q == 0 else 0.95 * ema[q - 1] + 0.05 * value
+            ema = moving_average(xi, 0.05)
             ax1.plot(t, y, lw=0.6, color=colour)
             ax2.plot(t, xi, lw=0.5, color=colour, alpha=0.6)
             ax2.plot(t, ema, lw=1.2, color=colour, ls="--", label="moving average (0.05)" if index == 0 else None)
@@ -105,6 +107,7 @@ def ccsa_figures(records: list[dict], out: Path, label: str) -> list[Path]:
 def _policy_figure(policies, out, plt, save):
     """Figs. 9b-c / 12g: each target option's policy over (node, feature states)."""
     from drake_curio.experiments.icub_cup.roadmap import load_roadmap
+    from drake_curio.learning.ccsa import augmented_state
 
     spec = load_roadmap().spec
     panels = [(k, bits) for k, policy in enumerate(policies) for bits in np.ndindex(*(2,) * (k + 1))]
@@ -113,12 +116,9 @@ def _policy_figure(policies, out, plt, save):
         policy = np.asarray(policies[k])
         for i in range(spec.columns):
             for j in range(spec.rows):
-                index = i * spec.rows + j
-                for bit in bits:
-                    index = index * 2 + bit
-                name = ACTION_NAMES[int(policy[index])]
-                if name in ARROWS:
-                    di, dj = ARROWS[name]
+                name = ACTIONS[int(policy[augmented_state(i * spec.rows + j, bits, len(bits))])]
+                if name in STEPS:
+                    di, dj = STEPS[name]
                     ax.arrow(i, j, 0.35 * di, 0.35 * dj, head_width=0.15, length_includes_head=True)
                 else:
                     ax.plot(i, j, "o" if name == "Hand-close" else "x", color="tab:red", ms=6, mfc="none")
@@ -154,12 +154,10 @@ def report_figures(groups: dict[str, list[dict]]) -> list[tuple[str, str, object
     figure, axes = plt.subplots(1, 2, figsize=(10, 3.2))
     for row, (algorithm, runs) in enumerate(groups.items()):
         for n, run in enumerate(runs):
-            tilt = np.array([r["tilt"] for r in run["episodes"]])
-            grasped = np.array([r["grasped"] for r in run["episodes"]], dtype=bool)
-            down = tilt > np.radians(45.0)
+            happened = events(run["episodes"])
             label = algorithm if n == 0 else None
-            axes[0].plot(np.cumsum(down & ~np.r_[False, down[:-1]]), color=f"C{row}", lw=0.8, label=label)
-            axes[1].plot(np.cumsum(grasped & ~np.r_[False, grasped[:-1]]), color=f"C{row}", lw=0.8, label=label)
+            axes[0].plot(np.cumsum(happened["topples"]), color=f"C{row}", lw=0.8, label=label)
+            axes[1].plot(np.cumsum(happened["grasps"]), color=f"C{row}", lw=0.8, label=label)
     for ax, what in zip(axes, ("topples", "grasps")):
         ax.set_xlabel("step")
         ax.set_ylabel(f"{what} so far")

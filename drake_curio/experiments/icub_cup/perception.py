@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.atomic import write_atomic
-from drake_curio.experiments.icub_cup.systems import ACTIONS
+from drake_curio.experiments.icub_cup.systems import ACTIONS, TOPPLED
 from drake_curio.experiments.icub_cup.world import (
     IcubCupConfig, build_icub_cup, experimenter_event, grasp_event, step)
 from drake_curio.learning.misfa import MisfaConfig
@@ -40,7 +40,6 @@ from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
 
 STEPS_FILE = "steps.jsonl"
 REPLAY_STEPS = 300
-TOPPLED = np.radians(45.0)
 DELTA = MisfaConfig().delta
 """The threshold drawn in Fig. 8c: Curious Dr. MISFA's delta, against the error per ROC node."""
 
@@ -151,7 +150,7 @@ def _summarise(records, world, seconds) -> PerceptionSummary:
 
 
 def _figures(records, images, module, config, spec, out: Path) -> list[Path]:
-    from drake_curio.figures import plt, save
+    from drake_curio.figures import moving_average, plt, save
 
     steps = np.array([r["step"] for r in records])
     y = np.array([r["y"] for r in records])
@@ -177,9 +176,7 @@ def _figures(records, images, module, config, spec, out: Path) -> list[Path]:
     ax1.set_ylabel("y")
     ax1.legend(fontsize=8)
     ax1.set_title("(b) IncSFA output over time")
-    ema = np.zeros_like(xi)
-    for k, value in enumerate(xi):
-        ema[k] = value if k == 0 else 0.95 * ema[k - 1] + 0.05 * value
+    ema = moving_average(xi, 0.05)
     ax2.plot(steps, xi, lw=0.6, label="estimation error xi per ROC node")
     ax2.plot(steps, ema, lw=1.2, label="moving average (0.05)")
     ax2.axhline(DELTA, color="k", ls="--", lw=0.8, label=f"delta = {DELTA}")

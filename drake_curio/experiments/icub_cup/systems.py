@@ -105,6 +105,11 @@ class RoadmapController(LeafSystem):
         output.SetFromVector([context.get_discrete_state_vector().value()[2]])
 
 
+TOPPLED = float(np.radians(45.0))
+"""The tilt (rad) past which the cup counts as toppled: for the
+experimenter, the world's counts and every measure of a run."""
+
+
 def tilt(X_WC: RigidTransform) -> float:
     """Angle (rad) between the cup's axis and the vertical."""
     return float(np.arccos(np.clip(X_WC.rotation().matrix()[2, 2], -1.0, 1.0)))
@@ -119,7 +124,7 @@ class Experimenter(LeafSystem):
     default_rng((seed, restorations)) so that a run's delays repeat."""
 
     def __init__(self, cup_body: int, hand_body: int, place, seed: int = 0, delay=(2.0, 6.0),
-                 topple_tilt: float = np.radians(45.0), displaced: float = 0.10, hand_clearance: float = 0.12,
+                 topple_tilt: float = TOPPLED, displaced: float = 0.10, hand_clearance: float = 0.12,
                  period: float = 0.1):
         super().__init__()
         if not 0 <= delay[0] <= delay[1]:
