@@ -1,69 +1,56 @@
-"""Intelligent Adaptive Curiosity's measures (seed 004 chapter 2): the split
-criterion C2 of a region's exemplars and the learning progress of a
-region's error list.  The agent that uses them comes with the playroom
-experiment.
+"""Intelligent Adaptive Curiosity (seed 004 chapter 2), with the agent
+interface of its Sec. 3.3: ``act(s) -> (m, s_predicted)`` and
+``observe(s, m, s_predicted, s_observed)``.
 
 * Exemplars are (SM(t), S(t + 1)): the sensation and the command joined,
   and the sensation that followed (Sec. 2.2.2).
-* C2 (Sec. 2.2.4): a region's exemplars are cut at dimension j and value
-  v_j of SM(t), those below v_j to one child and the others to the second,
-  so that |G1| sigma(S'(G1)) + |G2| sigma(S'(G2)) is least, where sigma(S)
-  = sum_(v in S) ||v - mean(S)||^2 / |S| is the variance of a set of
-  vectors; the quantity is therefore the children's total squared
-  deviation of S(t + 1) (:func:`split_cost`).  "The rule ... has no simple
-  analytic solution, so a random sample of potential splits has to be
-  generated": :func:`best_cut` draws ``samples`` (dimension, value) pairs,
-  the value between two observed values of that dimension so that no child
-  is empty (the source does not say how it drew them).
+* Regions (Sec. 2.2.3) are the leaves of a k-d tree over SM(t):
+  :class:`~drake_curio.learning.interest.RegionTree` with IAC's split rule
+  ``prediction-variance``.  C1: a region splits when it holds more than T
+  exemplars (``max_exemplars``, 250 as in the source's Fig. 3.9).  C2: the
+  cut minimising |G1| sigma(S(t + 1) of G1) + |G2| sigma(S(t + 1) of G2)
+  among ``cut_samples`` random cuts (Sec. 2.2.4;
+  :func:`~drake_curio.learning.interest.split_cost`).  The children take
+  their parent's exemplars, each to its side, and its whole error list.
+* One expert per region (Sec. 2.2.3, 3.2.1): a k-nearest-neighbours
+  regression (scikit-learn's KNeighborsRegressor, ``k`` neighbours; "a small
+  number, or even k = 1") of S(t + 1) from SM(t) over the region's
+  exemplars, fitted again when they change.
+* The prediction error of a step (Sec. 2.2.5): e(t) = ||S(t + 1) -
+  S^(t + 1)||^2, added to the list of the region the exemplar falls in.
 * Learning progress (Sec. 2.2.5): L(t + 1) = <e(t + 1 - tau)> - <e(t + 1)>,
   where <e(t)> is the mean of the theta + 1 errors e(t - theta) .. e(t) of
   the region's own list (its own time, not the global one).  The source
   gives neither tau nor theta; with fewer than tau + theta + 1 errors the
   progress is 0 here (it does not say).
+* Action selection (Sec. 2.2.6): ``candidates`` motor vectors M~ drawn
+  uniformly in the motor bounds (the source's ``all_actions`` callback of
+  the environment, Sec. 3.3.2); the one whose region of (S(t), M~) has the
+  highest learning progress is taken, except with probability
+  ``epsilon`` (the source's exploration factor, 0.1) a random one.
+
+``selection`` names the rule (the baselines are not in seed 004; they are
+the comparison of Oudeyer et al. 2007, the source's ref. [3]):
+
+``progress``   IAC: the highest learning progress L;
+``random``     a uniformly random motor vector at every step;
+``max-error``  the highest expected error <e(t + 1)> of the region;
+``min-error``  the lowest expected error.
+
+The three region-based rules take a random candidate with probability
+``epsilon``.  Among candidates of equal value the first drawn is taken
+(they are drawn at random, so this is a uniform choice among them).
 """
 
 from __future__ import annotations
 
+import dataclasses as dc
+
 import numpy as np
 
+from drake_curio.learning.interest import Region, RegionTree
 
-def split_cost(targets_left: np.ndarray, targets_right: np.ndarray) -> float:
-    """|G1| sigma(G1) + |G2| sigma(G2) of C2 (module docstring) for the
-    S(t + 1) rows on either side of a cut."""
-    cost = 0.0
-    for targets in (targets_left, targets_right):
-        targets = np.atleast_2d(np.asarray(targets, dtype=float))
-        if len(targets):
-            cost += float(np.sum((targets - targets.mean(axis=0)) ** 2))  # |G| sigma(G)
-    return cost
-
-
-def best_cut(sm: np.ndarray, targets: np.ndarray, rng: np.random.Generator, samples: int = 100):
-    """The (dimension, value, cost) of least :func:`split_cost` among
-    ``samples`` random cuts of the exemplars (SM rows ``sm``, S(t + 1) rows
-    ``targets``); exemplars with SM_j < value go left.  None when no cut
-    leaves both children non-empty (every SM the same)."""
-    sm, targets = np.atleast_2d(np.asarray(sm, dtype=float)), np.atleast_2d(np.asarray(targets, dtype=float))
-    if len(sm) != len(targets) or len(sm) < 2:
-        raise ValueError(f"best_cut: need as many SM rows as targets, at least 2; got {len(sm)} and {len(targets)}")
-    if samples < 1:
-        raise ValueError(f"best_cut: samples={samples}; need at least 1")
-    varying = [j for j in range(sm.shape[1]) if np.ptp(sm[:, j]) > 0]
-    if not varying:
-        return None
-    best = None
-    for _ in range(samples):
-        j = int(varying[rng.integers(len(varying))])
-        values = np.unique(sm[:, j])
-        k = int(rng.integers(len(values) - 1))
-        value = float(rng.uniform(values[k], values[k + 1]))  # between two observed values: no child is empty
-        if not values[k] < value:
-            value = float(values[k + 1])
-        below = sm[:, j] < value
-        cost = split_cost(targets[below], targets[~below])
-        if best is None or cost < best[2]:
-            best = (j, value, cost)
-    return best
+SELECTIONS = ("progress", "random", "max-error", "min-error")
 
 
 def learning_progress(errors, tau: int, theta: int) -> float:
@@ -71,9 +58,199 @@ def learning_progress(errors, tau: int, theta: int) -> float:
     each mean over theta + 1 errors (module docstring)."""
     if tau < 1 or theta < 0:
         raise ValueError(f"learning_progress: need tau >= 1 and theta >= 0, got {tau} and {theta}")
-    errors = np.asarray(errors, dtype=float)
     if len(errors) < tau + theta + 1:
         return 0.0
-    recent = errors[len(errors) - theta - 1:]
-    earlier = errors[len(errors) - tau - theta - 1: len(errors) - tau]
-    return float(earlier.mean() - recent.mean())
+    window = np.asarray(errors[len(errors) - tau - theta - 1:], dtype=float)
+    return float(window[: theta + 1].mean() - window[tau:].mean())
+
+
+def expected_error(errors, theta: int) -> float:
+    """<e(t + 1)>: the mean of a region's theta + 1 latest errors (0 for none)."""
+    recent = errors[max(len(errors) - theta - 1, 0):]
+    return float(np.mean(recent)) if len(recent) else 0.0
+
+
+@dc.dataclass(frozen=True)
+class IacConfig:
+    """The agent's parameters (module docstring); ``tau`` and ``theta`` are
+    not given in the source."""
+
+    selection: str = "progress"
+    max_exemplars: int = 250
+    k: int = 3
+    cut_samples: int = 100
+    tau: int = 15
+    theta: int = 25
+    candidates: int = 100
+    epsilon: float = 0.1
+
+    def __post_init__(self):
+        if self.selection not in SELECTIONS:
+            raise ValueError(f"IacConfig.selection={self.selection!r}; allowed: {', '.join(SELECTIONS)}")
+        for name, least in (("max_exemplars", 4), ("k", 1), ("cut_samples", 1), ("tau", 1), ("theta", 0),
+                            ("candidates", 1)):
+            if not isinstance(getattr(self, name), int) or getattr(self, name) < least:
+                raise ValueError(f"IacConfig.{name}={getattr(self, name)!r}; must be an integer >= {least}")
+        if not 0 <= self.epsilon <= 1:
+            raise ValueError(f"IacConfig.epsilon={self.epsilon}; must be in [0, 1]")
+
+
+class IacAgent:
+    """IAC over sensations in [s_lower, s_upper] and motor vectors in
+    [m_lower, m_upper] (the bounds of the tree's root box; the candidate
+    motor vectors are drawn in the motor bounds)."""
+
+    def __init__(self, config: IacConfig, s_lower, s_upper, m_lower, m_upper, seed=0):
+        self.config = config
+        s_lower, s_upper = np.asarray(s_lower, dtype=float), np.asarray(s_upper, dtype=float)
+        self.m_lower, self.m_upper = np.asarray(m_lower, dtype=float), np.asarray(m_upper, dtype=float)
+        if s_lower.shape != s_upper.shape or self.m_lower.shape != self.m_upper.shape or s_lower.ndim != 1:
+            raise ValueError(f"IacAgent: sensory bounds {s_lower.shape}, {s_upper.shape} and motor bounds "
+                             f"{self.m_lower.shape}, {self.m_upper.shape} must be vectors of pairwise equal shape")
+        self.s_dim, self.m_dim = s_lower.size, self.m_lower.size
+        self.rng = np.random.default_rng(seed)
+        self.tree = RegionTree(self.s_dim + self.m_dim, max_entries=config.max_exemplars, window=2,
+                               split_rule="prediction-variance", lower=np.r_[s_lower, self.m_lower],
+                               upper=np.r_[s_upper, self.m_upper], min_width=0.0,
+                               cut_samples=config.cut_samples, rng=self.rng)
+        self.steps = 0
+        self._experts: dict[int, tuple] = {}
+        """id(region) -> (the entries it was fitted on, the fitted regressor)."""
+
+    # -- the measures of a region -----------------------------------------------------
+    def progress(self, region: Region) -> float:
+        return learning_progress(region.errors, self.config.tau, self.config.theta)
+
+    def value(self, region: Region) -> float:
+        """What ``selection`` maximises in a region (module docstring)."""
+        if self.config.selection == "progress":
+            return self.progress(region)
+        error = expected_error(region.errors, self.config.theta)
+        return error if self.config.selection == "max-error" else -error
+
+    # -- prediction ---------------------------------------------------------------------
+    def _expert(self, region: Region):
+        cached = self._experts.get(id(region))
+        if cached is not None and cached[0] is region.entries:
+            return cached[1]
+        from sklearn import config_context
+        from sklearn.neighbors import KNeighborsRegressor
+
+        sm = np.array([e[0] for e in region.entries])
+        following = np.array([e[1] for e in region.entries])
+        with config_context(assume_finite=True, skip_parameter_validation=True):
+            expert = KNeighborsRegressor(n_neighbors=min(self.config.k, len(sm)), algorithm="brute")
+            expert.fit(sm, following)
+        self._experts[id(region)] = (region.entries, expert)
+        return expert
+
+    def predict(self, sm) -> np.ndarray:
+        """S^(t + 1) for each row of ``sm`` (SM(t) rows), one k-NN query per
+        region for all its rows; a region without exemplars (only the root,
+        before the first step) predicts no change of the sensation."""
+        from sklearn import config_context
+
+        sm = np.atleast_2d(np.asarray(sm, dtype=float))
+        out = np.array(sm[:, : self.s_dim])
+        leaves = self.tree.leaves()
+        indices = self.tree.leaf_indices(sm)
+        with config_context(assume_finite=True, skip_parameter_validation=True):
+            for index in np.unique(indices):
+                region = leaves[index]
+                if region.entries:
+                    rows = indices == index
+                    out[rows] = self._expert(region).predict(sm[rows])
+        return out
+
+    # -- the agent interface (seed 004 Sec. 3.3.1) -------------------------------------------
+    def choose(self, s) -> np.ndarray:
+        """M(t) for sensation ``s`` (module docstring); draws from the agent's generator."""
+        config = self.config
+        candidates = self.rng.uniform(self.m_lower, self.m_upper, size=(config.candidates, self.m_dim))
+        if config.selection == "random" or self.rng.random() < config.epsilon:
+            return candidates[0]
+        leaves = self.tree.leaves()
+        indices = self.tree.leaf_indices(np.hstack([np.broadcast_to(s, (len(candidates), self.s_dim)), candidates]))
+        values = {index: self.value(leaves[index]) for index in np.unique(indices)}
+        return candidates[int(np.argmax([values[index] for index in indices]))]
+
+    def act(self, s) -> tuple[np.ndarray, np.ndarray]:
+        s = np.asarray(s, dtype=float)
+        if s.shape != (self.s_dim,):
+            raise ValueError(f"IacAgent.act: sensation of shape {s.shape}; expected ({self.s_dim},)")
+        m = self.choose(s)
+        return m, self.predict(np.r_[s, m])[0]
+
+    def observe(self, s, m, s_predicted, s_observed) -> None:
+        """Seed 004 Sec. 2.2: the error e(t) joins the list of the region of
+        SM(t), then the exemplar joins the region (which may split: both
+        children inherit the list, this error included)."""
+        sm = np.r_[np.asarray(s, dtype=float), np.asarray(m, dtype=float)]
+        s_observed = np.asarray(s_observed, dtype=float)
+        error = float(np.sum((s_observed - np.asarray(s_predicted, dtype=float)) ** 2))
+        region = self.tree.leaf(sm)
+        region.errors = region.errors + (error,)
+        sm.flags.writeable = s_observed.flags.writeable = False
+        self.tree.insert((sm, s_observed.copy()))
+        if region.children is not None:
+            self._experts.pop(id(region), None)
+        self.steps += 1
+
+    # -- checkpoints --------------------------------------------------------------------------
+    def state(self) -> tuple[dict, dict[str, np.ndarray]]:
+        """The tree (splits in pre-order, each leaf's exemplars and errors as
+        arrays), the generator and the step count; the experts are refitted
+        from the exemplars."""
+        arrays: dict[str, np.ndarray] = {}
+
+        def encode(region: Region):
+            if region.children is not None:
+                return {"split": [int(region.split[0]), float(region.split[1])],
+                        "children": [encode(child) for child in region.children]}
+            i = len(arrays) // 3
+            n, width = len(region.entries), self.s_dim + self.m_dim
+            arrays[f"leaf{i}_sm"] = np.array([e[0] for e in region.entries]).reshape(n, width)
+            arrays[f"leaf{i}_next"] = np.array([e[1] for e in region.entries]).reshape(n, self.s_dim)
+            arrays[f"leaf{i}_errors"] = np.asarray(region.errors, dtype=float)
+            return {"leaf": i}
+
+        values = {"config": dc.asdict(self.config), "steps": self.steps, "rng": self.rng.bit_generator.state,
+                  "tree": encode(self.tree.root)}
+        return values, arrays
+
+    def restore(self, values: dict, arrays) -> None:
+        """Set the agent to a :meth:`state` of an agent of the same
+        configuration and bounds; a ValueError for anything else."""
+        if values.get("config") != dc.asdict(self.config):
+            raise ValueError(f"the checkpoint's IAC configuration {values.get('config')} is not this agent's")
+        width = self.s_dim + self.m_dim
+
+        def decode(node, lower, upper) -> Region:
+            region = Region(lower, upper)
+            if "split" in node:
+                axis, value = int(node["split"][0]), float(node["split"][1])
+                if not (0 <= axis < width and lower[axis] <= value <= upper[axis]):
+                    raise ValueError(f"the checkpoint's split {node['split']} is outside its region")
+                upper_left, lower_right = upper.copy(), lower.copy()
+                upper_left[axis] = lower_right[axis] = value
+                region.split = (axis, value)
+                region.children = (decode(node["children"][0], lower, upper_left),
+                                   decode(node["children"][1], lower_right, upper))
+                return region
+            i = int(node["leaf"])
+            sm, following = np.asarray(arrays[f"leaf{i}_sm"], float), np.asarray(arrays[f"leaf{i}_next"], float)
+            errors = np.asarray(arrays[f"leaf{i}_errors"], dtype=float)
+            if sm.shape != (len(sm), width) or following.shape != (len(sm), self.s_dim) or errors.ndim != 1:
+                raise ValueError(f"the checkpoint's leaf {i} holds arrays of shapes {sm.shape}, {following.shape}, "
+                                 f"{errors.shape}; expected (n, {width}), (n, {self.s_dim}), (m,)")
+            sm.flags.writeable = following.flags.writeable = False
+            region.entries = tuple(zip(sm, following))
+            region.errors = tuple(errors.tolist())
+            return region
+
+        root = self.tree.root
+        self.tree.root = decode(values["tree"], root.lower.copy(), root.upper.copy())
+        self.tree._drop_caches()
+        self.rng.bit_generator.state = values["rng"]
+        self.steps = int(values["steps"])
+        self._experts = {}

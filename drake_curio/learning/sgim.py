@@ -364,8 +364,8 @@ class Learner:
         """A goal in ``region`` (step 4), never on its upper bounds: a goal on
         a cut belongs to the region above it (:meth:`RegionTree.leaf`)."""
         inside = np.nextafter(region.upper, region.lower)
-        if region.goals and self.rng.random() < self.config.p_lowest:
-            lowest = min(region.goals, key=lambda entry: entry[2])[0]
+        if region.entries and self.rng.random() < self.config.p_lowest:
+            lowest = min(region.entries, key=lambda entry: entry[2])[0]
             return np.clip(lowest + self.rng.normal(0, 0.05, size=lowest.size), region.lower, inside)
         return np.minimum(self.rng.uniform(region.lower, region.upper), inside)
 
@@ -446,7 +446,7 @@ class Learner:
         """Per task space and strategy: the regions' bounds and interest."""
         return {
             space: [
-                {"lower": r.lower.tolist(), "upper": r.upper.tolist(), "goals": len(r.goals),
+                {"lower": r.lower.tolist(), "upper": r.upper.tolist(), "goals": len(r.entries),
                  **{s: r.interest(s, self.config.window, self.config.cost(s)) for s in self.config.strategies}}
                 for r in tree.leaves()
             ]

@@ -226,7 +226,7 @@ def interest_figure(runs, algorithm, space):
         collection = PatchCollection(patches, cmap="viridis", edgecolor="0.3", linewidth=0.4)
         collection.set_array(interests)
         ax.add_collection(collection)
-        goals = np.array([g for r in leaves for g, s, _ in r.goals if s == strategy]).reshape(-1, 2)
+        goals = np.array([g for r in leaves for g, s, _ in r.entries if s == strategy]).reshape(-1, 2)
         ax.plot(goals[:, 0], goals[:, 1], ".", ms=1.5, color="white", alpha=0.6)
         figure.colorbar(collection, ax=ax, label="competence progress")
         ax.set_xlim(0, 1)

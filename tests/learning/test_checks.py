@@ -84,11 +84,11 @@ def test_policy_space_and_parameter_checks():
 
 
 def test_region_tree_checks():
-    RegionTree(2, max_goals=4, window=2)
-    with pytest.raises(ValueError, match=re.escape("RegionTree: need max_goals >= 4 and window >= 2, got 3, 2")):
-        RegionTree(2, max_goals=3, window=2)
-    with pytest.raises(ValueError, match=re.escape("RegionTree: need max_goals >= 4 and window >= 2, got 4, 1")):
-        RegionTree(2, max_goals=4, window=1)
+    RegionTree(2, max_entries=4, window=2)
+    with pytest.raises(ValueError, match=re.escape("RegionTree: need max_entries >= 4 and window >= 2, got 3, 2")):
+        RegionTree(2, max_entries=3, window=2)
+    with pytest.raises(ValueError, match=re.escape("RegionTree: need max_entries >= 4 and window >= 2, got 4, 1")):
+        RegionTree(2, max_entries=4, window=1)
 
 
 def test_preset_and_registry_checks():

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from drake_curio.learning.iac import best_cut, learning_progress, split_cost
+from drake_curio.learning.iac import IacAgent, IacConfig, learning_progress
+from drake_curio.learning.interest import RegionTree, random_cuts, split_cost
 
 
 def test_split_cost_is_the_childrens_total_squared_deviation():
@@ -11,6 +12,14 @@ def test_split_cost_is_the_childrens_total_squared_deviation():
     # |G1| sigma(G1) = 2 * 1 = 2; |G2| sigma(G2) = 3 * ((1 - 2)^2 * 2 + 2^2) / 3 = 6
     assert split_cost(left, right) == pytest.approx(8.0)
     assert split_cost(np.zeros((0, 2)), np.array([[1.0, 1.0], [3.0, 1.0]])) == pytest.approx(2.0)
+
+
+def _variance_tree(points, targets, samples, seed=1, max_entries=None):
+    tree = RegionTree(points.shape[1], max_entries=max_entries or len(points) - 1, split_rule="prediction-variance",
+                      min_width=0.0, cut_samples=samples, rng=np.random.default_rng(seed))
+    for point, target in zip(points, targets):
+        tree.insert((point, target))
+    return tree
 
 
 def test_the_variance_minimising_cut_is_found():
@@ -23,9 +32,12 @@ def test_the_variance_minimising_cut_is_found():
     for n, exact in ((20, True), (300, False)):
         sm = rng.uniform(size=(n, 4))
         targets = np.where(sm[:, [2]] < 0.3, 0.0, 5.0) + 0.05 * rng.normal(size=(n, 2))
-        j, value, cost = best_cut(sm, targets, np.random.default_rng(1), samples=400)
+        tree = _variance_tree(sm, targets, samples=400)
+        j, value = tree.root.split
         assert j == 2
-        assert cost == pytest.approx(split_cost(targets[sm[:, 2] < value], targets[sm[:, 2] >= value]))
+        left, right = tree.root.children
+        assert len(left.entries) == np.sum(sm[:, 2] < value) and len(right.entries) == n - len(left.entries)
+        cost = split_cost([e[1] for e in left.entries], [e[1] for e in right.entries])
         assert cost < 0.05 * split_cost(targets, np.zeros((0, 2)))
         if exact:
             below, above = sm[sm[:, 2] < 0.3, 2].max(), sm[sm[:, 2] >= 0.3, 2].min()
@@ -34,13 +46,29 @@ def test_the_variance_minimising_cut_is_found():
             assert abs(value - 0.3) < 0.03
 
 
-def test_every_cut_leaves_both_children_non_empty_and_constant_inputs_give_none():
-    sm = np.array([[0.0, 1.0], [0.0, 2.0]])
-    j, value, _ = best_cut(sm, np.array([[0.0], [1.0]]), np.random.default_rng(0), samples=50)
-    assert j == 1 and 1.0 < value <= 2.0
-    assert best_cut(np.ones((5, 3)), np.zeros((5, 1)), np.random.default_rng(0)) is None
-    with pytest.raises(ValueError, match="as many SM rows as targets"):
-        best_cut(np.ones((5, 3)), np.zeros((4, 1)), np.random.default_rng(0))
+def test_random_cuts_leave_both_sides_non_empty_and_constant_points_give_none():
+    points = np.array([[0.0, 1.0], [0.0, 2.0], [0.0, 2.0]])
+    cuts = random_cuts(points, np.random.default_rng(0), 50)
+    assert all(axis == 1 and 1.0 < value <= 2.0 for axis, value in cuts)
+    assert random_cuts(np.ones((5, 3)), np.random.default_rng(0), 10) is None
+    tree = _variance_tree(np.ones((6, 2)), np.arange(6.0)[:, None], samples=10, max_entries=5)
+    assert tree.root.children is None  # nothing to cut: the region stays whole
+    with pytest.raises(ValueError, match="cut_samples=5 needs"):
+        RegionTree(2, cut_samples=5)
+
+
+def test_children_inherit_the_parents_whole_error_list_and_their_side_of_its_exemplars():
+    rng = np.random.default_rng(3)
+    tree = RegionTree(1, max_entries=10, split_rule="prediction-variance", min_width=0.0, cut_samples=20, rng=rng)
+    tree.root.errors = (3.0, 2.0, 1.0)
+    points = np.linspace(0.05, 0.95, 11)[:, None]
+    for point in points:
+        tree.insert((point, np.array([float(point[0] > 0.5)])))
+    left, right = tree.root.children
+    assert left.errors == right.errors == (3.0, 2.0, 1.0) and tree.root.errors == ()
+    assert all(e[0][0] < tree.root.split[1] <= f[0][0] for e in left.entries for f in right.entries)
+    assert 0.5 < tree.root.split[1] <= 0.59  # between the last 0 and the first 1
+    np.testing.assert_array_equal(tree.leaf_indices(points), [tree.leaves().index(tree.leaf(p)) for p in points])
 
 
 def test_learning_progress_of_a_falling_error_is_its_fall_over_tau():
@@ -58,3 +86,73 @@ def test_learning_progress_of_a_falling_error_is_its_fall_over_tau():
 def test_bad_windows_are_refused():
     with pytest.raises(ValueError, match="tau >= 1"):
         learning_progress([1.0] * 5, tau=0, theta=1)
+
+
+def _bands_world(agent, steps, seed=0):
+    """S = (d), M = (f) in [0, 1]: f < 1/3 gives a random d (unlearnable),
+    f in [1/3, 2/3) a constant d (learnt at once), f >= 2/3 d = f^2 (learnt
+    from exemplars).  Returns the band of each step's f."""
+    rng = np.random.default_rng(seed)
+    s, bands = np.array([0.5]), []
+    for _ in range(steps):
+        m, predicted = agent.act(s)
+        band = min(int(m[0] * 3), 2)
+        observed = np.array([rng.uniform(), 0.5, m[0] ** 2][band])[None]
+        agent.observe(s, m, predicted, observed)
+        bands.append(band)
+        s = observed
+    return np.array(bands)
+
+
+def _agent(selection="progress", seed=0, **changes):
+    config = IacConfig(selection=selection, max_exemplars=60, tau=10, theta=10, **changes)
+    return IacAgent(config, [0.0], [1.0], [0.0], [1.0], seed=seed)
+
+
+def test_the_selection_rules_seek_what_they_maximise():
+    """Shares of the three bands over the last 600 of 1500 steps: maximising
+    the expected error stays with the random band, minimising it with one
+    of the predictable ones, random choice spreads evenly, IAC leaves the
+    random band (and, in these runs, goes from d = f^2 to the constant)."""
+    shares = {}
+    for selection in ("progress", "random", "max-error", "min-error"):
+        bands = _bands_world(_agent(selection), 1500)[-600:]
+        shares[selection] = np.bincount(bands, minlength=3) / len(bands)
+    assert shares["max-error"][0] > 0.8
+    assert shares["min-error"][0] < 0.1
+    assert np.all(np.abs(shares["random"] - 1 / 3) < 0.06)
+    assert shares["progress"][0] < 0.15
+
+
+def test_a_seed_fixes_the_run_and_act_changes_nothing():
+    a, b = _agent(seed=4), _agent(seed=4)
+    np.testing.assert_array_equal(_bands_world(a, 300), _bands_world(b, 300))
+    values = a.state()
+    s = np.array([0.3])
+    m1, p1 = a.act(s)
+    a.restore(*values)
+    m2, p2 = a.act(s)
+    np.testing.assert_array_equal(m1, m2)
+    np.testing.assert_array_equal(p1, p2)
+    assert len(a.tree.leaves()) > 1
+
+
+def test_a_restored_agent_goes_on_as_the_original():
+    original = _agent(seed=2)
+    _bands_world(original, 400, seed=1)
+    values, arrays = original.state()
+    twin = _agent(seed=99)
+    twin.restore(values, {k: v.copy() for k, v in arrays.items()})
+    assert [len(r.entries) for r in twin.tree.leaves()] == [len(r.entries) for r in original.tree.leaves()]
+    np.testing.assert_array_equal(_bands_world(twin, 300, seed=5), _bands_world(original, 300, seed=5))
+    with pytest.raises(ValueError, match="IAC configuration"):
+        _agent(k=1).restore(values, arrays)
+
+
+def test_the_prediction_is_the_regions_k_nearest_exemplars_mean():
+    agent = _agent(k=2)
+    for f, d in ((0.1, 0.0), (0.2, 1.0), (0.9, 5.0)):
+        agent.observe(np.array([0.5]), np.array([f]), np.array([0.0]), np.array([d]))
+    np.testing.assert_allclose(agent.predict([[0.5, 0.12], [0.5, 0.95]]), [[0.5], [3.0]])
+    # the error e = ||S(t+1) - S^(t+1)||^2 joined the region's list
+    assert agent.tree.root.errors == (0.0, 1.0, 25.0)

@@ -22,7 +22,7 @@ def test_progress_compares_the_older_and_the_newer_half_of_the_window():
 
 def test_regions_split_where_progress_differs():
     rng = np.random.default_rng(0)
-    tree = RegionTree(2, max_goals=40, window=20)
+    tree = RegionTree(2, max_entries=40, window=20)
     for k in range(41):
         goal = rng.uniform(size=2)
         # progress on the left half (competence rises with time), none on the right
@@ -33,24 +33,24 @@ def test_regions_split_where_progress_differs():
     left, right = sorted(leaves, key=lambda r: r.lower[0])
     assert left.interest("autonomous", 20) > right.interest("autonomous", 20)
     again = RegionTree.from_json(tree.to_json())
-    assert [len(r.goals) for r in again.leaves()] == [len(r.goals) for r in tree.leaves()]
-    with pytest.raises(ValueError, match="max_goals"):
-        RegionTree(2, max_goals=2)
+    assert [len(r.entries) for r in again.leaves()] == [len(r.entries) for r in tree.leaves()]
+    with pytest.raises(ValueError, match="max_entries"):
+        RegionTree(2, max_entries=2)
 
 
 def test_a_copied_tree_shares_goals_yet_grows_apart():
     import copy
 
     rng = np.random.default_rng(4)
-    tree = RegionTree(2, max_goals=8, window=4)
+    tree = RegionTree(2, max_entries=8, window=4)
     for _ in range(30):
         tree.add(rng.uniform(size=2), "autonomous", -rng.uniform())
     twin = copy.deepcopy(tree)
-    assert twin.leaves()[0].goals is tree.leaves()[0].goals  # shared, not copied
+    assert twin.leaves()[0].entries is tree.leaves()[0].entries  # shared, not copied
     before = tree.to_json()
     for _ in range(40):
         twin.add(rng.uniform(size=2), "imitation", -rng.uniform())
-    assert tree.to_json() == before and sum(len(r.goals) for r in twin.leaves()) == 70
+    assert tree.to_json() == before and sum(len(r.entries) for r in twin.leaves()) == 70
 
 
 def test_the_split_rule_is_pluggable_and_the_tree_lives_in_its_own_bounds():
@@ -65,7 +65,7 @@ def test_the_split_rule_is_pluggable_and_the_tree_lives_in_its_own_bounds():
 
     SPLIT_RULES["second-axis"] = second_axis_only
     try:
-        tree = RegionTree(2, max_goals=8, split_rule="second-axis", lower=[-1, 0], upper=[1, 4])
+        tree = RegionTree(2, max_entries=8, split_rule="second-axis", lower=[-1, 0], upper=[1, 4])
         rng = np.random.default_rng(0)
         for goal in rng.uniform([-1, 0], [1, 4], size=(9, 2)):
             tree.add(goal, "autonomous", -0.5)
@@ -75,7 +75,7 @@ def test_the_split_rule_is_pluggable_and_the_tree_lives_in_its_own_bounds():
         assert again.split_rule == "second-axis" and again.root.split == tree.root.split
     finally:
         del SPLIT_RULES["second-axis"]
-    with pytest.raises(ValueError, match="split_rule 'variance'; known: competence-progress"):
+    with pytest.raises(ValueError, match="split_rule 'variance'; known: competence-progress, prediction-variance"):
         RegionTree(2, split_rule="variance")
     with pytest.raises(ValueError, match="lower < upper"):
         RegionTree(2, lower=[0, 0], upper=[1, 0])
@@ -88,7 +88,7 @@ def test_the_cached_leaf_interests_follow_every_goal_split_and_copy():
     import copy
 
     rng = np.random.default_rng(8)
-    tree = RegionTree(2, max_goals=8, window=6)
+    tree = RegionTree(2, max_entries=8, window=6)
     twin = None
     for step in range(300):
         for t in (tree, twin) if twin is not None else (tree,):

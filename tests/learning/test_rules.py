@@ -174,7 +174,7 @@ def test_a_region_splits_at_the_cut_of_best_quality_among_its_candidates():
     rng = np.random.default_rng(6)
     goals = rng.uniform(size=(41, 2))
     competences = np.where(goals[:, 0] < 0.37, np.linspace(-1, 0, 41), -0.5)  # progress only on the left
-    tree = RegionTree(2, max_goals=40, window=20)
+    tree = RegionTree(2, max_entries=40, window=20)
     for goal, value in zip(goals, competences):
         tree.add(goal, "autonomous", value)
     best = None
@@ -395,7 +395,7 @@ def test_a_goal_drawn_in_a_region_belongs_to_that_region():
         tree.add(goal, "autonomous", value)
     left = tree.leaf([0.1, 0.5])
     axis, cut = tree.root.split
-    left.goals = left.goals + ((np.array([cut, 0.5]) if axis == 0 else np.array([0.5, cut]), "autonomous", -0.99),)
+    left.entries = left.entries + ((np.array([cut, 0.5]) if axis == 0 else np.array([0.5, cut]), "autonomous", -0.99),)
     for _ in range(300):
         assert tree.leaf(learner._goal_in(left)) is left
 
@@ -409,7 +409,7 @@ def test_no_region_is_cut_narrower_than_the_minimum_width():
     goals = np.c_[0.5 + 0.001 * rng.uniform(size=400), rng.uniform(size=400)]
     widths = {}
     for min_width in (0.0, 0.02):
-        tree = RegionTree(2, max_goals=8, window=6, min_width=min_width)
+        tree = RegionTree(2, max_entries=8, window=6, min_width=min_width)
         for k, goal in enumerate(goals):
             tree.add(goal, "autonomous", -1 + (k % 7) * 0.1)
         widths[min_width] = min(float(np.min(leaf.upper - leaf.lower)) for leaf in tree.leaves())

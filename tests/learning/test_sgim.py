@@ -71,7 +71,7 @@ def test_imitation_repeats_the_least_chosen_demonstration_with_variations():
 
 def test_competence_goes_into_the_region_tree_at_the_end_of_each_goal_episode():
     learner, decisions = run("saggriac", 50, executions_per_goal=5)
-    recorded = sum(len(r.goals) for tree in learner.trees.values() for r in tree.leaves())
+    recorded = sum(len(r.entries) for tree in learner.trees.values() for r in tree.leaves())
     assert recorded == 10
     interest = learner.interest_map()
     assert set(interest) == set(SPACES) and all("autonomous" in region for region in interest["omega1"])
@@ -151,7 +151,7 @@ def test_task_space_region_and_strategy_are_drawn_in_proportion_to_interest_over
 def test_the_lowest_competence_mode_aims_near_the_worst_goal_of_the_region():
     learner = _fed(p_lowest=1.0)
     region = learner.trees["omega1"].leaves()[0]
-    worst = min(region.goals, key=lambda entry: entry[2])[0]
+    worst = min(region.entries, key=lambda entry: entry[2])[0]
     goals = np.array([learner._goal_in(region) for _ in range(200)])
     assert np.all(np.linalg.norm(goals - worst, axis=1) < 0.25) and np.all((goals >= 0) & (goals <= 1))
     uniform = _fed(p_lowest=0.0)
@@ -180,7 +180,7 @@ def test_the_interest_map_lists_every_region_with_its_interest_per_strategy():
         assert len(regions) == len(leaves)
         for entry, region in zip(regions, leaves):
             assert entry["lower"] == region.lower.tolist() and entry["upper"] == region.upper.tolist()
-            assert entry["goals"] == len(region.goals)
+            assert entry["goals"] == len(region.entries)
             for strategy in ("autonomous", "imitation"):
                 assert entry[strategy] == region.interest(strategy, learner.config.window, learner.config.cost(strategy))
     assert sum(entry["goals"] for regions in mapped.values() for entry in regions) == 300  # one goal per goal episode
