@@ -9,6 +9,7 @@
     drake-curio run icub-cup --policy random-walk --steps N [--seed S] [--out DIR] [--html]
     drake-curio run EXPERIMENT --algorithm A --episodes N [--mode M] [--seed S] [--out DIR] [--eval-every K]
                                [--resume] [--checkpoint-every K] [--config FILE.json] [world options]
+    drake-curio run playroom-toy --steps N [...]   (no policies of its own: its first algorithm, iac)
     drake-curio compare EXPERIMENT [--algorithms all|A,B] [--seeds K] --episodes N [--jobs J]
                                    [--mode M] [--eval-every K] [--config FILE] [--out DIR] [--plan]
                                    [world options]
@@ -281,6 +282,12 @@ def _experiment(args):
     return experiment
 
 
+def _policies(experiment) -> str:
+    if experiment.policies:
+        return ", ".join(experiment.policies)
+    return f"none (run gives {experiment.presets[0]})" if experiment.presets else "none"
+
+
 def _experiments(args) -> int:
     from drake_curio import experiments
 
@@ -289,7 +296,7 @@ def _experiments(args) -> int:
         print(f"{name:14s} {experiment.description}")
         algorithms = ", ".join(experiment.presets) or "none yet"
         print(f"{'':14s} modes: {', '.join(experiment.modes)}; algorithms: {algorithms}; "
-              f"policies: {', '.join(experiment.policies)}")
+              f"policies: {_policies(experiment)}")
     return 0
 
 
@@ -371,6 +378,8 @@ def _run(args) -> int:
     experiment = _experiment(args)
     if args.algorithm is not None and args.policy is not None:
         raise UsageError("give --policy or --algorithm, not both")
+    if args.algorithm is None and args.policy is None and not experiment.policies and experiment.presets:
+        args.algorithm = experiment.presets[0]  # an experiment without policies of its own runs its first learner
     if args.algorithm is not None:
         _choice("algorithm", args.algorithm, experiment.presets)
         if args.html:

@@ -24,6 +24,8 @@ BUILT_IN = {
     "poppy-tablet": "drake_curio.experiments.poppy_tablet.experiment:EXPERIMENT",
     "planar-arm": "drake_curio.experiments.planar_arm.experiment:EXPERIMENT",
     "icub-cup": "drake_curio.experiments.icub_cup.experiment:EXPERIMENT",
+    "playroom-static": "drake_curio.experiments.playroom.experiment:STATIC",
+    "playroom-toy": "drake_curio.experiments.playroom.experiment:TOY",
 }
 _registered: dict[str, Experiment] = {}
 _loaded: dict[str, Experiment] = {}

@@ -29,10 +29,10 @@ interface of its Sec. 3.3: ``act(s) -> (m, s_predicted)`` and
   highest learning progress is taken, except with probability
   ``epsilon`` (the source's exploration factor, 0.1) a random one.
 
-``selection`` names the rule (the baselines are not in seed 004; they are
+``algorithm`` names the rule (the baselines are not in seed 004; they are
 the comparison of Oudeyer et al. 2007, the source's ref. [3]):
 
-``progress``   IAC: the highest learning progress L;
+``iac``        the highest learning progress L;
 ``random``     a uniformly random motor vector at every step;
 ``max-error``  the highest expected error <e(t + 1)> of the region;
 ``min-error``  the lowest expected error.
@@ -50,7 +50,7 @@ import numpy as np
 
 from drake_curio.learning.interest import Region, RegionTree
 
-SELECTIONS = ("progress", "random", "max-error", "min-error")
+ALGORITHMS = ("iac", "random", "max-error", "min-error")
 
 
 def learning_progress(errors, tau: int, theta: int) -> float:
@@ -75,7 +75,7 @@ class IacConfig:
     """The agent's parameters (module docstring); ``tau`` and ``theta`` are
     not given in the source."""
 
-    selection: str = "progress"
+    algorithm: str = "iac"
     max_exemplars: int = 250
     k: int = 3
     cut_samples: int = 100
@@ -85,12 +85,13 @@ class IacConfig:
     epsilon: float = 0.1
 
     def __post_init__(self):
-        if self.selection not in SELECTIONS:
-            raise ValueError(f"IacConfig.selection={self.selection!r}; allowed: {', '.join(SELECTIONS)}")
+        if self.algorithm not in ALGORITHMS:
+            raise ValueError(f"IacConfig.algorithm={self.algorithm!r}; allowed: {', '.join(ALGORITHMS)}")
         for name, least in (("max_exemplars", 4), ("k", 1), ("cut_samples", 1), ("tau", 1), ("theta", 0),
                             ("candidates", 1)):
-            if not isinstance(getattr(self, name), int) or getattr(self, name) < least:
-                raise ValueError(f"IacConfig.{name}={getattr(self, name)!r}; must be an integer >= {least}")
+            value = getattr(self, name)
+            if not isinstance(value, int) or not least <= value <= 100_000:
+                raise ValueError(f"IacConfig.{name}={value!r}; must be an integer in [{least}, 100000]")
         if not 0 <= self.epsilon <= 1:
             raise ValueError(f"IacConfig.epsilon={self.epsilon}; must be in [0, 1]")
 
@@ -114,6 +115,10 @@ class IacAgent:
                                upper=np.r_[s_upper, self.m_upper], min_width=0.0,
                                cut_samples=config.cut_samples, rng=self.rng)
         self.steps = 0
+        self.last: dict | None = None
+        """Of the last observed step: the path of the region its exemplar
+        went into (:meth:`RegionTree.path`) and the (axis, value) of the
+        split it caused, or None."""
         self._experts: dict[int, tuple] = {}
         """id(region) -> (the entries it was fitted on, the fitted regressor)."""
 
@@ -122,11 +127,11 @@ class IacAgent:
         return learning_progress(region.errors, self.config.tau, self.config.theta)
 
     def value(self, region: Region) -> float:
-        """What ``selection`` maximises in a region (module docstring)."""
-        if self.config.selection == "progress":
+        """What ``algorithm`` maximises in a region (module docstring)."""
+        if self.config.algorithm == "iac":
             return self.progress(region)
         error = expected_error(region.errors, self.config.theta)
-        return error if self.config.selection == "max-error" else -error
+        return error if self.config.algorithm == "max-error" else -error
 
     # -- prediction ---------------------------------------------------------------------
     def _expert(self, region: Region):
@@ -167,7 +172,7 @@ class IacAgent:
         """M(t) for sensation ``s`` (module docstring); draws from the agent's generator."""
         config = self.config
         candidates = self.rng.uniform(self.m_lower, self.m_upper, size=(config.candidates, self.m_dim))
-        if config.selection == "random" or self.rng.random() < config.epsilon:
+        if config.algorithm == "random" or self.rng.random() < config.epsilon:
             return candidates[0]
         leaves = self.tree.leaves()
         indices = self.tree.leaf_indices(np.hstack([np.broadcast_to(s, (len(candidates), self.s_dim)), candidates]))
@@ -188,12 +193,16 @@ class IacAgent:
         sm = np.r_[np.asarray(s, dtype=float), np.asarray(m, dtype=float)]
         s_observed = np.asarray(s_observed, dtype=float)
         error = float(np.sum((s_observed - np.asarray(s_predicted, dtype=float)) ** 2))
+        path = self.tree.path(sm)
         region = self.tree.leaf(sm)
         region.errors = region.errors + (error,)
         sm.flags.writeable = s_observed.flags.writeable = False
         self.tree.insert((sm, s_observed.copy()))
+        split = None
         if region.children is not None:
             self._experts.pop(id(region), None)
+            split = [int(region.split[0]), float(region.split[1])]
+        self.last = {"region": path, "split": split, "error": error}
         self.steps += 1
 
     # -- checkpoints --------------------------------------------------------------------------
@@ -253,4 +262,5 @@ class IacAgent:
         self.tree._drop_caches()
         self.rng.bit_generator.state = values["rng"]
         self.steps = int(values["steps"])
+        self.last = None
         self._experts = {}

@@ -244,6 +244,17 @@ class RegionTree:
             region = region.children[0] if point[axis] < value else region.children[1]
         return region
 
+    def path(self, point) -> str:
+        """The way from the root to the region of ``point``: "0" for each
+        lower child taken, "1" for each upper one ("" for the root)."""
+        region, steps = self.root, []
+        while region.children is not None:
+            axis, value = region.split
+            upper = not point[axis] < value
+            steps.append("01"[upper])
+            region = region.children[upper]
+        return "".join(steps)
+
     def leaf_indices(self, points) -> np.ndarray:
         """For each row of ``points``, the position in :meth:`leaves` of the
         region it falls in (one pass down the tree for all of them)."""

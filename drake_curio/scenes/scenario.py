@@ -15,7 +15,7 @@ from pydrake.systems.sensors import CameraConfig
 
 from drake_curio.scenes.packages import models_dir
 
-ROBOT_KINDS = ("poppy", "icub", "arm")
+ROBOT_KINDS = ("poppy", "icub", "arm", "mobile")
 
 
 @dc.dataclass

@@ -9,9 +9,14 @@ inputs
   ``<robot>.desired_state``      desired ``[q, v]`` of the controlled joints,
                                  in ``Station.controlled_joints`` order; the
                                  other actuated joints are held at home.
+  ``<model>.desired_state``      for every other model instance given PD
+                                 actuators by ``before_finalize`` (a prop an
+                                 experiment moves: the playroom's toy), the
+                                 desired ``[q, v]`` of its actuated joints
 outputs
   ``<robot>.state``              measured ``[q, v]`` of the robot's joints
                                  (plant order, ``Station.joint_names``)
+  ``<model>.state``              ``[q, v]`` of each such other model instance
   ``body_poses``                 poses of all bodies (RigidTransform list)
   ``query_object``               the scene graph's query object
   ``contact_results``            the plant's contact results
@@ -143,6 +148,12 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
     controlled = list(robot_cfg.controlled_joints) or actuated
     _export_desired_state(builder, plant, robot, actuated, controlled, robot_cfg.home, name)
     builder.ExportOutput(plant.get_state_output_port(robot), f"{name}.state")
+    for instance in range(plant.num_model_instances()):
+        instance = ModelInstanceIndex(instance)
+        if instance != robot and plant.num_actuated_dofs(instance):
+            prop = plant.GetModelInstanceName(instance)
+            builder.ExportInput(plant.get_desired_state_input_port(instance), f"{prop}.desired_state")
+            builder.ExportOutput(plant.get_state_output_port(instance), f"{prop}.state")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
     builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
     builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")

@@ -104,8 +104,8 @@ def _bands_world(agent, steps, seed=0):
     return np.array(bands)
 
 
-def _agent(selection="progress", seed=0, **changes):
-    config = IacConfig(selection=selection, max_exemplars=60, tau=10, theta=10, **changes)
+def _agent(algorithm="iac", seed=0, **changes):
+    config = IacConfig(algorithm=algorithm, max_exemplars=60, tau=10, theta=10, **changes)
     return IacAgent(config, [0.0], [1.0], [0.0], [1.0], seed=seed)
 
 
@@ -115,13 +115,13 @@ def test_the_selection_rules_seek_what_they_maximise():
     of the predictable ones, random choice spreads evenly, IAC leaves the
     random band (and, in these runs, goes from d = f^2 to the constant)."""
     shares = {}
-    for selection in ("progress", "random", "max-error", "min-error"):
-        bands = _bands_world(_agent(selection), 1500)[-600:]
-        shares[selection] = np.bincount(bands, minlength=3) / len(bands)
+    for algorithm in ("iac", "random", "max-error", "min-error"):
+        bands = _bands_world(_agent(algorithm), 1500)[-600:]
+        shares[algorithm] = np.bincount(bands, minlength=3) / len(bands)
     assert shares["max-error"][0] > 0.8
     assert shares["min-error"][0] < 0.1
     assert np.all(np.abs(shares["random"] - 1 / 3) < 0.06)
-    assert shares["progress"][0] < 0.15
+    assert shares["iac"][0] < 0.15
 
 
 def test_a_seed_fixes_the_run_and_act_changes_nothing():

@@ -29,7 +29,7 @@ JSON = st.recursive(st.one_of(st.none(), st.booleans(), NUMBERS, st.text(max_siz
                     lambda inner: st.one_of(st.lists(inner, max_size=4),
                                             st.dictionaries(st.text(max_size=6), inner, max_size=4)),
                     max_leaves=12)
-CONFIG_TYPES = [(name, section, cls) for name in ("poppy-tablet", "planar-arm", "icub-cup")
+CONFIG_TYPES = [(name, section, cls) for name in ("poppy-tablet", "planar-arm", "icub-cup", "playroom-toy")
                 for section, cls in (("world", experiments.get(name).config_type),
                                      ("learner", experiments.get(name).learner_config_type))]
 

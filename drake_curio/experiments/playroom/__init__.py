@@ -1,0 +1,1 @@
+"""The playroom (seed 004, Intelligent Adaptive Curiosity): a mobile robot, a room and a toy."""
