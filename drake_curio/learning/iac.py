@@ -15,7 +15,10 @@ interface of its Sec. 3.3: ``act(s) -> (m, s_predicted)`` and
 * One expert per region (Sec. 2.2.3, 3.2.1): a k-nearest-neighbours
   regression (scikit-learn's KNeighborsRegressor, ``k`` neighbours; "a small
   number, or even k = 1") of S(t + 1) from SM(t) over the region's
-  exemplars, fitted again when they change.
+  exemplars, fitted again when they change.  Its k-d tree search runs in
+  one thread: the brute-force search's OpenMP threads made a step six
+  times slower when two runs shared the machine's two cores
+  (benchmarks/iac.py).
 * The prediction error of a step (Sec. 2.2.5): e(t) = ||S(t + 1) -
   S^(t + 1)||^2, added to the list of the region the exemplar falls in.
 * Learning progress (Sec. 2.2.5): L(t + 1) = <e(t + 1 - tau)> - <e(t + 1)>,
@@ -144,7 +147,7 @@ class IacAgent:
         sm = np.array([e[0] for e in region.entries])
         following = np.array([e[1] for e in region.entries])
         with config_context(assume_finite=True, skip_parameter_validation=True):
-            expert = KNeighborsRegressor(n_neighbors=min(self.config.k, len(sm)), algorithm="brute")
+            expert = KNeighborsRegressor(n_neighbors=min(self.config.k, len(sm)), algorithm="kd_tree")
             expert.fit(sm, following)
         self._experts[id(region)] = (region.entries, expert)
         return expert
