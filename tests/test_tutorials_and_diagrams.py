@@ -15,6 +15,7 @@ WRITES = {
     "03_bring_your_own_world.py": ("two-link/report/report.html", "two-link/saggriac/checkpoint.npz"),
     "04_unit_test_a_system.py": (),
     "05_slow_features_from_pixels.py": (),
+    "06_curious_playroom.py": ("playroom.html",),
 }
 
 

@@ -54,6 +54,8 @@ import numpy as np
 from drake_curio.learning.interest import Region, RegionTree
 
 ALGORITHMS = ("iac", "random", "max-error", "min-error")
+SEARCH = "kd_tree"
+"""The experts' neighbour search (module docstring; benchmarks/iac.py sets it to compare)."""
 
 
 def learning_progress(errors, tau: int, theta: int) -> float:
@@ -147,7 +149,7 @@ class IacAgent:
         sm = np.array([e[0] for e in region.entries])
         following = np.array([e[1] for e in region.entries])
         with config_context(assume_finite=True, skip_parameter_validation=True):
-            expert = KNeighborsRegressor(n_neighbors=min(self.config.k, len(sm)), algorithm="kd_tree")
+            expert = KNeighborsRegressor(n_neighbors=min(self.config.k, len(sm)), algorithm=SEARCH)
             expert.fit(sm, following)
         self._experts[id(region)] = (region.entries, expert)
         return expert

@@ -62,9 +62,13 @@ class Playroom(Experiment):
         return record
 
     def evaluate(self, agent, config, seed) -> dict[str, float]:
+        """The regions, the largest learning progress among them, and the
+        agent's mean prediction error e on a fixed test set
+        (:func:`test_errors`; per behaviour of the toy)."""
         leaves = agent.tree.leaves()
         return {"regions": float(len(leaves)),
-                "largest_learning_progress": max(agent.progress(region) for region in leaves)}
+                "largest_learning_progress": max(agent.progress(region) for region in leaves),
+                **test_errors(agent, config, self.living)}
 
     def run_figures(self, records, config, out, label):
         from drake_curio.experiments.playroom.figures import run_figures
@@ -75,6 +79,41 @@ class Playroom(Experiment):
         from drake_curio.experiments.playroom.figures import report_figures
 
         return report_figures(groups, self.living)
+
+
+TEST_SITUATIONS = 300
+
+
+def test_errors(agent, config, living: bool) -> dict[str, float]:
+    """The mean e = ||S(t + 1) - S^(t + 1)||^2 of the agent's predictions over
+    TEST_SITUATIONS situations drawn once (generator 0): the robot and the
+    toy anywhere in the room, a move, and with the living toy a whistle in
+    each band in turn; S(t + 1) by the world's rules (:mod:`.toy`; the
+    random toy's new position drawn too).  Static room: ``test_error``;
+    living toy: ``test_error_<behaviour>`` per band."""
+    from drake_curio.experiments.playroom import toy
+    from drake_curio.experiments.playroom.world import motor_bounds
+
+    rng = np.random.default_rng(0)
+    robots, toys = rng.uniform(toy.LOW, toy.HIGH, size=(2, TEST_SITUATIONS, 2))
+    moves = rng.uniform(*motor_bounds(False), size=(TEST_SITUATIONS, 2))
+    after = np.array([toy.move(r, m) for r, m in zip(robots, moves)])
+    if not living:
+        t = np.array([config.toy_x, config.toy_y])
+        s = np.array([np.r_[r, toy.distance(r, t)] for r in robots])
+        truth = np.array([np.r_[a, toy.distance(a, t)] for a in after])
+        return {"test_error": float(np.mean(np.sum((agent.predict(np.hstack([s, moves])) - truth) ** 2, axis=1)))}
+    d = np.array([[toy.distance(r, t)] for r, t in zip(robots, toys)])
+    randoms = rng.uniform(toy.LOW, toy.HIGH, size=(TEST_SITUATIONS, 2))
+    edges = np.r_[0.0, config.band_edges, 1.0]
+    out = {}
+    for k, behaviour in enumerate(config.behaviours):
+        f = rng.uniform(edges[k], edges[k + 1], size=(TEST_SITUATIONS, 1))
+        where = {"random": randoms, "still": toys, "jump": after}[behaviour]
+        truth = np.array([[toy.distance(a, w)] for a, w in zip(after, where)])
+        predicted = agent.predict(np.hstack([d, moves, f]))
+        out[f"test_error_{behaviour}"] = float(np.mean(np.sum((predicted - truth) ** 2, axis=1)))
+    return out
 
 
 STATIC = Playroom("playroom-static", False,

@@ -142,6 +142,8 @@ class PlayroomWorld:
     station: object
     config: PlayroomConfig
     living: bool
+    visualizer: object = None
+    """The MeshcatVisualizer when built with ``meshcat``."""
 
 
 def build_playroom(config: PlayroomConfig = PlayroomConfig(), living: bool = True, agent=None,
@@ -149,7 +151,7 @@ def build_playroom(config: PlayroomConfig = PlayroomConfig(), living: bool = Tru
     """The playroom Diagram (module docstring).  ``agent``: a stepwise agent
     (act / observe) in a StepwiseController named ``agent`` whose event is
     every step's start; the Diagram then has no ``motor`` input.
-    ``meshcat``: draw the world there."""
+    ``meshcat``: draw the world there (ten frames a simulated second)."""
     from pydrake.multibody.tree import PdControllerGains
     from pydrake.systems.analysis import Simulator
     from pydrake.systems.framework import DiagramBuilder
@@ -206,15 +208,17 @@ def build_playroom(config: PlayroomConfig = PlayroomConfig(), living: bool = Tru
     builder.ExportOutput(sensation, "sensation")
     builder.ExportOutput(robot_state, "robot_state")
     builder.ExportOutput(plant_ports.GetOutputPort("toy.state"), "toy_state")
+    visualizer = None
     if meshcat is not None:
-        from pydrake.geometry import MeshcatVisualizer
+        from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
 
-        MeshcatVisualizer.AddToBuilder(builder, plant_ports.GetOutputPort("query_object"), meshcat)
+        visualizer = MeshcatVisualizer.AddToBuilder(builder, plant_ports.GetOutputPort("query_object"), meshcat,
+                                                    MeshcatVisualizerParams(publish_period=0.1))
     diagram = builder.Build()
     diagram.set_name(SCENES[living])
     simulator = Simulator(diagram)
     simulator.Initialize()
-    return PlayroomWorld(diagram, simulator, station, config, living)
+    return PlayroomWorld(diagram, simulator, station, config, living, visualizer)
 
 
 TOY_KP, TOY_KD = 100.0, (7.75, 6.3)

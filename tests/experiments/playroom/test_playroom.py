@@ -199,3 +199,22 @@ def test_the_figures_rebuild_the_partition_and_the_error_lists_from_the_log(tmp_
     assert set(errors) == {agent.tree.path(leaf.entries[0][0]) for leaf in leaves}
     for leaf in leaves:
         np.testing.assert_allclose(errors[agent.tree.path(leaf.entries[0][0])], leaf.errors, rtol=0, atol=1e-12)
+
+
+def test_the_test_errors_fall_where_there_is_something_to_learn():
+    """The evaluation's test errors: in the static room a trained agent
+    predicts far better than a fresh one (which predicts no change); with
+    the living toy the jump band is learnt, the random band is not."""
+    from drake_curio.experiments.playroom.experiment import test_errors
+
+    def agent(living):
+        return IacAgent(IacConfig(), *sensory_bounds(living), *motor_bounds(living), seed=0)
+
+    fresh, trained = agent(False), agent(False)
+    agents.run_stepwise(trained, KinematicPlayroom(KINEMATIC, False), 1500)
+    before, after = test_errors(fresh, KINEMATIC, False), test_errors(trained, KINEMATIC, False)
+    assert after["test_error"] < 0.3 * before["test_error"]
+    living = agent(True)
+    agents.run_stepwise(living, KinematicPlayroom(KINEMATIC, True), 1500)
+    errors = test_errors(living, KINEMATIC, True)
+    assert errors["test_error_jump"] < 0.2 * errors["test_error_random"] and errors["test_error_random"] > 0.1
