@@ -28,6 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from drake_curio.experiments.icub_cup.systems import ACTIONS, TOPPLED
+from drake_curio.systems.discrete_state import discrete_groups, set_discrete_groups
 from drake_curio.experiments.icub_cup.world import (IcubCupConfig, build_icub_cup, experimenter_event, grasp_event,
                                                     hand_closed, set_grasp, step)
 
@@ -81,9 +82,7 @@ class IcubCupEnvironment:
     @property
     def state(self) -> dict:
         context = self.context
-        discrete = context.get_discrete_state()
-        return {"time": context.get_time(),
-                "discrete": [discrete.get_vector(i).CopyToVector().tolist() for i in range(discrete.num_groups())],
+        return {"time": context.get_time(), "discrete": discrete_groups(context),
                 "grasped": self.world.grasped(), "hand_was_closed": bool(self._grasp.was_closed),
                 "counts": dict(self.counts), "reward": self.reward}
 
@@ -96,13 +95,8 @@ class IcubCupEnvironment:
         period = self.world.config.action_period
         if not (np.isfinite(time) and time >= 0 and abs(time / period - round(time / period)) < 1e-9):
             raise ValueError(f"the world state's time {time!r} is not a whole number of action periods ({period} s)")
-        sizes = [context.get_discrete_state().get_vector(i).size() for i in range(context.num_discrete_state_groups())]
-        arrays = [np.asarray(group, dtype=float) for group in groups]
-        if [a.shape for a in arrays] != [(n,) for n in sizes] or not all(np.isfinite(a).all() for a in arrays):
-            raise ValueError(f"the world state's discrete groups are not {len(sizes)} finite vectors of sizes {sizes}")
+        set_discrete_groups(context, groups)
         context.SetTime(time)
-        for i, group in enumerate(arrays):
-            context.SetDiscreteState(i, group)
         held, closed = bool(values["grasped"]), hand_closed(self.world, context)
         set_grasp(self.world, context, held, closed)
         self._grasp.applied = (held, closed)

@@ -262,25 +262,22 @@ class DynamicPlayroom:
 
     @property
     def state(self) -> dict:
-        discrete = self.context.get_discrete_state()
-        return {"steps": self.steps, "behaviour": self.behaviour,
-                "discrete": [discrete.get_vector(i).CopyToVector().tolist() for i in range(discrete.num_groups())]}
+        from drake_curio.systems.discrete_state import discrete_groups
+
+        return {"steps": self.steps, "behaviour": self.behaviour, "discrete": discrete_groups(self.context)}
 
     @state.setter
     def state(self, values: dict) -> None:
+        from drake_curio.systems.discrete_state import set_discrete_groups
+
         context = self.world.simulator.get_mutable_context()
-        sizes = [context.get_discrete_state().get_vector(i).size() for i in range(context.num_discrete_state_groups())]
-        arrays = [np.asarray(group, dtype=float) for group in values["discrete"]]
-        if [a.shape for a in arrays] != [(n,) for n in sizes] or not all(np.isfinite(a).all() for a in arrays):
-            raise ValueError(f"the world state's discrete groups are not {len(sizes)} finite vectors of sizes {sizes}")
         steps = int(values["steps"])
         if steps < 0:
             raise ValueError(f"the world state's steps {steps} is negative")
         if values["behaviour"] not in (None, *toy.BEHAVIOURS):
             raise ValueError(f"the world state's behaviour {values['behaviour']!r} is not a toy behaviour")
+        set_discrete_groups(context, values["discrete"])
         context.SetTime(steps * self.config.period)
-        for i, group in enumerate(arrays):
-            context.SetDiscreteState(i, group)
         self.behaviour = values["behaviour"]
         self.world.simulator.Initialize()
 
