@@ -50,6 +50,12 @@ def dominant(answers: np.ndarray) -> list[str | None]:
     return out
 
 
+def _cut(records, names) -> str:
+    """The first split's cut, as 'coordinate = value'."""
+    split = next((r["split"] for r in records if r["split"] is not None), None)
+    return "none" if split is None else f"{names[split[0]]} = {split[1]:.2f}"
+
+
 def toy_summary(directory: Path) -> dict:
     config, records = _records(directory)
     answers = np.array([r["behaviour"] for r in records])
@@ -65,11 +71,13 @@ def toy_summary(directory: Path) -> dict:
     return {
         "run": directory.name, "algorithm": config["learner"]["algorithm"], "mode": config["world"]["mode"],
         "seed": config["world"]["seed"], "steps": len(records), "first split": split,
+        "first cut": _cut(records, ("d", "dx", "dy", "f")),
         **{f"before: {b}": float(np.mean(before == b)) for b in toy.BEHAVIOURS},
         "random, 500 after": float(np.mean(after[:500] == "random")) if len(after) else float("nan"),
         **{f"after: {b}": float(np.mean(after == b)) if len(after) else float("nan") for b in toy.BEHAVIOURS},
         **{f"windows: {b}": shares[b] for b in toy.BEHAVIOURS},
-        "still<->jump switches": switches, "regions": records[-1]["regions"], "kind": kind,
+        "still<->jump switches": switches, "regions": records[-1]["regions"], **_final_evaluation(directory),
+        "kind": kind,
     }
 
 
@@ -77,10 +85,20 @@ def static_summary(directory: Path) -> dict:
     config, records = _records(directory)
     errors = np.array([r["error"] for r in records])
     cells = {tuple(np.minimum((np.array(r["s"][:2]) / toy.ROOM * 10).astype(int), 9)) for r in records}
+    robot = np.array([r["robot"] for r in records])
+    at_wall = np.any(np.isclose(robot, toy.LOW, atol=1e-3) | np.isclose(robot, toy.HIGH, atol=1e-3), axis=1)
     return {"run": directory.name, "algorithm": config["learner"]["algorithm"], "mode": config["world"]["mode"],
             "seed": config["world"]["seed"], "steps": len(records), "first split": first_split(records),
-            "regions": records[-1]["regions"], "error, first 500": float(errors[:500].mean()),
-            "error, last 500": float(errors[-500:].mean()), "room visited": len(cells) / 100}
+            "first cut": _cut(records, ("x", "y", "d", "dx", "dy")), "regions": records[-1]["regions"],
+            "error, first 500": float(errors[:500].mean()), "error, last 500": float(errors[-500:].mean()),
+            **_final_evaluation(directory), "room visited": len(cells) / 100, "at a wall": float(at_wall.mean())}
+
+
+def _final_evaluation(directory: Path) -> dict:
+    """The test errors of the run's last evaluation."""
+    lines = (directory / "evaluation.csv").read_text().split()
+    last = dict(zip(lines[0].split(","), lines[-1].split(",")))
+    return {key: float(value) for key, value in sorted(last.items()) if key.startswith("test_error")}
 
 
 def _cell(value) -> str:
@@ -106,9 +124,10 @@ def by_algorithm(rows: list[dict]) -> list[dict]:
                 continue
             values = np.array([r[key] for r in mine if r[key] is not None], dtype=float)
             row[key] = f"{_cell(float(values.mean()))} ({_cell(float(values.min()))}-{_cell(float(values.max()))})"
-        if "kind" in mine[0]:
-            kinds = [r["kind"] for r in mine]
-            row["kinds"] = ", ".join(f"{kind} {kinds.count(kind)}" for kind in sorted(set(kinds)))
+        for key in ("first cut", "kind"):
+            if key in mine[0]:
+                found = [r[key].split(" = ")[0] for r in mine]
+                row[f"{key}s"] = ", ".join(f"{value} {found.count(value)}" for value in sorted(set(found)))
         out.append(row)
     return out
 
