@@ -41,7 +41,10 @@ the comparison of Oudeyer et al. 2007, the source's ref. [3]):
 ``min-error``  the lowest expected error.
 
 The three region-based rules take a random candidate with probability
-``epsilon``.  Among candidates of equal value the first drawn is taken
+``epsilon``.  ``absolute_progress`` makes ``iac`` maximise |L| instead of
+L, as the interest of SAGG-RIAC (seed 003 eq. 1) and of R-IAC do; it is
+not seed 004's rule and is off by default (docs/results/playroom.md
+measures it beside the source's).  Among candidates of equal value the first drawn is taken
 (they are drawn at random, so this is a uniform choice among them).
 """
 
@@ -88,6 +91,7 @@ class IacConfig:
     theta: int = 25
     candidates: int = 100
     epsilon: float = 0.1
+    absolute_progress: bool = False
 
     def __post_init__(self):
         if self.algorithm not in ALGORITHMS:
@@ -134,7 +138,7 @@ class IacAgent:
     def value(self, region: Region) -> float:
         """What ``algorithm`` maximises in a region (module docstring)."""
         if self.config.algorithm == "iac":
-            return self.progress(region)
+            return abs(self.progress(region)) if self.config.absolute_progress else self.progress(region)
         error = expected_error(region.errors, self.config.theta)
         return error if self.config.algorithm == "max-error" else -error
 

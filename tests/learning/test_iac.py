@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from drake_curio.learning.iac import IacAgent, IacConfig, learning_progress
-from drake_curio.learning.interest import RegionTree, random_cuts, split_cost
+from drake_curio.learning.interest import Region, RegionTree, random_cuts, split_cost
 
 
 def test_split_cost_is_the_childrens_total_squared_deviation():
@@ -156,3 +156,16 @@ def test_the_prediction_is_the_regions_k_nearest_exemplars_mean():
     np.testing.assert_allclose(agent.predict([[0.5, 0.12], [0.5, 0.95]]), [[0.5], [3.0]])
     # the error e = ||S(t+1) - S^(t+1)||^2 joined the region's list
     assert agent.tree.root.errors == (0.0, 1.0, 25.0)
+
+
+def test_the_value_of_a_region_under_each_rule():
+    """L for iac (a rising error is negative progress), |L| with
+    absolute_progress, <e(t + 1)> for max-error and its negative for
+    min-error; fewer errors than tau + theta + 1: no progress."""
+    rising = Region(np.zeros(2), np.ones(2), errors=tuple(np.linspace(0.0, 4.0, 41)))  # tau = theta = 10 below
+    step = 4.0 / 40
+    assert _agent().value(rising) == pytest.approx(-10 * step)
+    assert _agent(absolute_progress=True).value(rising) == pytest.approx(10 * step)
+    assert _agent("max-error").value(rising) == pytest.approx(np.mean(rising.errors[-11:]))
+    assert _agent("min-error").value(rising) == pytest.approx(-np.mean(rising.errors[-11:]))
+    assert _agent().value(Region(np.zeros(2), np.ones(2), errors=rising.errors[:20])) == 0.0
