@@ -11,12 +11,16 @@ Living toy (run directories of playroom-toy):
   than half of a window's whistles ("dominant"), the share of windows each
   band dominates, and the number of switches between the two learnable
   bands (still <-> jump) in the sequence of dominated windows;
+* excursions: after the first split, the times the share of a band over
+  the last 100 steps (Fig. 4.3's curve) rises through 0.3;
 * a run "sticks" when one band dominates at least 90 % of the windows, and
   "alternates" when the learnable bands take turns at least twice.
 
 Static room (playroom-static): the regions at the end, the mean error e of
 the first and the last 500 steps, and the share of a 10 x 10 grid of the
-room the robot's SM(t) visited over the run.
+room the robot's SM(t) visited over the run, the share of steps ending
+at a wall, and the shares of the splits cutting d (the concentric regions
+of the source's Fig. 4.1) and cutting the motor part M.
 
     python docs/results/playroom_runs.py RUN_DIR [RUN_DIR ...]
 """
@@ -28,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.experiments.playroom import toy
-from drake_curio.experiments.playroom.figures import first_split
+from drake_curio.experiments.playroom.figures import band_shares, first_split
 
 WINDOW = 100
 LEARNABLE = ("still", "jump")
@@ -68,6 +72,9 @@ def toy_summary(directory: Path) -> dict:
     shares = {b: float(np.mean([w == b for w in windows])) if windows else 0.0 for b in toy.BEHAVIOURS}
     top = max(shares, key=shares.get)
     kind = f"sticks ({top})" if shares[top] >= 0.9 else "alternates" if switches >= 2 else "mixed"
+    curves = band_shares(records)
+    excursions = {b: int(np.sum((curves[b][split:][1:] > 0.3) & (curves[b][split:][:-1] <= 0.3)))
+                  for b in toy.BEHAVIOURS}
     return {
         "run": directory.name, "algorithm": config["learner"]["algorithm"], "mode": config["world"]["mode"],
         "seed": config["world"]["seed"], "steps": len(records), "first split": split,
@@ -76,6 +83,7 @@ def toy_summary(directory: Path) -> dict:
         "random, 500 after": float(np.mean(after[:500] == "random")) if len(after) else float("nan"),
         **{f"after: {b}": float(np.mean(after == b)) if len(after) else float("nan") for b in toy.BEHAVIOURS},
         **{f"windows: {b}": shares[b] for b in toy.BEHAVIOURS},
+        **{f"excursions: {b}": excursions[b] for b in toy.BEHAVIOURS},
         "still<->jump switches": switches, "regions": records[-1]["regions"], **_final_evaluation(directory),
         "kind": kind,
     }
@@ -87,11 +95,14 @@ def static_summary(directory: Path) -> dict:
     cells = {tuple(np.minimum((np.array(r["s"][:2]) / toy.ROOM * 10).astype(int), 9)) for r in records}
     robot = np.array([r["robot"] for r in records])
     at_wall = np.any(np.isclose(robot, toy.LOW, atol=1e-3) | np.isclose(robot, toy.HIGH, atol=1e-3), axis=1)
+    axes = [r["split"][0] for r in records if r["split"] is not None]  # SM = (x, y, d, dx, dy)
     return {"run": directory.name, "algorithm": config["learner"]["algorithm"], "mode": config["world"]["mode"],
             "seed": config["world"]["seed"], "steps": len(records), "first split": first_split(records),
             "first cut": _cut(records, ("x", "y", "d", "dx", "dy")), "regions": records[-1]["regions"],
             "error, first 500": float(errors[:500].mean()), "error, last 500": float(errors[-500:].mean()),
-            **_final_evaluation(directory), "room visited": len(cells) / 100, "at a wall": float(at_wall.mean())}
+            **_final_evaluation(directory), "room visited": len(cells) / 100, "at a wall": float(at_wall.mean()),
+            "cuts on d": float(np.mean([axis == 2 for axis in axes])) if axes else 0.0,
+            "cuts on M": float(np.mean([axis >= 3 for axis in axes])) if axes else 0.0}
 
 
 def _final_evaluation(directory: Path) -> dict:

@@ -131,6 +131,20 @@ class IacAgent:
         self._experts: dict[int, tuple] = {}
         """id(region) -> (the entries it was fitted on, the fitted regressor)."""
 
+    def __deepcopy__(self, memo) -> "IacAgent":
+        """The tree copied as RegionTree copies (shared exemplar tuples), the
+        generator copied, the fitted experts left behind (refitted by the
+        copy when it predicts): Drake copies the agent at every event of a
+        StepwiseController."""
+        import copy
+
+        twin = copy.copy(self)
+        twin.rng = copy.deepcopy(self.rng, memo)
+        twin.tree = copy.deepcopy(self.tree, memo)  # its rng: the twin's, through memo
+        twin.last = copy.deepcopy(self.last, memo)
+        twin._experts = {}
+        return twin
+
     # -- the measures of a region -----------------------------------------------------
     def progress(self, region: Region) -> float:
         return learning_progress(region.errors, self.config.tau, self.config.theta)

@@ -169,3 +169,16 @@ def test_the_value_of_a_region_under_each_rule():
     assert _agent("max-error").value(rising) == pytest.approx(np.mean(rising.errors[-11:]))
     assert _agent("min-error").value(rising) == pytest.approx(-np.mean(rising.errors[-11:]))
     assert _agent().value(Region(np.zeros(2), np.ones(2), errors=rising.errors[:20])) == 0.0
+
+
+def test_a_copy_goes_on_as_the_original_and_apart_from_it():
+    """Drake copies the agent at every event: the copy's tree draws its cuts
+    from the copy's generator, and the copy goes on as the original would."""
+    import copy
+
+    original = _agent(seed=6)
+    _bands_world(original, 200)
+    twin = copy.deepcopy(original)
+    assert twin.tree.rng is twin.rng and twin.rng is not original.rng and not twin._experts
+    np.testing.assert_array_equal(_bands_world(twin, 150, seed=2), _bands_world(original, 150, seed=2))
+    assert [r.split for r in twin.tree.leaves()] == [r.split for r in original.tree.leaves()]
