@@ -3,9 +3,11 @@
 1. The agent alone (act + observe, splits amortised and their worst step)
    at 10 000 exemplars with 100 candidate motor vectors, on the living toy's
    stream (S = (d), M = (dx, dy, f)).  Target: under 1 ms a step.
-2. The same with the experts' brute-force search against the k-d tree, each
-   alone and with a second process running the same loop beside it (the two
-   cores shared, as in a two-job comparison).
+2. One expert's refit and prediction (250 exemplars, the largest region):
+   the agent's KnnExpert (scikit-learn's KDTree queried directly) against
+   scikit-learn's KNeighborsRegressor with a brute-force and a k-d tree
+   search, each alone and with a second process running the same loop
+   beside it (the two cores shared, as in a two-job comparison).
 3. A 5000-step playroom-toy run in the kinematic (fast) mode: the agent and
    the world stepped by agents.run_stepwise, then through the runner (log,
    checkpoints, figures).  Target: under a minute.
@@ -37,9 +39,8 @@ def _agent(seed=0):
     return iac.IacAgent(iac.IacConfig(), *sensory_bounds(True), *motor_bounds(True), seed=seed)
 
 
-def agent_cost(exemplars: int, steps: int, search: str = "kd_tree") -> tuple[float, float, float, int]:
+def agent_cost(exemplars: int, steps: int) -> tuple[float, float, float, int]:
     """(mean ms, median ms, worst ms, regions) of act + observe after ``exemplars`` steps."""
-    iac.SEARCH = search
     agent, world = _agent(), KinematicPlayroom(KINEMATIC, True)
     s = agents.run_stepwise(agent, world, exemplars)
     spent = []
@@ -57,8 +58,26 @@ def agent_cost(exemplars: int, steps: int, search: str = "kd_tree") -> tuple[flo
     return float(spent.mean()), float(np.median(spent)), float(spent.max()), len(agent.tree.leaves())
 
 
-def _beside(search, steps):
-    agent_cost(2000, steps, search)
+EXPERTS = ("KnnExpert", "KNeighborsRegressor brute", "KNeighborsRegressor kd_tree")
+
+
+def expert_cost(kind: str, repeats: int) -> float:
+    """ms per refit + one prediction of a 250-exemplar expert (SM of 4, S of 1)."""
+    from sklearn.neighbors import KNeighborsRegressor
+
+    rng = np.random.default_rng(0)
+    points, targets, rows = rng.uniform(size=(250, 4)), rng.uniform(size=(250, 1)), rng.uniform(size=(repeats, 1, 4))
+    began = time.perf_counter()
+    for row in rows:
+        if kind == "KnnExpert":
+            iac.KnnExpert(points, targets, 3).predict(row)
+        else:
+            KNeighborsRegressor(3, algorithm=kind.split()[1]).fit(points, targets).predict(row)
+    return 1000 * (time.perf_counter() - began) / repeats
+
+
+def _beside(kind, repeats):
+    expert_cost(kind, repeats)
 
 
 def main() -> None:
@@ -73,17 +92,16 @@ def main() -> None:
     print(f"1. agent at {args.exemplars} exemplars ({regions} regions), 100 candidates: "
           f"{mean:.3f} ms/step mean, {median:.3f} median, {worst:.1f} worst (a split)")
 
-    print("2. expert search        alone (ms/step)   beside a second run (ms/step)")
-    for search in ("kd_tree", "brute"):
-        alone = agent_cost(2000, args.steps // 2, search)[0]
-        other = multiprocessing.get_context("spawn").Process(target=_beside, args=(search, 4 * args.steps))
+    print("2. expert (refit + predict)       alone (ms)   beside a second run (ms)")
+    for kind in EXPERTS:
+        alone = expert_cost(kind, 1000)
+        other = multiprocessing.get_context("spawn").Process(target=_beside, args=(kind, 20_000))
         other.start()
-        time.sleep(3.0)  # let it pass its warm-up
-        shared = agent_cost(2000, args.steps // 2, search)[0]
+        time.sleep(3.0)  # let it pass its imports
+        shared = expert_cost(kind, 1000)
         other.terminate()
         other.join()
-        print(f"   {search:10s}           {alone:8.3f}            {shared:8.3f}")
-    iac.SEARCH = "kd_tree"
+        print(f"   {kind:30s} {alone:8.3f}     {shared:8.3f}")
 
     agent, world = _agent(), KinematicPlayroom(KINEMATIC, True)
     began = time.perf_counter()

@@ -13,12 +13,16 @@ interface of its Sec. 3.3: ``act(s) -> (m, s_predicted)`` and
   :func:`~drake_curio.learning.interest.split_cost`).  The children take
   their parent's exemplars, each to its side, and its whole error list.
 * One expert per region (Sec. 2.2.3, 3.2.1): a k-nearest-neighbours
-  regression (scikit-learn's KNeighborsRegressor, ``k`` neighbours; "a small
-  number, or even k = 1") of S(t + 1) from SM(t) over the region's
-  exemplars, fitted again when they change.  Its k-d tree search runs in
-  one thread: the brute-force search's OpenMP threads made a step six
-  times slower when two runs shared the machine's two cores
-  (benchmarks/iac.py).
+  regression (``k`` neighbours; "a small number, or even k = 1") of S(t + 1)
+  from SM(t) over the region's exemplars: the mean S(t + 1) of the k
+  nearest SM(t), Euclidean, as scikit-learn's KNeighborsRegressor with
+  uniform weights predicts (the source used it, Sec. 3.2.1).  Here it is
+  that regressor's own search structure, scikit-learn's KDTree, queried
+  directly and built again when the region's exemplars change: the same
+  predictions (tested), a fifth of the cost per step, and one thread (the
+  regressor's brute-force search runs OpenMP threads, which made a step
+  fifteen times slower when two runs shared the machine's two cores;
+  benchmarks/iac.py).
 * The prediction error of a step (Sec. 2.2.5): e(t) = ||S(t + 1) -
   S^(t + 1)||^2, added to the list of the region the exemplar falls in.
 * Learning progress (Sec. 2.2.5): L(t + 1) = <e(t + 1 - tau)> - <e(t + 1)>,
@@ -57,8 +61,6 @@ import numpy as np
 from drake_curio.learning.interest import Region, RegionTree
 
 ALGORITHMS = ("iac", "random", "max-error", "min-error")
-SEARCH = "kd_tree"
-"""The experts' neighbour search (module docstring; benchmarks/iac.py sets it to compare)."""
 
 
 def learning_progress(errors, tau: int, theta: int) -> float:
@@ -105,6 +107,19 @@ class IacConfig:
             raise ValueError(f"IacConfig.epsilon={self.epsilon}; must be in [0, 1]")
 
 
+class KnnExpert:
+    """k-NN regression of ``targets`` from ``points`` (module docstring)."""
+
+    def __init__(self, points: np.ndarray, targets: np.ndarray, k: int):
+        from sklearn.neighbors import KDTree
+
+        self.tree, self.targets, self.k = KDTree(points), targets, min(k, len(points))
+
+    def predict(self, rows: np.ndarray) -> np.ndarray:
+        _, nearest = self.tree.query(rows, k=self.k)
+        return self.targets[nearest].mean(axis=1)
+
+
 class IacAgent:
     """IAC over sensations in [s_lower, s_upper] and motor vectors in
     [m_lower, m_upper] (the bounds of the tree's root box; the candidate
@@ -129,7 +144,9 @@ class IacAgent:
         went into (:meth:`RegionTree.path`) and the (axis, value) of the
         split it caused, or None."""
         self._experts: dict[int, tuple] = {}
-        """id(region) -> (the entries it was fitted on, the fitted regressor)."""
+        """id(region) -> (the entries it was fitted on, the fitted expert)."""
+        self._progress: dict[int, tuple] = {}
+        """id(region) -> (the error list it was computed on, L)."""
 
     def __deepcopy__(self, memo) -> "IacAgent":
         """The tree copied as RegionTree copies (shared exemplar tuples), the
@@ -142,12 +159,17 @@ class IacAgent:
         twin.rng = copy.deepcopy(self.rng, memo)
         twin.tree = copy.deepcopy(self.tree, memo)  # its rng: the twin's, through memo
         twin.last = copy.deepcopy(self.last, memo)
-        twin._experts = {}
+        twin._experts, twin._progress = {}, {}
         return twin
 
     # -- the measures of a region -----------------------------------------------------
     def progress(self, region: Region) -> float:
-        return learning_progress(region.errors, self.config.tau, self.config.theta)
+        """L of ``region``, computed once per state of its error list."""
+        cached = self._progress.get(id(region))
+        if cached is None or cached[0] is not region.errors:
+            cached = self._progress[id(region)] = (region.errors, learning_progress(region.errors, self.config.tau,
+                                                                                    self.config.theta))
+        return cached[1]
 
     def value(self, region: Region) -> float:
         """What ``algorithm`` maximises in a region (module docstring)."""
@@ -157,18 +179,12 @@ class IacAgent:
         return error if self.config.algorithm == "max-error" else -error
 
     # -- prediction ---------------------------------------------------------------------
-    def _expert(self, region: Region):
+    def _expert(self, region: Region) -> "KnnExpert":
         cached = self._experts.get(id(region))
         if cached is not None and cached[0] is region.entries:
             return cached[1]
-        from sklearn import config_context
-        from sklearn.neighbors import KNeighborsRegressor
-
-        sm = np.array([e[0] for e in region.entries])
-        following = np.array([e[1] for e in region.entries])
-        with config_context(assume_finite=True, skip_parameter_validation=True):
-            expert = KNeighborsRegressor(n_neighbors=min(self.config.k, len(sm)), algorithm=SEARCH)
-            expert.fit(sm, following)
+        expert = KnnExpert(np.array([e[0] for e in region.entries]), np.array([e[1] for e in region.entries]),
+                           self.config.k)
         self._experts[id(region)] = (region.entries, expert)
         return expert
 
@@ -176,18 +192,15 @@ class IacAgent:
         """S^(t + 1) for each row of ``sm`` (SM(t) rows), one k-NN query per
         region for all its rows; a region without exemplars (only the root,
         before the first step) predicts no change of the sensation."""
-        from sklearn import config_context
-
         sm = np.atleast_2d(np.asarray(sm, dtype=float))
         out = np.array(sm[:, : self.s_dim])
         leaves = self.tree.leaves()
         indices = self.tree.leaf_indices(sm)
-        with config_context(assume_finite=True, skip_parameter_validation=True):
-            for index in np.unique(indices):
-                region = leaves[index]
-                if region.entries:
-                    rows = indices == index
-                    out[rows] = self._expert(region).predict(sm[rows])
+        for index in np.unique(indices):
+            region = leaves[index]
+            if region.entries:
+                rows = indices == index
+                out[rows] = self._expert(region).predict(sm[rows])
         return out
 
     # -- the agent interface (seed 004 Sec. 3.3.1) -------------------------------------------
@@ -224,6 +237,7 @@ class IacAgent:
         split = None
         if region.children is not None:
             self._experts.pop(id(region), None)
+            self._progress.pop(id(region), None)
             split = [int(region.split[0]), float(region.split[1])]
         self.last = {"region": path, "split": split, "error": error}
         self.steps += 1
@@ -286,4 +300,4 @@ class IacAgent:
         self.rng.bit_generator.state = values["rng"]
         self.steps = int(values["steps"])
         self.last = None
-        self._experts = {}
+        self._experts, self._progress = {}, {}

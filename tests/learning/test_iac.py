@@ -182,3 +182,21 @@ def test_a_copy_goes_on_as_the_original_and_apart_from_it():
     assert twin.tree.rng is twin.rng and twin.rng is not original.rng and not twin._experts
     np.testing.assert_array_equal(_bands_world(twin, 150, seed=2), _bands_world(original, 150, seed=2))
     assert [r.split for r in twin.tree.leaves()] == [r.split for r in original.tree.leaves()]
+
+
+def test_the_expert_predicts_as_scikit_learns_k_neighbours_regressor():
+    """KnnExpert against KNeighborsRegressor (uniform weights, the source's
+    expert) on nonlinear data, k = 1, 3, 7, several rows at once; and k
+    larger than the region uses every exemplar."""
+    from sklearn.neighbors import KNeighborsRegressor
+
+    from drake_curio.learning.iac import KnnExpert
+
+    rng = np.random.default_rng(7)
+    points = rng.uniform(size=(120, 4))
+    targets = np.c_[np.sin(6 * points[:, 0]), points[:, 1] * points[:, 2]]
+    rows = rng.uniform(size=(40, 4))
+    for k in (1, 3, 7):
+        np.testing.assert_array_equal(KnnExpert(points, targets, k).predict(rows),
+                                      KNeighborsRegressor(k).fit(points, targets).predict(rows))
+    np.testing.assert_allclose(KnnExpert(points[:2], targets[:2], 5).predict(rows[:1]), [targets[:2].mean(axis=0)])
