@@ -87,3 +87,13 @@ sys.exit(main(["run", "planar-arm", "--algorithm", "saggriac", "--mode", "dynami
     assert done.stderr.strip().splitlines() == [
         "drake-curio: this needs the simulator (pydrake is not installed): pip install 'drake-curio[sim]'"]
     assert (tmp_path / "run" / "checkpoint.npz").exists()
+
+
+def test_every_package_is_in_the_wheels_package_list():
+    """pyproject lists the packages by name: a new one left out installs in
+    editable mode (the tests) but not from a wheel."""
+    import tomllib
+
+    listed = set(tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {".".join(path.parent.relative_to(PACKAGE.parent).parts) for path in PACKAGE.rglob("__init__.py")}
+    assert found - listed == set()
