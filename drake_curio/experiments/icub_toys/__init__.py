@@ -1,0 +1,1 @@
+"""The iCub and the five toys (seed 000, SGIM-ACTS): learning to recognise objects by manipulating them."""

@@ -1,0 +1,72 @@
+"""Views of one toy on the table through the overhead RGB-D camera of the
+``icub-toys`` scene (seed 000 Sec. III: 640 x 480), for the recogniser.
+
+The robot looks with its arms raised to the sides (``LOOKING``), out of the
+camera's view ("during the execution of the action, the vision processing
+system is inactive"; it sees the settled scene).  The toy shown stands in
+the manipulation area; the others are parked at the table's far end, out of
+view.  Its pose is a position and a turn about the vertical; resting on
+another side comes with the manipulation strategies, whose physics
+decides it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+TOYS = ("dog", "ball", "bear", "car", "cubes")
+SCENE = "icub-toys"
+CAMERA = "overhead"
+TABLE_TOP = 0.5005
+"""The toys' resting height (the scene's default: their frames at their footprint's centre)."""
+AREA = ((0.30, 0.58), (-0.18, 0.18))
+"""(x, y) ranges (world, m) of the manipulation area in the camera's view."""
+PARKED = {"dog": (0.95, -0.4), "ball": (0.95, -0.2), "bear": (0.95, 0.0), "car": (0.95, 0.2), "cubes": (0.95, 0.4)}
+LOOKING = {"r_shoulder_pitch": -1.2, "l_shoulder_pitch": -1.2, "r_shoulder_roll": 1.6, "l_shoulder_roll": 1.6,
+           "r_elbow": 0.2, "l_elbow": 0.2}
+"""Arm joints (rad) while the robot looks: raised, out of the manipulation area."""
+AREA_IN_IMAGE = (0.0, 0.8, 0.0, 1.0)
+"""The manipulation area in the overhead image (top, bottom, left, right shares): the rows below show
+the robot's head and shoulders at the table's edge (RecognizerConfig.area)."""
+
+
+class ToyViews:
+    """Renders ``view(toy, x, y, yaw)`` -> (RGB uint8 (480, 640, 3), depth float32 m (480, 640))."""
+
+    def __init__(self):
+        from drake_curio.scenes.station import build_station
+
+        self.station = build_station(SCENE)
+        self.context = self.station.diagram.CreateDefaultContext()
+        plant = self.station.plant
+        self._plant_context = plant.GetMyContextFromRoot(self.context)
+        for name, angle in LOOKING.items():
+            plant.GetJointByName(name).set_angle(self._plant_context, angle)
+        self._colour = self.station.diagram.GetOutputPort(f"{CAMERA}.color_image")
+        self._depth = self.station.diagram.GetOutputPort(f"{CAMERA}.depth_image")
+
+    def place(self, toy: str, x: float, y: float, yaw: float) -> None:
+        from pydrake.math import RigidTransform, RotationMatrix
+
+        if toy not in TOYS:
+            raise ValueError(f"unknown toy {toy!r}; valid: {', '.join(TOYS)}")
+        plant = self.station.plant
+        for name in TOYS:
+            where = (x, y) if name == toy else PARKED[name]
+            pose = RigidTransform(RotationMatrix.MakeZRotation(yaw if name == toy else 0.0),
+                                  [where[0], where[1], TABLE_TOP])
+            plant.SetFreeBodyPose(self._plant_context, plant.GetBodyByName(name), pose)
+
+    def images(self) -> tuple[np.ndarray, np.ndarray]:
+        colour = np.array(self._colour.Eval(self.context).data[:, :, :3])
+        depth = np.array(self._depth.Eval(self.context).data[:, :, 0], dtype=np.float32)
+        return colour, depth
+
+    def view(self, toy: str, x: float, y: float, yaw: float) -> tuple[np.ndarray, np.ndarray]:
+        self.place(toy, x, y, yaw)
+        return self.images()
+
+    def random_view(self, toy: str, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        """``toy`` anywhere in the manipulation area, turned at random."""
+        (x0, x1), (y0, y1) = AREA
+        return self.view(toy, rng.uniform(x0, x1), rng.uniform(y0, y1), rng.uniform(-np.pi, np.pi))

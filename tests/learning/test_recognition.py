@@ -1,0 +1,90 @@
+"""The incremental recogniser of seed 000 Sec. IV-B on synthetic RGB-D views
+(tests/learning/synthetic_views.py); on rendered ones:
+tests/experiments/icub_toys."""
+
+from collections import Counter
+
+import numpy as np
+import pytest
+from synthetic_views import OBJECTS, SIZE, empty, view
+
+from drake_curio.learning.recognition import Recognition, Recognizer, RecognizerConfig, Vocabulary, competence, segment
+
+
+def _trained(views_per_object=4, seed=0):
+    recognizer, rng = Recognizer(), np.random.default_rng(seed)
+    for _ in range(views_per_object):
+        for name in OBJECTS:
+            recognizer.observe(*view(name, rng), name)
+    return recognizer
+
+
+def test_the_proto_object_is_what_stands_above_the_tilted_table():
+    rng = np.random.default_rng(1)
+    colour, depth = view("ball", rng)
+    mask = segment(depth, 0.008)
+    raised = depth < 1.0 + np.linspace(0.0, 0.02, 640)[None, :] + np.linspace(0.0, 0.01, 480)[:, None] - 0.01
+    assert (mask == raised).mean() > 0.999 and abs(mask.sum() - SIZE ** 2) < 0.25 * SIZE ** 2
+    assert not segment(empty(rng)[1], 0.008).any()
+    assert Recognizer().observe(*empty(rng), "dog") is None
+
+
+def test_held_out_views_are_recognised_after_a_few_views_per_object():
+    recognizer = _trained()
+    rng = np.random.default_rng(99)
+    answers = [(name, recognizer.classify(*view(name, rng))) for name in OBJECTS for _ in range(5)]
+    assert sum(truth == found for truth, found in answers) >= 19, answers
+    assert Recognizer().classify(*view("dog", rng)) is None  # knows nothing yet
+
+
+def test_the_competence_follows_its_four_cases():
+    both = Recognition(p_m1=0.8, p_m2=0.6, b_m1="dog", b_m2="dog", n_m1=3, n_m2=3)
+    assert competence("dog", both) == pytest.approx(3 * 0.8 - 1)
+    first = Recognition(p_m1=0.8, p_m2=0.6, b_m1="dog", b_m2="car", n_m1=3, n_m2=2)
+    assert competence("dog", first) == pytest.approx(3 * 0.8 / 1.6 - 1)
+    assert competence("car", first) == pytest.approx(2 * 0.6 / 1.8 - 1)
+    assert competence("bear", first) == -1.0
+    assert competence("bear", first, c1=-2.0) == -2.0
+    assert competence("dog", Recognition()) == -1.0  # nothing known yet
+
+
+def test_a_view_is_stored_as_novel_only_below_the_threshold_or_under_another_label():
+    recognizer = Recognizer(RecognizerConfig(novelty=0.5))
+    bag = Counter({0: 2, 1: 1})
+    recognizer.mid_words = {("k", 0): 0, ("k", 1): 1, ("k", 2): 2}
+    assert recognizer.learn(bag, "dog", recognizer.recognise(bag)) is True  # nothing known: novel
+    same = recognizer.recognise(bag)
+    assert same.p_m1 == pytest.approx(1.0) and same.b_m1 == "dog"
+    assert recognizer.learn(bag, "dog", same) is False and len(recognizer.views) == 1  # merged into its view
+    assert recognizer.views[0] == Counter({0: 4, 1: 2})
+    assert recognizer.learn(bag, "car", recognizer.recognise(bag)) is True  # recognised, but as another object
+    other = Counter({2: 3})
+    low = recognizer.recognise(other)
+    assert low.p_m1 < 0.5 and recognizer.learn(other, "dog", low) is True and len(recognizer.views) == 3
+
+
+def test_the_vocabulary_grows_with_new_descriptors_and_stays_bounded():
+    words = Vocabulary(2, threshold=1.0, max_words=3)
+    np.testing.assert_array_equal(words.quantise([[0, 0], [0.5, 0], [5, 0]], grow=True), [0, 0, 1])
+    np.testing.assert_array_equal(words.quantise([[5.2, 0], [9, 9]], grow=False), [1, -1])  # frozen: unknown is -1
+    np.testing.assert_array_equal(words.quantise([[20, 0], [40, 0], [9, 9]], grow=True), [2, 2, 1])  # full: nearest
+    assert len(words) == 3
+    recognizer = _trained(views_per_object=3)
+    sizes = (len(recognizer.keypoint_words), len(recognizer.colour_words), len(recognizer.mid_words))
+    recognizer.classify(*view("car", np.random.default_rng(5)))
+    assert (len(recognizer.keypoint_words), len(recognizer.colour_words), len(recognizer.mid_words)) == sizes
+
+
+def test_a_restored_recogniser_recognises_as_the_original():
+    original = _trained(views_per_object=2)
+    values, arrays = original.state()
+    twin = Recognizer()
+    twin.restore(values, {k: v.copy() for k, v in arrays.items()})
+    rng = np.random.default_rng(3)
+    for name in OBJECTS:
+        colour, depth = view(name, rng)
+        elements = original.elements(colour, depth)
+        np.testing.assert_allclose(twin.likelihoods(twin.bag(elements, grow=False)),
+                                   original.likelihoods(original.bag(elements, grow=False)))
+    with pytest.raises(ValueError, match="configuration"):
+        Recognizer(RecognizerConfig(novelty=0.9)).restore(values, arrays)
