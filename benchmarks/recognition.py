@@ -2,7 +2,10 @@
 (640 x 480 RGB-D), printed: the time to recognise one view (segmentation,
 SIFT, SLIC superpixels, the bag of mid-level features, TF-IDF voting) with
 ``--views`` stored views (every training view stored: novelty 1), and the
-share of each stage.  Target: under 50 ms at 500 stored views.
+share of each stage.  Target: under 50 ms at 500 stored views.  Then
+the caregiver's presentation in the simulated world (a toy put down on a
+random side and simulated until it rests, ``settle`` = 1 s): its real-time
+factor.
 
     python benchmarks/recognition.py [--views 500] [--queries 40]
 """
@@ -55,6 +58,16 @@ def main() -> None:
           f"({correct} of {args.queries} held-out views right)")
     for stage, seconds in stages.items():
         print(f"  {stage:24s} {1000 * seconds / args.queries:6.1f} ms  {100 * seconds / total:4.0f} %")
+
+    from drake_curio.experiments.icub_toys.world import IcubToysWorld
+
+    world = IcubToysWorld()
+    began, simulated = time.perf_counter(), world.context.get_time()
+    for k in range(20):
+        world.show(TOYS[k % len(TOYS)])
+    wall, simulated = time.perf_counter() - began, world.context.get_time() - simulated
+    print(f"caregiver presentations: {simulated:.0f} s simulated in {wall:.1f} s (real-time factor {simulated / wall:.1f}, "
+          f"the overhead render included)")
 
 
 if __name__ == "__main__":

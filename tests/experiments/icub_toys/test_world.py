@@ -1,0 +1,42 @@
+"""The icub-toys world: the caregiver puts a toy down and it comes to rest
+by contact, seen by the overhead camera (seed 000 Secs. V-VI)."""
+
+import numpy as np
+import pytest
+
+from drake_curio.experiments.icub_toys.views import AREA_IN_IMAGE, TABLE_TOP, TOYS
+from drake_curio.experiments.icub_toys.world import SIDES, IcubToysConfig, IcubToysWorld, presentation
+from drake_curio.learning.recognition import segment
+
+
+@pytest.fixture(scope="module")
+def world():
+    return IcubToysWorld()
+
+
+def test_the_biased_caregiver_always_shows_the_same_view_and_the_unbiased_one_varies():
+    rng = np.random.default_rng(0)
+    assert len({presentation("car", "biased", rng) for _ in range(5)}) == 1
+    shown = [presentation("car", "unbiased", rng) for _ in range(60)]
+    assert len({pose[:3] for pose in shown}) == 60 and {pose[3] for pose in shown} == set(range(len(SIDES)))
+    with pytest.raises(ValueError, match="unknown toy 'kite'"):
+        presentation("kite", "biased", rng)
+
+
+@pytest.mark.parametrize("side", [0, 2, 5])
+def test_a_toy_put_down_on_a_side_comes_to_rest_on_the_table_in_view(world, side):
+    colour, depth = world.show("car", (0.45, 0.05, 0.7, side))
+    resting = world.toy_pose("car").translation()
+    world.simulator.AdvanceTo(world.context.get_time() + 0.3)
+    assert np.linalg.norm(world.toy_pose("car").translation() - resting) < 0.003  # at rest (contact jitters by less)
+    assert abs(resting[0] - 0.45) < 0.05 and abs(resting[1] - 0.05) < 0.05 and TABLE_TOP - 0.02 < resting[2] < TABLE_TOP + 0.2
+    assert segment(depth, 0.008, 0.3, AREA_IN_IMAGE).sum() > 1000
+    for other in set(TOYS) - {"car"}:  # parked, out of view
+        assert world.toy_pose(other).translation()[0] > 0.9
+
+
+def test_a_bad_world_configuration_is_refused_in_one_line():
+    with pytest.raises(ValueError, match="teacher='kind'; allowed: unbiased, biased"):
+        IcubToysConfig(teacher="kind")
+    with pytest.raises(ValueError, match="settle=0"):
+        IcubToysConfig(settle=0)
