@@ -3,11 +3,11 @@ of each object in different positions and orientations built independently
 from the learning process", classified by the frozen recogniser.
 
 The database is stored as poses (``data/evaluation_poses.json``: per toy,
-64 (x, y, yaw) drawn uniformly in the manipulation area by a generator of
-its own, seed 64), and rendered when it is first needed: the images are a
-function of the scene and the poses.  The toys stand upright; the source's
-database shows them on their sides too, which the manipulation strategies'
-physics will bring.
+64 (x, y, yaw, side) drawn uniformly in the manipulation area and among the
+caregiver's ``SIDES`` by a generator of its own, seed 64), and rendered
+when it is first needed: each toy is put down as the caregiver does and
+simulated to rest (:class:`~.world.IcubToysWorld`), so the images are a
+function of the scene and the poses.
 
 ``python -m drake_curio.experiments.icub_toys.evaluation`` writes the file again.
 """
@@ -27,17 +27,19 @@ SEED = 64
 
 
 def draw_poses(n: int = IMAGES_PER_TOY, seed: int = SEED) -> dict[str, list[list[float]]]:
+    from drake_curio.experiments.icub_toys.world import SIDES
+
     rng = np.random.default_rng(seed)
     (x0, x1), (y0, y1) = AREA
-    return {toy: np.round(np.c_[rng.uniform(x0, x1, n), rng.uniform(y0, y1, n), rng.uniform(-np.pi, np.pi, n)],
-                          6).tolist() for toy in TOYS}
+    return {toy: np.round(np.c_[rng.uniform(x0, x1, n), rng.uniform(y0, y1, n), rng.uniform(-np.pi, np.pi, n),
+                                rng.integers(len(SIDES), size=n)], 6).tolist() for toy in TOYS}
 
 
 def load_poses(path: Path = DATA) -> dict[str, np.ndarray]:
     data = json.loads(Path(path).read_text())
     if sorted(data) != sorted(TOYS):
         raise ValueError(f"{path}: the poses of {sorted(data)}, not of the toys {sorted(TOYS)}")
-    return {toy: np.asarray(data[toy], dtype=float).reshape(-1, 3) for toy in TOYS}
+    return {toy: np.asarray(data[toy], dtype=float).reshape(-1, 4) for toy in TOYS}
 
 
 def f_measures(truth, predicted, labels=TOYS) -> dict[str, float]:
@@ -59,16 +61,16 @@ class EvaluationSet:
     """The database's views as the recogniser's elements (features before
     quantisation: they do not depend on what was learnt), computed once."""
 
-    def __init__(self, recognizer, views=None, poses: dict[str, np.ndarray] | None = None):
-        from drake_curio.experiments.icub_toys.views import ToyViews
+    def __init__(self, recognizer, world=None, poses: dict[str, np.ndarray] | None = None):
+        from drake_curio.experiments.icub_toys.world import IcubToysWorld
 
-        views = views or ToyViews()
+        world = world or IcubToysWorld()
         poses = load_poses() if poses is None else poses
         self.truth, self.elements = [], []
         for toy in TOYS:
-            for x, y, yaw in poses[toy]:
+            for x, y, yaw, side in poses[toy]:
                 self.truth.append(toy)
-                self.elements.append(recognizer.elements(*views.view(toy, x, y, yaw)))
+                self.elements.append(recognizer.elements(*world.show(toy, (x, y, yaw, int(side)))))
 
     def evaluate(self, recognizer) -> dict[str, float]:
         """``correct`` (views recognised as their toy) and ``f_<toy>``; the

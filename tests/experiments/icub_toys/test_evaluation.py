@@ -5,7 +5,8 @@ import pytest
 
 from drake_curio.experiments.icub_toys.evaluation import (DATA, IMAGES_PER_TOY, EvaluationSet, draw_poses, f_measures,
                                                           load_poses)
-from drake_curio.experiments.icub_toys.views import AREA, AREA_IN_IMAGE, TOYS, ToyViews
+from drake_curio.experiments.icub_toys.views import AREA, AREA_IN_IMAGE, TOYS
+from drake_curio.experiments.icub_toys.world import SIDES, IcubToysWorld
 from drake_curio.learning.recognition import Recognizer, RecognizerConfig
 
 
@@ -23,22 +24,25 @@ def test_the_stored_database_is_the_drawn_one_inside_the_manipulation_area():
     drawn = draw_poses()
     (x0, x1), (y0, y1) = AREA
     for toy in TOYS:
-        assert poses[toy].shape == (IMAGES_PER_TOY, 3)
+        assert poses[toy].shape == (IMAGES_PER_TOY, 4) and set(poses[toy][:, 3]) == set(range(len(SIDES)))
         np.testing.assert_allclose(poses[toy], drawn[toy])
         assert np.all((x0 <= poses[toy][:, 0]) & (poses[toy][:, 0] <= x1) & (y0 <= poses[toy][:, 1])
                       & (poses[toy][:, 1] <= y1))
 
 
 def test_a_trained_recogniser_scores_on_rendered_views_and_learns_nothing_from_them():
-    views, rng = ToyViews(), np.random.default_rng(0)
+    """Trained on four views of each toy as the unbiased caregiver shows
+    them (random sides), the recogniser names most of 20 new views, each
+    toy put down on a side and simulated to rest."""
+    world = IcubToysWorld()
     recognizer = Recognizer(RecognizerConfig(area=AREA_IN_IMAGE))
-    fresh = EvaluationSet(recognizer, views, {toy: draw_poses(4, seed=5)[toy] for toy in TOYS})
+    fresh = EvaluationSet(recognizer, world, {toy: np.asarray(draw_poses(4, seed=5)[toy]) for toy in TOYS})
     before = fresh.evaluate(recognizer)
     assert before["correct"] == 0 and all(before[f"f_{toy}"] == 0 for toy in TOYS)
-    for _ in range(3):
+    for _ in range(4):
         for toy in TOYS:
-            recognizer.observe(*views.random_view(toy, rng), toy)
+            recognizer.observe(*world.show(toy), toy)
     known = (len(recognizer.views), len(recognizer.mid_words))
     after = fresh.evaluate(recognizer)
-    assert after["correct"] >= 18 and after["f_dog"] > 0.8 and after["f_ball"] > 0.8
+    assert after["correct"] >= 17, after  # 19 when written
     assert (len(recognizer.views), len(recognizer.mid_words)) == known
