@@ -333,13 +333,17 @@ class Recognizer:
         self.views[result.view].update(bag)
         return False
 
-    def observe(self, colour, depth, label: str) -> tuple[Recognition, float] | None:
+    def observe(self, colour, depth, label: str | None) -> tuple[Recognition, float] | None:
         """Seed 000 Sec. V: a view is first recognised (and its competence for
-        ``label`` computed), then learnt.  None when no object is in view."""
+        ``label`` computed), then learnt under ``label``; without a label
+        (None) it is only recognised, its competence c1.  None when no
+        object is in view."""
         elements = self.elements(colour, depth)
         if elements is None:
             return None
         result = self.recognise(self.bag(elements, grow=False))
+        if label is None:
+            return result, self.config.c1
         self.learn(self.bag(elements, grow=True), label, result)
         return result, competence(label, result, self.config.c1)
 
@@ -379,8 +383,8 @@ class Recognizer:
 
     def classify(self, colour, depth) -> str | None:
         """The object of the maximum-likelihood view, learning nothing."""
-        elements = self.elements(colour, depth)
-        return None if elements is None else self.recognise(self.bag(elements, grow=False)).b_m1
+        seen = self.observe(colour, depth, None)
+        return None if seen is None else seen[0].b_m1
 
 
 def _colour(pixels: np.ndarray) -> np.ndarray:

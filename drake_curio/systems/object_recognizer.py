@@ -26,14 +26,18 @@ from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
 
-from drake_curio.learning.recognition import Recognizer, RecognizerConfig, competence
+from drake_curio.learning.recognition import Recognizer, RecognizerConfig
 
 RECOGNITION = ("p_m1", "p_m2", "b_m1", "b_m2", "n_m1", "n_m2", "gamma", "seen")
 
 
+def _nothing_seen(recognizer: Recognizer) -> np.ndarray:
+    return np.r_[0.0, 0.0, -1.0, -1.0, 0.0, 0.0, recognizer.config.c1, 0.0]
+
+
 class _Held:
     def __init__(self, recognizer: Recognizer):
-        self.recognizer, self.last = recognizer, np.r_[0.0, 0.0, -1.0, -1.0, 0.0, 0.0, recognizer.config.c1, 0.0]
+        self.recognizer, self.last = recognizer, _nothing_seen(recognizer)
 
 
 class ObjectRecognizer(LeafSystem):
@@ -62,17 +66,12 @@ class ObjectRecognizer(LeafSystem):
         index = int(round(self._label.Eval(context)[0]))
         if not -1 <= index < len(self.labels):
             raise ValueError(f"ObjectRecognizer: label {index}; must be -1 or an index below {len(self.labels)}")
-        recognizer = held.recognizer
-        elements = recognizer.elements(colour, depth)
-        if elements is None:
-            held.last = np.r_[0.0, 0.0, -1.0, -1.0, 0.0, 0.0, recognizer.config.c1, 0.0]
+        seen = held.recognizer.observe(colour, depth, self.labels[index] if index >= 0 else None)
+        if seen is None:
+            held.last = _nothing_seen(held.recognizer)
             return
-        result = recognizer.recognise(recognizer.bag(elements, grow=False))
-        label = self.labels[index] if index >= 0 else None
-        if label is not None:
-            recognizer.learn(recognizer.bag(elements, grow=True), label, result)
+        result, gamma = seen
         code = {None: -1.0, **{name: float(i) for i, name in enumerate(self.labels)}}
-        gamma = competence(label, result, recognizer.config.c1) if label is not None else recognizer.config.c1
         held.last = np.r_[result.p_m1, result.p_m2, code[result.b_m1], code[result.b_m2], result.n_m1, result.n_m2,
                           gamma, 1.0]
 
