@@ -19,10 +19,10 @@ interface of its Sec. 3.3: ``act(s) -> (m, s_predicted)`` and
   uniform weights predicts (the source used it, Sec. 3.2.1).  Here it is
   that regressor's own search structure, scikit-learn's KDTree, queried
   directly and built again when the region's exemplars change: the same
-  predictions (tested), a fifth of the cost per step, and one thread (the
-  regressor's brute-force search runs OpenMP threads, which made a step
-  fifteen times slower when two runs shared the machine's two cores;
-  benchmarks/iac.py).
+  predictions (tested), a quarter of the regressor's cost per refit and
+  prediction, and one thread (the regressor's brute-force search runs
+  OpenMP threads, which make it three times slower when a second run
+  shares the machine's two cores; benchmarks/iac.py).
 * The prediction error of a step (Sec. 2.2.5): e(t) = ||S(t + 1) -
   S^(t + 1)||^2, added to the list of the region the exemplar falls in.
 * Learning progress (Sec. 2.2.5): L(t + 1) = <e(t + 1 - tau)> - <e(t + 1)>,
@@ -277,11 +277,9 @@ class IacAgent:
                 axis, value = int(node["split"][0]), float(node["split"][1])
                 if not (0 <= axis < width and lower[axis] <= value <= upper[axis]):
                     raise ValueError(f"the checkpoint's split {node['split']} is outside its region")
-                upper_left, lower_right = upper.copy(), lower.copy()
-                upper_left[axis] = lower_right[axis] = value
                 region.split = (axis, value)
-                region.children = (decode(node["children"][0], lower, upper_left),
-                                   decode(node["children"][1], lower_right, upper))
+                region.children = tuple(decode(child, *bounds) for child, bounds in
+                                        zip(node["children"], region.halves(axis, value)))
                 return region
             i = int(node["leaf"])
             sm, following = np.asarray(arrays[f"leaf{i}_sm"], float), np.asarray(arrays[f"leaf{i}_next"], float)

@@ -109,6 +109,12 @@ class Region:
             cached = self._interests[key] = (self.entries, progress(self.competences(strategy), window, cost))
         return cached[1]
 
+    def halves(self, axis: int, value: float) -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
+        """The (lower, upper) bounds of the two children of a cut at ``value`` along ``axis``."""
+        upper_left, lower_right = self.upper.copy(), self.lower.copy()
+        upper_left[axis] = lower_right[axis] = value
+        return (self.lower.copy(), upper_left), (lower_right, self.upper.copy())
+
     def contains(self, goal) -> bool:
         return bool(np.all(goal >= self.lower) and np.all(goal <= self.upper))
 
@@ -331,11 +337,10 @@ class RegionTree:
         if best is None:
             return
         _, axis, value, left, right = best
-        upper_left, lower_right = region.upper.copy(), region.lower.copy()
-        upper_left[axis] = lower_right[axis] = value
+        below, above = region.halves(axis, value)
         region.split = (axis, float(value))
-        region.children = (Region(region.lower.copy(), upper_left, tuple(left), errors=region.errors),
-                           Region(lower_right, region.upper.copy(), tuple(right), errors=region.errors))
+        region.children = (Region(*below, tuple(left), errors=region.errors),
+                           Region(*above, tuple(right), errors=region.errors))
         region.entries, region.errors = (), ()
 
     def to_json(self) -> dict:

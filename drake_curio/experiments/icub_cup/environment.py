@@ -28,9 +28,9 @@ from __future__ import annotations
 import numpy as np
 
 from drake_curio.experiments.icub_cup.systems import ACTIONS, TOPPLED
-from drake_curio.systems.discrete_state import discrete_groups, set_discrete_groups
 from drake_curio.experiments.icub_cup.world import (IcubCupConfig, build_icub_cup, experimenter_event, grasp_event,
                                                     hand_closed, set_grasp, step)
+from drake_curio.systems.discrete_state import discrete_groups, set_discrete_groups
 
 TARGETS = ((4, 1), (3, 1), (5, 1), (4, 0), (4, 2))
 """The nodes (i, j) where dropping the cup is rewarded (module docstring)."""

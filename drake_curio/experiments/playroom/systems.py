@@ -60,7 +60,7 @@ class LivingToy(LeafSystem):
 
     def _update(self, context, discrete) -> None:
         target_x, target_y, follows = context.get_discrete_state(self._toy).value()
-        behaviour = self.behaviours[toy.band(self._whistle.Eval(context)[0], self.band_edges)]
+        behaviour = toy.answer(self._whistle.Eval(context)[0], self.behaviours, self.band_edges)
         step = int(round(context.get_time() / self.period))
         target, follows = toy.react(behaviour, (target_x, target_y), follows > 0.5, self._robot.Eval(context), self.seed,
                                     step)

@@ -52,6 +52,11 @@ def band(f: float, band_edges=BAND_EDGES) -> int:
     return int(np.searchsorted(np.asarray(band_edges, dtype=float), float(f), side="right"))
 
 
+def answer(f: float, behaviours=BEHAVIOURS, band_edges=BAND_EDGES) -> str:
+    """The behaviour that answers a whistle of frequency ``f``."""
+    return behaviours[band(f, band_edges)]
+
+
 def move(position, delta) -> np.ndarray:
     """Where a move of ``delta`` (clipped to MAX_STEP) takes the robot in the kinematic world."""
     return np.clip(np.asarray(position, dtype=float) + np.clip(delta, -MAX_STEP, MAX_STEP), LOW, HIGH)

@@ -108,7 +108,7 @@ class KinematicPlayroom:
         m = np.asarray(m, dtype=float)
         if self.living:
             config = self.config
-            self.behaviour = config.behaviours[toy.band(m[2], config.band_edges)]
+            self.behaviour = toy.answer(m[2], config.behaviours, config.band_edges)
             self._target, self._follows = toy.react(self.behaviour, self._target, self._follows, self._robot,
                                                     config.seed, self.steps)
         self._robot = toy.move(self._robot, m[:2])
@@ -201,7 +201,7 @@ def build_playroom(config: PlayroomConfig = PlayroomConfig(), living: bool = Tru
     else:
         from drake_curio.systems.stepwise_controller import StepwiseController
 
-        s_len, m_len = (1, 3) if living else (3, 2)
+        s_len, m_len = len(sensory_bounds(living)[0]), len(motor_bounds(living)[0])
         controller = builder.AddNamedSystem("agent", StepwiseController(agent, s_len, m_len, config.period))
         builder.Connect(sensation, controller.GetInputPort("sensation"))
         builder.Connect(controller.GetOutputPort("motor"), motor)
@@ -255,7 +255,7 @@ class DynamicPlayroom:
     def act(self, m) -> None:
         m = np.asarray(m, dtype=float)
         if self.living:
-            self.behaviour = self.config.behaviours[toy.band(m[2], self.config.band_edges)]
+            self.behaviour = toy.answer(m[2], self.config.behaviours, self.config.band_edges)
         context = self.world.simulator.get_mutable_context()
         self._motor.FixValue(context, m)
         self.world.simulator.AdvanceTo((self.steps + 1) * self.config.period)

@@ -27,6 +27,8 @@ def test_a_move_is_clipped_to_the_largest_step_and_stopped_by_the_walls():
 
 def test_the_bands_and_the_toys_three_answers():
     assert [toy.band(f) for f in (0.0, 0.33, 1 / 3, 0.5, 2 / 3, 1.0)] == [0, 0, 1, 1, 2, 2]
+    assert [toy.answer(f) for f in (0.1, 0.5, 0.9)] == ["random", "still", "jump"]
+    assert toy.answer(0.1, ("jump", "still"), (0.5,)) == "jump"
     robot, target = np.array([0.4, 0.6]), np.array([1.5, 0.5])
     moved, follows = toy.react("random", target, False, robot, seed=3, step=7)
     np.testing.assert_array_equal(moved, toy.random_position(3, 7))
