@@ -30,6 +30,19 @@ AREA_IN_IMAGE = (0.0, 0.8, 0.0, 1.0)
 the robot's head and shoulders at the table's edge (RecognizerConfig.area)."""
 
 
+def place_toys(plant, plant_context, toy: str, X_WT) -> None:
+    """``toy`` at pose ``X_WT``, the other toys parked out of view, all at rest."""
+    from pydrake.math import RigidTransform
+    from pydrake.multibody.math import SpatialVelocity
+
+    if toy not in TOYS:
+        raise ValueError(f"unknown toy {toy!r}; valid: {', '.join(TOYS)}")
+    for name in TOYS:
+        body = plant.GetBodyByName(name)
+        plant.SetFreeBodyPose(plant_context, body, X_WT if name == toy else RigidTransform([*PARKED[name], TABLE_TOP]))
+        plant.SetFreeBodySpatialVelocity(plant_context, body, SpatialVelocity(np.zeros(3), np.zeros(3)))
+
+
 class ToyViews:
     """Renders ``view(toy, x, y, yaw)`` -> (RGB uint8 (480, 640, 3), depth float32 m (480, 640))."""
 
@@ -48,14 +61,8 @@ class ToyViews:
     def place(self, toy: str, x: float, y: float, yaw: float) -> None:
         from pydrake.math import RigidTransform, RotationMatrix
 
-        if toy not in TOYS:
-            raise ValueError(f"unknown toy {toy!r}; valid: {', '.join(TOYS)}")
-        plant = self.station.plant
-        for name in TOYS:
-            where = (x, y) if name == toy else PARKED[name]
-            pose = RigidTransform(RotationMatrix.MakeZRotation(yaw if name == toy else 0.0),
-                                  [where[0], where[1], TABLE_TOP])
-            plant.SetFreeBodyPose(self._plant_context, plant.GetBodyByName(name), pose)
+        place_toys(self.station.plant, self._plant_context, toy,
+                   RigidTransform(RotationMatrix.MakeZRotation(yaw), [x, y, TABLE_TOP]))
 
     def images(self) -> tuple[np.ndarray, np.ndarray]:
         colour = np.array(self._colour.Eval(self.context).data[:, :, :3])

@@ -23,7 +23,7 @@ import dataclasses as dc
 
 import numpy as np
 
-from drake_curio.experiments.icub_toys.views import AREA, CAMERA, LOOKING, PARKED, SCENE, TABLE_TOP, TOYS
+from drake_curio.experiments.icub_toys.views import AREA, CAMERA, LOOKING, SCENE, TABLE_TOP, TOYS, place_toys
 
 TEACHERS = ("unbiased", "biased")
 SIDES = ((0.0, 0.0), (np.pi, 0.0), (np.pi / 2, 0.0), (-np.pi / 2, 0.0), (0.0, np.pi / 2), (0.0, -np.pi / 2))
@@ -105,13 +105,7 @@ class IcubToysWorld:
         plant_context = plant.GetMyMutableContextFromRoot(context)
         roll, pitch = SIDES[side]
         rotation = RotationMatrix.MakeZRotation(yaw) @ RotationMatrix(RollPitchYaw(roll, pitch, 0.0))
-        for name in TOYS:
-            body = plant.GetBodyByName(name)
-            if name == toy:
-                plant.SetFreeBodyPose(plant_context, body, RigidTransform(rotation, [x, y, TABLE_TOP + 0.3]))
-            else:
-                plant.SetFreeBodyPose(plant_context, body, RigidTransform([*PARKED[name], TABLE_TOP]))
-            plant.SetFreeBodySpatialVelocity(plant_context, body, _zero_velocity())
+        place_toys(plant, plant_context, toy, RigidTransform(rotation, [x, y, TABLE_TOP + 0.3]))
         drop = self._gap(context, toy) - CLEARANCE
         plant.SetFreeBodyPose(plant_context, plant.GetBodyByName(toy),
                               RigidTransform(rotation, [x, y, TABLE_TOP + 0.3 - drop]))
@@ -149,8 +143,3 @@ class IcubToysWorld:
         plant = self.station.plant
         return plant.EvalBodyPoseInWorld(plant.GetMyContextFromRoot(self.context), plant.GetBodyByName(toy))
 
-
-def _zero_velocity():
-    from pydrake.multibody.math import SpatialVelocity
-
-    return SpatialVelocity(np.zeros(3), np.zeros(3))
