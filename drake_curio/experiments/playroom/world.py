@@ -84,6 +84,12 @@ def motor_bounds(living: bool) -> tuple[np.ndarray, np.ndarray]:
     return (np.r_[low, 0.0], np.r_[high, 1.0]) if living else (low, high)
 
 
+def _check_behaviour(behaviour) -> None:
+    """A world state's last answer of the toy: None (none yet) or a behaviour."""
+    if behaviour not in (None, *toy.BEHAVIOURS):
+        raise ValueError(f"the world state's behaviour {behaviour!r} is not a toy behaviour")
+
+
 def _sensation(living: bool, robot, d: float) -> np.ndarray:
     return np.array([d]) if living else np.r_[np.asarray(robot)[:2], d]
 
@@ -125,8 +131,7 @@ class KinematicPlayroom:
         if robot.shape != (2,) or target.shape != (2,) or not (np.isfinite(robot).all() and np.isfinite(target).all()):
             raise ValueError(f"the world state's robot {values['robot']!r} and toy target {values['target']!r} "
                              f"are not two finite positions")
-        if values["behaviour"] not in (None, *toy.BEHAVIOURS):
-            raise ValueError(f"the world state's behaviour {values['behaviour']!r} is not a toy behaviour")
+        _check_behaviour(values["behaviour"])
         self._robot, self._target, self._follows = robot, target, bool(values["follows"])
         self.steps, self.behaviour = int(values["steps"]), values["behaviour"]
 
@@ -274,8 +279,7 @@ class DynamicPlayroom:
         steps = int(values["steps"])
         if steps < 0:
             raise ValueError(f"the world state's steps {steps} is negative")
-        if values["behaviour"] not in (None, *toy.BEHAVIOURS):
-            raise ValueError(f"the world state's behaviour {values['behaviour']!r} is not a toy behaviour")
+        _check_behaviour(values["behaviour"])
         set_discrete_groups(context, values["discrete"])
         context.SetTime(steps * self.config.period)
         self.behaviour = values["behaviour"]
