@@ -123,6 +123,9 @@ def test_a_world_state_goes_on_exactly_in_a_fresh_world(living):
             np.testing.assert_array_equal(twin.toy(), world.toy())
     with pytest.raises(ValueError, match="discrete groups are not"):
         DynamicPlayroom(PlayroomConfig(), living).state = {"steps": 1, "behaviour": None, "discrete": [[0.0]]}
+    with pytest.raises(ValueError, match="behaviour 'dance' is not a toy behaviour"):
+        KinematicPlayroom(KINEMATIC, living).state = {"steps": 0, "robot": [1, 1], "target": [1, 1],
+                                                      "follows": False, "behaviour": "dance"}
     with pytest.raises(ValueError, match="are not two finite positions"):
         KinematicPlayroom(KINEMATIC, living).state = {"steps": 0, "robot": [1.0], "target": [1, 1],
                                                       "follows": False, "behaviour": None}
