@@ -26,6 +26,7 @@ BUILT_IN = {
     "icub-cup": "drake_curio.experiments.icub_cup.experiment:EXPERIMENT",
     "playroom-static": "drake_curio.experiments.playroom.experiment:STATIC",
     "playroom-toy": "drake_curio.experiments.playroom.experiment:TOY",
+    "icub-toys": "drake_curio.experiments.icub_toys.experiment:EXPERIMENT",
 }
 _registered: dict[str, Experiment] = {}
 _loaded: dict[str, Experiment] = {}

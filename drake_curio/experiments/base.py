@@ -28,7 +28,8 @@ Two interaction styles (``style``) share the runner:
               (:meth:`make_learner`, by default the SGIM
               :class:`~drake_curio.learning.sgim.Learner` over the
               experiment's spaces and teacher) chooses a policy, the world's
-              ``execute(theta)`` returns the outcome;
+              ``execute(theta)`` (through :meth:`execute`, which may read
+              the whole decision) returns the outcome;
 ``stepwise``  (seeds 002, 004) an action per step: :meth:`make_learner`
               returns a stepwise agent (act / observe,
               :mod:`drake_curio.learning.agents`), the world has ``sense()``,
@@ -84,6 +85,14 @@ class Experiment:
         """An environment with ``execute(theta) -> outcome`` and a
         ``noise_state`` property (JSON values, settable)."""
         raise NotImplementedError
+
+    def execute(self, world, decision) -> Any:
+        """One execution of the learner's ``decision`` (a
+        :class:`~drake_curio.learning.sgim.Decision`) in ``world``, returning
+        the world's outcome: by default ``world.execute(decision.theta)``; an
+        experiment whose strategies act differently on the world (seed 000's
+        push, take-lift-drop and ask) reads the strategy and the goal too."""
+        return world.execute(decision.theta)
 
     def task_values(self, outcome) -> dict[str, Any]:
         """The outcome in each task space (that space's units), None where nothing was reached."""

@@ -41,6 +41,11 @@
   child.  A region's ``errors`` (IAC's list of prediction errors, in the
   region's own time) go whole to both children at a split (seed 004 Sec.
   2.2.4: the children inherit the parent's error list).
+* :meth:`RegionTree.per_label`: the tree of a discrete space (seed 000's
+  objects): one region per label's one-hot corner, cut once at 0.5 along
+  each of the first n - 1 axes and never split again, so the regions are
+  the labels and a region's interest for a strategy is seed 000's
+  interest(b, sigma) (eq. 2).
 """
 
 from __future__ import annotations
@@ -52,6 +57,8 @@ from typing import Callable
 import numpy as np
 
 WORST_COMPETENCE = -1.0
+NEVER_SPLITS = 2**62
+"""``max_entries`` of a tree whose regions are fixed (:meth:`RegionTree.per_label`)."""
 
 
 def competence(goal, reached) -> float:
@@ -205,6 +212,22 @@ class RegionTree:
             raise ValueError(f"RegionTree: need lower < upper of dimension {dim}, got {lower} and {upper}")
         self.root = Region(lower, upper)
         self._drop_caches()
+
+    @staticmethod
+    def per_label(labels: int, window: int = 20) -> "RegionTree":
+        """A tree over the one-hot cube of ``labels`` labels whose leaves each
+        hold one label's corner and never split (module docstring)."""
+        if labels < 2:
+            raise ValueError(f"RegionTree.per_label: {labels} labels; need at least 2")
+        tree = RegionTree(labels, NEVER_SPLITS, window, min_width=0.0)
+        region = tree.root
+        for axis in range(labels - 1):
+            below, above = region.halves(axis, 0.5)
+            region.split = (axis, 0.5)
+            region.children = (Region(*below), Region(*above))
+            region = region.children[0]
+        tree._drop_caches()
+        return tree
 
     def _drop_caches(self) -> None:
         self._leaves: list[Region] | None = None

@@ -36,6 +36,22 @@ space whose tree has split more gets more of the draw for it, and the first
 option to collect two goals takes most later choices (measured in
 docs/results).
 
+With the choice ``greatest-interest`` (seed 000 Alg. IV.3 as written:
+"(b, sigma) <- argmax_{n, sigma} P_n(sigma)", P_n the interests minus
+their minimum over their sum, which orders the options as the interests
+do), the option and the region are chosen together: the (task space,
+region, strategy) triple of greatest interest / cost, ties broken
+uniformly, after every triple has been tried MIN_TRIES times.
+
+A discrete task space (:class:`.spaces.Discrete`, seed 000's objects) has
+one region per label (:meth:`.interest.RegionTree.per_label`), never
+split; a goal there is a label.  A task space may come with a *task model*
+(``models``): the learner's model of that space's outcomes which judges
+competence itself (seed 000's recogniser: gamma of the view for the
+object b_g) instead of the distance of seed 001 Sec. II-A; it observes the
+outcome before the memory stores it, and its state goes into the
+learner's (:class:`TaskModel`).
+
 Configurations (presets): ``random`` (strategy random only), ``saggriac``
 (autonomous only), ``random-goal`` (autonomous towards uniform goals: random
 goal babbling), ``imitation`` (imitation only, always of one of the least
@@ -49,13 +65,14 @@ imitation_std) are ours and documented on :class:`LearnerConfig`.
 from __future__ import annotations
 
 import dataclasses as dc
+from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
 from drake_curio.learning.interest import WORST_COMPETENCE, RegionTree, competence
 from drake_curio.learning.memory import EpisodicMemory
 from drake_curio.learning.models import inverse_nearest
-from drake_curio.learning.spaces import Space, as_space
+from drake_curio.learning.spaces import Discrete, Space, as_space
 from drake_curio.learning.strategies import PRESETS, STRATEGIES, Imitation, Preset
 
 
@@ -106,9 +123,13 @@ class LearnerConfig:
     """No region of a task space is cut narrower than this share of the
     space along an axis (:class:`.interest.RegionTree`)."""
 
+    presets: ClassVar[dict[str, Preset]] = PRESETS
+    """The algorithm names this configuration knows (an experiment's own
+    configuration may name its own presets: seed 000's ``random``)."""
+
     def __post_init__(self):
-        if self.algorithm not in PRESETS:
-            raise ValueError(f"LearnerConfig.algorithm={self.algorithm!r}; allowed: {', '.join(PRESETS)}")
+        if self.algorithm not in self.presets:
+            raise ValueError(f"{type(self).__name__}.algorithm={self.algorithm!r}; allowed: {', '.join(self.presets)}")
         if self.executions_per_goal < 1:
             raise ValueError(f"LearnerConfig.executions_per_goal={self.executions_per_goal}; must be >= 1")
         for name in ("p_random", "p_lowest", "p_global"):
@@ -134,7 +155,7 @@ class LearnerConfig:
 
     @property
     def preset(self) -> Preset:
-        return PRESETS[self.algorithm]
+        return self.presets[self.algorithm]
 
     @property
     def strategies(self) -> tuple[str, ...]:
@@ -189,6 +210,21 @@ class Decision:
     demonstration: int | None = None
 
 
+class TaskModel(Protocol):
+    """A learner's model of one task space's outcomes that judges competence
+    (module docstring).  ``observe(goal, outcome)``: the competence of the
+    outcome for ``goal`` (the space's units; None when the execution had no
+    goal there), learning from it, and the outcome as the memory stores it
+    (the space's units, None for nothing reached); ``state`` / ``restore``
+    as the learner's."""
+
+    def observe(self, goal, outcome) -> tuple[float, Any]: ...
+
+    def state(self) -> tuple[dict, dict[str, np.ndarray]]: ...
+
+    def restore(self, values: dict, arrays) -> None: ...
+
+
 def _above_minimum(interests: np.ndarray) -> np.ndarray:
     """Probabilities proportional to ``interests`` minus their minimum;
     uniform when all are equal (seed 000 Alg. IV.3)."""
@@ -222,7 +258,8 @@ class Learner:
     reached there)."""
 
     def __init__(self, config: LearnerConfig, policy_space: Space | int, task_spaces: dict[str, Space | int],
-                 teacher: Teacher | None = None, seed: int | tuple[int, ...] = 0):
+                 teacher: Teacher | None = None, seed: int | tuple[int, ...] = 0,
+                 models: dict[str, TaskModel] | None = None):
         if "imitation" in config.strategies and teacher is None:
             raise ValueError(f"algorithm {config.algorithm!r} needs a teacher")
         self.config, self.teacher = config, teacher
@@ -237,14 +274,22 @@ class Learner:
         self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in names}
         self.rng = np.random.default_rng(seed)
         self.memory = EpisodicMemory(self.policy_dim, self.task_dims)
-        self.trees = {space: RegionTree(dim, config.max_goals, config.window, min_width=config.min_region_width)
-                      for space, dim in self.task_dims.items()}
+        self.models = dict(models or {})
+        if unknown := sorted(set(self.models) - set(self.task_spaces)):
+            raise ValueError(f"task models for unknown task spaces {unknown}; task spaces: {', '.join(self.task_spaces)}")
+        self.trees = {space: self._new_tree(space) for space in self.task_dims}
         self._demonstrations = _Constant(self._to_unit_demonstration(d) for d in (teacher.demonstrations if teacher else ()))
         self.demonstration_counts = np.zeros(len(self._demonstrations), dtype=int)
         self.goal_episodes = 0
         self._current: dict | None = None
         self._scheduled = {"given": 0, "next": teacher.schedule} if teacher and teacher.schedule else None
         """The teacher's own demonstrations: how many given, at which execution the next is due."""
+
+    def _new_tree(self, space: str) -> RegionTree:
+        if isinstance(self.task_spaces[space], Discrete):
+            return RegionTree.per_label(self.task_dims[space], self.config.window)
+        return RegionTree(self.task_dims[space], self.config.max_goals, self.config.window,
+                          min_width=self.config.min_region_width)
 
     # -- units -------------------------------------------------------------------
     def _to_unit_demonstration(self, demo: Demonstration):
@@ -253,6 +298,7 @@ class Learner:
         return _read_only(self.policy_space.to_unit(demo.theta)), outcome
 
     def _unit_outcome(self, outcome: dict) -> dict:
+        """Every task space's outcome in its unit cube (None where nothing was reached)."""
         return {space: None if outcome.get(space) is None else self.task_spaces[space].to_unit(outcome[space])
                 for space in self.task_spaces}
 
@@ -301,10 +347,16 @@ class Learner:
         if preset.choice == "random-goal" or self.rng.random() < self.config.p_random:
             space = spaces[self.rng.integers(len(spaces))]
             strategy = strategies[self.rng.integers(len(strategies))]
-            goal = self.rng.uniform(size=self.task_dims[space])
+            if isinstance(self.task_spaces[space], Discrete):
+                goal = np.eye(self.task_dims[space])[self.rng.integers(self.task_dims[space])]
+            else:
+                goal = self.rng.uniform(size=self.task_dims[space])
         else:
-            space, region, strategy = self._draw_by_interest(spaces, strategies)
-            goal = self._goal_in(region)
+            if preset.choice == "greatest-interest":
+                space, region, strategy = self._greatest_interest(spaces, strategies)
+            else:
+                space, region, strategy = self._draw_by_interest(spaces, strategies)
+            goal = self._goal_in(region, space)
         return self._episode(strategy, space, goal, **self.strategies[strategy].begin(self, space, goal))
 
     def _window_cost(self, strategy: str) -> tuple[int, float]:
@@ -360,9 +412,26 @@ class Learner:
         leaves, q = self.region_probabilities(space, strategy)
         return space, leaves[self.rng.choice(len(leaves), p=q)], strategy
 
-    def _goal_in(self, region) -> np.ndarray:
+    def _greatest_interest(self, spaces, strategies):
+        """Seed 000 Alg. IV.3's argmax (module docstring): the (space, region,
+        strategy) triples tried fewer than MIN_TRIES times first, uniformly;
+        then the one of greatest interest / cost, ties uniformly."""
+        triples = [(space, region, strategy) for space in spaces for region in self.trees[space].leaves()
+                   for strategy in strategies]
+        untried = [t for t in triples if len(t[1].competences(t[2])) < MIN_TRIES]
+        if untried:
+            return untried[self.rng.integers(len(untried))]
+        interests = np.array([region.interest(strategy, *self._window_cost(strategy)) for _, region, strategy in triples])
+        best = np.flatnonzero(interests == interests.max())
+        return triples[best[self.rng.integers(len(best))]]
+
+    def _goal_in(self, region, space: str | None = None) -> np.ndarray:
         """A goal in ``region`` (step 4), never on its upper bounds: a goal on
-        a cut belongs to the region above it (:meth:`RegionTree.leaf`)."""
+        a cut belongs to the region above it (:meth:`RegionTree.leaf`).  In a
+        discrete space, the region's label."""
+        if space is not None and isinstance(self.task_spaces[space], Discrete):
+            corners = np.eye(self.task_dims[space])
+            return next(corner for corner in corners if region.contains(corner))
         inside = np.nextafter(region.upper, region.lower)
         if region.entries and self.rng.random() < self.config.p_lowest:
             lowest = min(region.entries, key=lambda entry: entry[2])[0]
@@ -383,13 +452,17 @@ class Learner:
         """Store the execution; returns its competence for the goal (None for
         goal-less random executions).  Ends the goal episode after its last
         execution and records the goal's competence in the region tree."""
+        outcome, judged = dict(outcome), {}
+        for space, model in self.models.items():
+            goal = decision.goal if decision.space == space else None
+            judged[space], outcome[space] = model.observe(goal, outcome.get(space))
         outcome = self._unit_outcome(outcome)
         self.memory.add(self.policy_space.to_unit(decision.theta), outcome)
         c = self._current
         c["done"] += 1
         value = None
         if decision.space is not None:
-            value = competence(c["goal"], outcome[decision.space])
+            value = judged[decision.space] if decision.space in judged else competence(c["goal"], outcome[decision.space])
             c["best_competence"] = max(c["best_competence"], value)
             if c["done"] >= self.config.executions_per_goal:
                 self.trees[decision.space].add(c["goal"], decision.strategy, c["best_competence"])
@@ -417,7 +490,13 @@ class Learner:
         }
         if self._scheduled is not None:
             values["scheduled"] = dict(self._scheduled)
-        return values, self.memory.to_arrays()
+        arrays = self.memory.to_arrays()
+        if self.models:
+            values["models"] = {}
+            for space, model in self.models.items():
+                values["models"][space], model_arrays = model.state()
+                arrays.update({f"model.{space}.{key}": array for key, array in model_arrays.items()})
+        return values, arrays
 
     def restore(self, values: dict, arrays) -> None:
         """Continue from :meth:`state` (of a learner built with the same
@@ -440,6 +519,13 @@ class Learner:
             self._scheduled = {key: int(value) for key, value in values["scheduled"].items()}
         self.trees = {space: RegionTree.from_json(values["trees"][space]) for space in self.task_dims}
         self.memory = EpisodicMemory.from_arrays(self.policy_dim, self.task_dims, arrays)
+        if sorted(values.get("models", {})) != sorted(self.models):
+            raise ValueError(f"learner state: task models of {sorted(values.get('models', {}))}, "
+                             f"this learner has {sorted(self.models)}")
+        for space, model in self.models.items():
+            prefix = f"model.{space}."
+            model.restore(values["models"][space],
+                          {key[len(prefix):]: arrays[key] for key in arrays if key.startswith(prefix)})
 
     # -- report ------------------------------------------------------------------
     def interest_map(self) -> dict:
@@ -462,5 +548,6 @@ class Learner:
         for space, points in sets.items():
             d = self.memory.outcomes[space].nearest_distances(self.task_spaces[space].to_unit(points))
             errors[space] = float(np.mean(np.minimum(d, np.sqrt(self.task_dims[space]))))
-        errors["overall"] = float(np.mean([errors[s] for s in sets]))
+        if sets:
+            errors["overall"] = float(np.mean([errors[s] for s in sets]))
         return errors

@@ -134,7 +134,7 @@ for _factory in (RandomPolicy, AutonomousExploration, Imitation):
     register_strategy(_factory)
 
 
-CHOICES = ("interest", "random-goal", "none", "least-demonstrated")
+CHOICES = ("interest", "greatest-interest", "random-goal", "none", "least-demonstrated")
 
 
 @dc.dataclass(frozen=True)
@@ -142,7 +142,8 @@ class Preset:
     """An algorithm: its strategies and how a goal episode is chosen.
 
     ``choice``: ``"interest"`` (task space x region x strategy by competence
-    progress, seed 000 Alg. IV.3 with SAGG-RIAC's modes), ``"random-goal"``
+    progress, seed 000 Alg. IV.3 with SAGG-RIAC's modes), ``"greatest-interest"``
+    (the triple of greatest interest: Alg. IV.3's argmax), ``"random-goal"``
     (a task space and a goal drawn uniformly: random goal babbling, the
     baseline of SAGG-RIAC's authors), ``"none"`` (no goal: the strategy
     alone, e.g. motor babbling) or ``"least-demonstrated"`` (one of the least

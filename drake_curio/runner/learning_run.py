@@ -342,13 +342,13 @@ class Episodic:
         self.learner = experiment.make_learner(world_config, learner_config, seeds.learner(world_config.seed))
         self.sets = experiment.evaluation_sets(world_config)
         extra = experiment.evaluate(self.learner, world_config, seeds.evaluation(world_config.seed, 0))
-        self.columns = [*self.learner.task_dims, "overall", *sorted(extra)]
+        self.columns = [*self.learner.evaluate(self.sets), *sorted(extra)]
 
     def execute(self, episode: int) -> dict:
         """One execution: choose, execute, absorb; its episodes.jsonl record."""
         began = time.perf_counter()
         decision = self.learner.choose()
-        outcome = self.world.execute(decision.theta)
+        outcome = self.experiment.execute(self.world, decision)
         values = self.experiment.task_values(outcome)
         value = self.learner.absorb(decision, values)
         return {

@@ -56,10 +56,10 @@ def by_algorithm(runs) -> dict[str, list[dict]]:
     return dict(sorted(groups.items()))
 
 
-def error_figure(runs, column="overall", stepwise: bool = False):
+def error_figure(runs, column="overall", stepwise: bool = False, distance: bool = True):
     """An evaluation column over the run, mean and spread per algorithm: on
     a log scale the episodic runs' distances, on a linear one a stepwise
-    run's counts."""
+    run's counts and an experiment's own columns (``distance`` False)."""
     figure, axes = plt.subplots(figsize=(6.4, 4))
     for algorithm, group in by_algorithm(runs).items():
         x = group[0]["evaluation"]["episode"]
@@ -68,8 +68,8 @@ def error_figure(runs, column="overall", stepwise: bool = False):
         std = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(mean)
         axes.plot(x, mean, label=f"{algorithm} (n={len(ys)})")
         axes.fill_between(x, mean - std, mean + std, alpha=0.2)
-    if stepwise:
-        axes.set_xlabel("steps")
+    if stepwise or not distance:
+        axes.set_xlabel("steps" if stepwise else "executions")
         axes.set_ylabel(column.replace("_", " "))
     else:
         axes.set_yscale("log")
@@ -79,11 +79,15 @@ def error_figure(runs, column="overall", stepwise: bool = False):
     return figure
 
 
-def choosing_algorithm(runs) -> str | None:
+INTEREST_CHOICES = ("interest", "greatest-interest")
+
+
+def choosing_algorithm(runs, presets=PRESETS) -> str | None:
     """The algorithm whose choices the report shows: of those choosing by
-    interest, the one with the most strategies (SGIM-ACTSCL in seed 001)."""
-    candidates = [a for a in by_algorithm(runs) if a in PRESETS and PRESETS[a].choice == "interest"]
-    return max(candidates, key=lambda a: (len(PRESETS[a].strategies), a), default=None)
+    interest, the one with the most strategies (SGIM-ACTSCL in seed 001,
+    SGIM-ACTS in seed 000); ``presets``: the experiment's algorithm names."""
+    candidates = [a for a in by_algorithm(runs) if a in presets and presets[a].choice in INTEREST_CHOICES]
+    return max(candidates, key=lambda a: (len(presets[a].strategies), a), default=None)
 
 
 def share_figure(runs, field, algorithm, bins=10):
@@ -205,7 +209,7 @@ def _html_table(rows: list[dict]) -> str:
     return f"<table border=1><tr>{head}</tr>{body}</table>"
 
 
-def interest_figure(runs, algorithm, space):
+def interest_figure(runs, algorithm, space, presets=PRESETS):
     """The final interest map of one run (the first of ``algorithm``, from
     its final checkpoint): the SAGG-RIAC regions of the 2-D task space
     ``space``, coloured by competence progress per strategy (seed 003 eq. 1),
@@ -217,7 +221,7 @@ def interest_figure(runs, algorithm, space):
         return plt.subplots(figsize=(6.4, 3))[0]
     run = group[0]
     tree, window, costs = RegionTree.from_json(run["trees"][space]), run["window"], run["costs"]
-    strategies = PRESETS[algorithm].strategies
+    strategies = presets[algorithm].strategies
     leaves = tree.leaves()
     figure, axes = plt.subplots(1, len(strategies), figsize=(4.2 * len(strategies), 3.6), squeeze=False)
     for ax, strategy in zip(axes[0], strategies):
@@ -250,9 +254,11 @@ def write_report(runs: list[dict], out: Path) -> Path:
     groups = by_algorithm(runs)
     columns = [k for k in runs[0]["evaluation"] if k != "episode"]
     stepwise = experiment.style == "stepwise"
-    figures = {f"{'evaluation' if stepwise else 'error'}_{column}.png": error_figure(runs, column, stepwise)
-               for column in columns}
-    chooser = choosing_algorithm(runs)
+    distances = {*runs[0].get("trees", {}), "overall"}  # the learner's own columns: distances per task space
+    figures = {f"{'error' if column in distances and not stepwise else 'evaluation'}_{column}.png":
+               error_figure(runs, column, stepwise, column in distances) for column in columns}
+    presets = experiment.learner_config_type.presets
+    chooser = choosing_algorithm(runs, presets)
     tables = {}
     if chooser is not None:
         group = groups[chooser]
@@ -260,11 +266,11 @@ def write_report(runs: list[dict], out: Path) -> Path:
             if len({str(e[field]) for run in group for e in run["episodes"]}) > 1:
                 figures[f"{field}_over_time.png"] = share_figure(runs, field, chooser)
                 tables[field] = share_table(runs, field, chooser)
-        if len(PRESETS[chooser].strategies) > 1:
+        if len(presets[chooser].strategies) > 1:
             figures["strategy_x_task_space.png"] = synergy_figure(runs, chooser)
         planar = [space for space, tree in group[0]["trees"].items() if tree["dim"] == 2]
         if planar:
-            figures[f"interest_map_{planar[0]}.png"] = interest_figure(runs, chooser, planar[0])
+            figures[f"interest_map_{planar[0]}.png"] = interest_figure(runs, chooser, planar[0], presets)
     for stem, _, figure in experiment.report_figures(groups):
         figures[f"{stem}.png"] = figure
     paths = [save(figure, out / name) for name, figure in figures.items()]

@@ -96,8 +96,8 @@ def test_preset_and_registry_checks():
     from drake_curio.learning.strategies import PRESETS, Preset, RandomPolicy, register_preset, register_strategy
 
     Preset("mine", ("random",), "none")
-    with pytest.raises(ValueError, match=re.escape("Preset mine: choice 'greedy'; allowed: interest, random-goal, none, "
-                                                   "least-demonstrated")):
+    with pytest.raises(ValueError, match=re.escape("Preset mine: choice 'greedy'; allowed: interest, greatest-interest, "
+                                                   "random-goal, none, least-demonstrated")):
         Preset("mine", ("random",), "greedy")
     with pytest.raises(ValueError, match=re.escape("Preset mine: unknown strategies ['dance']; registered: random, ")):
         Preset("mine", ("random", "dance"))

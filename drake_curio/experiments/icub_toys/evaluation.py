@@ -10,14 +10,27 @@ simulated to rest (:class:`~.world.IcubToysWorld`), so the images are a
 function of the scene and the poses.
 
 ``python -m drake_curio.experiments.icub_toys.evaluation`` writes the file again.
+
+The views' elements (what the recogniser extracts before quantising) depend
+only on the poses, the scene and the recogniser's segmentation and feature
+settings, so :func:`evaluation_set` keeps them in a cache file
+(``$DRAKE_CURIO_CACHE``, else ``~/.cache/drake_curio``), named by the
+SHA-256 of all of these and written atomically; an unreadable one is built
+again.
 """
 
 from __future__ import annotations
 
+import dataclasses as dc
+import hashlib
+import io
 import json
+import os
 from pathlib import Path
 
 import numpy as np
+
+from drake_curio.atomic import write_atomic
 
 from drake_curio.experiments.icub_toys.views import AREA, TOYS
 
@@ -72,6 +85,38 @@ class EvaluationSet:
                 self.truth.append(toy)
                 self.elements.append(recognizer.elements(*world.show(toy, (x, y, yaw, int(side)))))
 
+    def to_bytes(self) -> bytes:
+        """The set as one .npz (per view: positions, kinds, and the keypoint
+        and colour descriptors in the order of the kinds)."""
+        arrays = {"truth": np.array(self.truth)}
+        for i, elements in enumerate(self.elements):
+            if elements is None:
+                continue
+            positions, kinds, features = elements
+            arrays[f"{i}.positions"] = positions
+            arrays[f"{i}.kinds"] = np.array([k == "c" for k in kinds], dtype=bool)
+            arrays[f"{i}.k"] = np.array([f for f, k in zip(features, kinds) if k == "k"], dtype=np.float32).reshape(-1, 128)
+            arrays[f"{i}.c"] = np.array([f for f, k in zip(features, kinds) if k == "c"], dtype=float).reshape(-1, 3)
+        buffer = io.BytesIO()
+        np.savez(buffer, **arrays)
+        return buffer.getvalue()
+
+    @staticmethod
+    def from_file(path: Path) -> "EvaluationSet":
+        with np.load(path) as data:
+            found = EvaluationSet.__new__(EvaluationSet)
+            found.truth = [str(t) for t in data["truth"]]
+            found.elements = []
+            for i in range(len(found.truth)):
+                if f"{i}.positions" not in data:
+                    found.elements.append(None)
+                    continue
+                colour = data[f"{i}.kinds"]
+                keypoints, colours = iter(data[f"{i}.k"]), iter(data[f"{i}.c"])
+                features = [next(colours) if c else next(keypoints) for c in colour]
+                found.elements.append((data[f"{i}.positions"], ["c" if c else "k" for c in colour], features))
+        return found
+
     def evaluate(self, recognizer) -> dict[str, float]:
         """``correct`` (views recognised as their toy) and ``f_<toy>``; the
         recogniser learns nothing."""
@@ -80,6 +125,42 @@ class EvaluationSet:
         scores = f_measures(self.truth, predicted)
         return {"correct": float(sum(t == p for t, p in zip(self.truth, predicted))),
                 **{f"f_{toy}": scores[toy] for toy in TOYS}}
+
+
+def cache_key(recognizer_config, world_config) -> str:
+    """The SHA-256 of what the database's elements depend on (module docstring)."""
+    from drake_curio.scenes.packages import models_dir
+
+    digest = hashlib.sha256(DATA.read_bytes())
+    settings = {k: v for k, v in dc.asdict(recognizer_config).items() if k not in ("novelty", "c1")}
+    world = {k: v for k, v in dc.asdict(world_config).items() if k in ("plant_step", "settle", "database")}
+    digest.update(json.dumps([settings, world], sort_keys=True).encode())
+    for path in sorted((models_dir() / "toys").iterdir()) + sorted(models_dir().glob("**/icub[-_]toys*")):
+        digest.update(path.name.encode() + path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def cache_dir() -> Path:
+    return Path(os.environ.get("DRAKE_CURIO_CACHE", Path.home() / ".cache" / "drake_curio"))
+
+
+def evaluation_set(recognizer, world_config) -> EvaluationSet:
+    """The database for ``recognizer``'s settings: from the cache, or
+    rendered (with a world of ``world_config``'s physics, the unbiased
+    teacher's placement rule not used: the poses are the file's) and cached."""
+    from drake_curio.experiments.icub_toys.world import IcubToysWorld
+
+    path = cache_dir() / f"icub-toys-evaluation-{cache_key(recognizer.config, world_config)}.npz"
+    if path.exists():
+        try:
+            return EvaluationSet.from_file(path)
+        except (OSError, ValueError, KeyError, StopIteration):
+            pass  # torn or foreign: built again
+    poses = {toy: rows[: world_config.database] for toy, rows in load_poses().items()}
+    found = EvaluationSet(recognizer, IcubToysWorld(dc.replace(world_config, seed=SEED)), poses)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(path, found.to_bytes())
+    return found
 
 
 if __name__ == "__main__":

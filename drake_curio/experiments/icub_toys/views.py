@@ -19,11 +19,11 @@ SCENE = "icub-toys"
 CAMERA = "overhead"
 TABLE_TOP = 0.5005
 """The toys' resting height (the scene's default: their frames at their footprint's centre)."""
-AREA = ((0.30, 0.58), (-0.18, 0.18))
+AREA = ((0.28, 0.42), (-0.12, 0.12))
 """(x, y) ranges (world, m) of the manipulation area in the camera's view."""
 PARKED = {"dog": (0.95, -0.4), "ball": (0.95, -0.2), "bear": (0.95, 0.0), "car": (0.95, 0.2), "cubes": (0.95, 0.4)}
 LOOKING = {"r_shoulder_pitch": -1.2, "l_shoulder_pitch": -1.2, "r_shoulder_roll": 1.6, "l_shoulder_roll": 1.6,
-           "r_elbow": 0.2, "l_elbow": 0.2}
+           "r_elbow": 0.3, "l_elbow": 0.3}
 """Arm joints (rad) while the robot looks: raised, out of the manipulation area."""
 AREA_IN_IMAGE = (0.0, 0.8, 0.0, 1.0)
 """The manipulation area in the overhead image (top, bottom, left, right shares): the rows below show

@@ -15,6 +15,18 @@ the table (its lowest point found by a signed-distance query against the
 table), the others parked out of view; the world is then simulated for
 ``settle`` s, so that the toy comes to rest by contact, and the overhead
 camera looks.
+
+The robot's own strategies (:mod:`.manipulation`): an
+:class:`~.manipulation.ArmController` drives the controlled joints (the
+looking pose's and :data:`~.manipulation.ARM_JOINTS`) along a planned
+motion, given as a world event; the grasp's ball constraint is switched on
+and off as world events at the motion's grip times.  :meth:`IcubToysWorld.perform`
+is one trial of seed 000 Alg. IV.1: the caregiver first puts the goal toy
+down when another is on the table (the robot "can ask the caregiver to
+switch to a specific object" at any time); ``ask`` is a new presentation
+of it by the caregiver; ``push`` and ``take-lift-drop`` act on it; the world
+settles and the camera looks ("during the execution of the action, the
+vision processing system is inactive").
 """
 
 from __future__ import annotations
@@ -23,12 +35,21 @@ import dataclasses as dc
 
 import numpy as np
 
+from drake_curio.experiments.icub_toys.manipulation import (ARM_JOINTS, GRASP_TOLERANCE, ArmController, ArmPlanner,
+                                                             hold_point, reach_radius)
 from drake_curio.experiments.icub_toys.views import AREA, CAMERA, LOOKING, SCENE, TABLE_TOP, TOYS, place_toys
+from drake_curio.systems.discrete_state import discrete_groups, set_discrete_groups
 
 TEACHERS = ("unbiased", "biased")
+STRATEGIES = ("push", "take-lift-drop", "ask")
+"""Seed 000 Sec. V-B's three strategies; ``ask`` the social one."""
+CONTROLLED = tuple(dict.fromkeys((*LOOKING, *ARM_JOINTS)))
 SIDES = ((0.0, 0.0), (np.pi, 0.0), (np.pi / 2, 0.0), (-np.pi / 2, 0.0), (0.0, np.pi / 2), (0.0, -np.pi / 2))
 """The sides a toy can be put down on: (roll, pitch) before its turn about the vertical."""
 CLEARANCE = 0.001
+REACH_MARGIN = 0.08
+"""A toy whose centre ends farther than this (m) outside the manipulation area, or below the table
+top (knocked off the table), is out of the robot's reach: the caregiver puts it back before the next trial."""
 
 
 @dc.dataclass(frozen=True)
@@ -38,7 +59,9 @@ class IcubToysConfig:
     teacher: str = "unbiased"
     plant_step: float = 0.002
     settle: float = 1.0
-    """Simulated seconds for a toy put down to come to rest before the camera looks."""
+    """Simulated seconds for a toy put down, pushed or dropped to come to rest before the camera looks."""
+    database: int = 64
+    """Views per toy of the evaluation database (Sec. V-C: 64), the first of the poses file's; fewer for a quick look."""
 
     def __post_init__(self):
         if self.mode != "dynamic":
@@ -51,6 +74,31 @@ class IcubToysConfig:
             raise ValueError(f"IcubToysConfig.plant_step={self.plant_step}; must be in (0, 0.01]")
         if not 0 < self.settle <= 10:
             raise ValueError(f"IcubToysConfig.settle={self.settle}; must be in (0, 10] s")
+        if not 1 <= self.database <= 64:
+            raise ValueError(f"IcubToysConfig.database={self.database}; must be in [1, 64] views per toy")
+
+
+@dc.dataclass
+class Trial:
+    """What one trial did and what the camera saw after it."""
+
+    strategy: str
+    toy: str
+    colour: np.ndarray
+    depth: np.ndarray
+    moved: bool
+    """The strategy acted: the caregiver presented, or the arm's motion could be planned."""
+    switched: bool
+    """The caregiver first put this toy on the table (it was not there) before the robot's strategy."""
+    pose: list[float]
+    """The toy's settled pose: x, y, z (m), roll, pitch, yaw (rad)."""
+    held: bool = False
+    """Take-lift-drop's grasp held the toy."""
+    lost: bool = False
+    """The toy ended out of reach (module constant REACH_MARGIN): the caregiver puts it back before the next trial."""
+    recognition: object = None
+    """The recogniser's :class:`~drake_curio.learning.recognition.Recognition` of the view before it was
+    learnt, set by the learner that judged it (:class:`~.learner.RecognitionModel`); None: no object in view."""
 
 
 def presentation(toy: str, teacher: str, rng: np.random.Generator) -> tuple[float, float, float, int]:
@@ -64,11 +112,36 @@ def presentation(toy: str, teacher: str, rng: np.random.Generator) -> tuple[floa
             int(rng.integers(len(SIDES))))
 
 
+def toy_radii() -> dict[str, float]:
+    """Each toy's :func:`~.manipulation.reach_radius`, from its model alone."""
+    from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+    from pydrake.systems.framework import DiagramBuilder
+
+    from drake_curio.scenes.packages import make_parser
+
+    plant, scene_graph = AddMultibodyPlantSceneGraph(DiagramBuilder(), 0.0)
+    parser = make_parser(plant, icub_model=None)
+    for toy in TOYS:
+        parser.AddModels(url=f"package://drake_curio/toys/{toy}.sdf")
+    return {toy: reach_radius(plant, scene_graph.model_inspector(), toy) for toy in TOYS}
+
+
+def _grasp_constraints(radii: dict[str, float], added: dict):
+    """A before_finalize hook adding one ball constraint per toy (the grasp,
+    :mod:`.manipulation`) into ``added``; :class:`IcubToysWorld` switches them off."""
+    def hook(plant) -> None:
+        hand = plant.GetBodyByName("r_hand")
+        for toy in TOYS:
+            body = plant.GetBodyByName(toy)
+            added[toy] = plant.AddBallConstraint(hand, hold_point(radii[toy]), body, body.default_com())
+
+    return hook
+
+
 class IcubToysWorld:
     def __init__(self, config: IcubToysConfig = IcubToysConfig()):
         from pydrake.systems.analysis import Simulator
         from pydrake.systems.framework import DiagramBuilder
-        from pydrake.systems.primitives import ConstantVectorSource
 
         from drake_curio.scenes.scenario import load_scenario
         from drake_curio.scenes.station import build_station
@@ -76,20 +149,29 @@ class IcubToysWorld:
         self.config = config
         scenario = load_scenario(SCENE)
         home = {**scenario.robot.home, **LOOKING}
-        robot = dc.replace(scenario.robot, home=home, controlled_joints=list(LOOKING))
+        robot = dc.replace(scenario.robot, home=home, controlled_joints=list(CONTROLLED))
         cameras = [camera for camera in scenario.cameras if camera.name == CAMERA]
+        self.radii, self.grasps = toy_radii(), {}
         self.station = build_station(dc.replace(scenario, time_step=config.plant_step, robot=robot, cameras=cameras),
-                                     weld_uncontrolled=True)
+                                     weld_uncontrolled=True, before_finalize=_grasp_constraints(self.radii, self.grasps))
         builder = DiagramBuilder()
         station = builder.AddNamedSystem("station", self.station.diagram)
-        hold = builder.AddNamedSystem("looking", ConstantVectorSource(self.station.home_controlled_state()))
-        builder.Connect(hold.get_output_port(), station.GetInputPort(f"{self.station.robot_name}.desired_state"))
+        home_q = self.station.home_controlled_state()[: len(CONTROLLED)]
+        self.arm = builder.AddNamedSystem("arm", ArmController(len(CONTROLLED), home_q))
+        builder.Connect(self.arm.GetOutputPort("desired_state"),
+                        station.GetInputPort(f"{self.station.robot_name}.desired_state"))
         for port in ("color_image", "depth_image"):
             builder.ExportOutput(station.GetOutputPort(f"{CAMERA}.{port}"), port)
         builder.ExportOutput(station.GetOutputPort("query_object"), "query_object")
+        builder.ExportOutput(self.arm.GetOutputPort("grip"), "grip")
         self.diagram = builder.Build()
         self.simulator = Simulator(self.diagram)
+        plant_context = self.station.plant.GetMyMutableContextFromRoot(self.simulator.get_mutable_context())
+        for constraint in self.grasps.values():
+            self.station.plant.SetConstraintActiveStatus(plant_context, constraint, False)
         self.simulator.Initialize()
+        self.planner = ArmPlanner(list(CONTROLLED), home, self.radii)
+        self._controlled = np.array([self.station.plant.GetJointByName(j).position_start() for j in CONTROLLED])
         self.rng = np.random.default_rng(config.seed)
         self.shown: str | None = None
 
@@ -132,6 +214,115 @@ class IcubToysWorld:
         self.simulator.Initialize()
         self.simulator.AdvanceTo(context.get_time() + self.config.settle)
         return self.images()
+
+    # -- the robot's strategies ----------------------------------------------------------
+    def manipulate(self, strategy: str, toy: str, theta) -> tuple[bool, bool]:
+        """Run ``strategy`` (push or take-lift-drop) on ``toy``, the one on the
+        table, with ``theta`` = (x, y, s) (:mod:`.manipulation`), then let the world settle; returns
+        (moved: the motion could be planned, held: the grasp held the toy)."""
+        if toy != self.shown:
+            raise ValueError(f"icub-toys: {toy} is not on the table ({self.shown} is)")
+        context = self.simulator.get_mutable_context()
+        plant = self.station.plant
+        plant_context = plant.GetMyContextFromRoot(context)
+        q_now, t0 = plant.GetPositions(plant_context)[self._controlled], context.get_time()
+        centre = self._centre(plant_context, toy)
+        plan = self.planner.push if strategy == "push" else self.planner.take_lift_drop
+        motion = plan(toy, centre, theta[:2], float(theta[2]), q_now, t0)
+        if motion is None:
+            return False, False
+        self.arm.start(self.arm.GetMyMutableContextFromRoot(context), motion)
+        self._filter_hand(context, toy, strategy == "take-lift-drop")
+        held = False
+        if motion.grip is not None:
+            self.simulator.AdvanceTo(motion.grip[0])
+            held = self.can_grasp(context, toy)
+            self._grasp(context, toy, held)
+            self.simulator.AdvanceTo(motion.grip[1])
+            self._grasp(context, toy, False)
+        self.simulator.AdvanceTo(motion.end)
+        self._filter_hand(context, toy, False)
+        self.arm.start(self.arm.GetMyMutableContextFromRoot(context), None)
+        self.simulator.AdvanceTo(motion.end + self.config.settle)
+        return True, held
+
+    def can_grasp(self, context, toy: str) -> bool:
+        """The closing hand holds ``toy`` when its hold point is within GRASP_TOLERANCE of the toy's centre of mass."""
+        plant = self.station.plant
+        plant_context = plant.GetMyContextFromRoot(context)
+        hold = plant.GetBodyByName("r_hand").EvalPoseInWorld(plant_context) @ hold_point(self.radii[toy])
+        centre = self._centre(plant_context, toy)
+        return bool(np.linalg.norm(hold - centre) <= GRASP_TOLERANCE)
+
+    def _centre(self, plant_context, toy: str) -> np.ndarray:
+        """The toy's centre of mass in the world."""
+        body = self.station.plant.GetBodyByName(toy)
+        return body.EvalPoseInWorld(plant_context) @ body.CalcCenterOfMassInBodyFrame(plant_context)
+
+    def _grasp(self, context, toy: str, held: bool) -> None:
+        plant = self.station.plant
+        plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), self.grasps[toy], held)
+
+    def _filter_hand(self, context, toy: str, excluded: bool) -> None:
+        """Contact between the right hand and ``toy`` off (``excluded``) or on."""
+        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
+
+        plant, scene_graph = self.station.plant, self.station.scene_graph
+        hand = GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("r_hand")))
+        body = GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(toy)))
+        declaration = CollisionFilterDeclaration()
+        declaration = declaration.ExcludeBetween(hand, body) if excluded else declaration.AllowBetween(hand, body)
+        scene_graph.collision_filter_manager(scene_graph.GetMyMutableContextFromRoot(context)).Apply(declaration)
+
+    def perform(self, strategy: str, toy: str, theta) -> Trial:
+        """One trial (module docstring): the caregiver switches to ``toy`` if
+        needed, ``strategy`` acts, the world settles, the camera looks."""
+        if strategy not in STRATEGIES:
+            raise ValueError(f"icub-toys: unknown strategy {strategy!r}; strategies: {', '.join(STRATEGIES)}")
+        switched = strategy == "ask" or toy != self.shown
+        if switched:
+            self.show(toy)
+        moved, held = (True, False) if strategy == "ask" else self.manipulate(strategy, toy, theta)
+        colour, depth = self.images()
+        pose = self.toy_state(toy)
+        (x0, x1), (y0, y1) = AREA
+        reachable = (x0 - REACH_MARGIN <= pose[0] <= x1 + REACH_MARGIN and y0 - REACH_MARGIN <= pose[1] <= y1 + REACH_MARGIN
+                     and pose[2] > TABLE_TOP - 0.05)
+        if not reachable:
+            self.shown = None
+        return Trial(strategy, toy, colour, depth, moved, switched and strategy != "ask", pose, held, not reachable)
+
+    def toy_state(self, toy: str) -> list[float]:
+        """The toy's pose: position (m) and roll, pitch, yaw (rad)."""
+        from pydrake.math import RollPitchYaw
+
+        X = self.toy_pose(toy)
+        return [*np.round(X.translation(), 5).tolist(), *np.round(RollPitchYaw(X.rotation()).vector(), 4).tolist()]
+
+    # -- checkpoints ---------------------------------------------------------------------
+    @property
+    def state(self) -> dict:
+        """The physical state (the Diagram's discrete state and time), the toy
+        on the table and the caregiver's generator: all a trial depends on."""
+        context = self.context
+        return {"time": context.get_time(), "discrete": discrete_groups(context), "shown": self.shown,
+                "rng": self.rng.bit_generator.state}
+
+    @state.setter
+    def state(self, values: dict) -> None:
+        if values.get("shown") not in (None, *TOYS):
+            raise ValueError(f"the world state's toy on the table is {values.get('shown')!r}; toys: {', '.join(TOYS)}")
+        context = self.simulator.get_mutable_context()
+        context.SetTime(float(values["time"]))
+        set_discrete_groups(context, values["discrete"])
+        self.arm.start(self.arm.GetMyMutableContextFromRoot(context), None)
+        self.rng.bit_generator.state = values["rng"]
+        self.shown = values["shown"]
+        self.simulator.Initialize()
+
+    noise_state = state
+    """The episodic runner's checkpoint of the world (:class:`~drake_curio.experiments.base.Experiment`):
+    here the whole state, since the toy's pose carries over from one trial to the next."""
 
     def images(self) -> tuple[np.ndarray, np.ndarray]:
         context = self.context

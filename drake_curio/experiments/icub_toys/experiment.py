@@ -1,0 +1,101 @@
+"""The icub-toys experiment (seed 000): the iCub learns to recognise five
+toys, choosing which to manipulate and how (push, take-lift-drop, ask the
+caregiver).
+
+``drake-curio run icub-toys --algorithm sgim-acts|random --teacher
+unbiased|biased --episodes N --eval-every K --seed S --out DIR``: N is the
+number of trials (executions), three per episode by default
+(:class:`~.learner.IcubToysLearnerConfig`), so ``--eval-every 3`` evaluates
+after each episode as Sec. V-C does.
+
+A trial is :meth:`~.world.IcubToysWorld.perform`; its outcome is the
+:class:`~.world.Trial` (the settled view and what happened), which the
+learner's recogniser judges and learns (:mod:`.learner`).  Its log line's
+``outcome``: the toy, the strategy's effect (``moved``, ``held``,
+``switched``, ``lost``), the toy's settled pose, and the recognition of the
+view before it was learnt (``b_m1``, ``p_m1``, ``b_m2``, ``p_m2``).
+
+Evaluation (Sec. V-C), after every ``eval_every`` trials: the frozen
+recogniser classifies the 64 x 5 views of the database (:mod:`.evaluation`;
+``--database K``: the first K per toy): ``correct`` (of 320) and ``f_<toy>``
+(the f-measure per toy).
+"""
+
+from __future__ import annotations
+
+from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.icub_toys.learner import IcubToysLearnerConfig, RecognitionModel
+from drake_curio.experiments.icub_toys.views import AREA, TOYS
+from drake_curio.experiments.icub_toys.world import IcubToysConfig
+from drake_curio.learning.sgim import Learner
+from drake_curio.learning.spaces import Box, Discrete
+
+
+class IcubToys(Experiment):
+    name = "icub-toys"
+    description = "seed 000: SGIM-ACTS learns to recognise five toys by pushing, dropping and asking (iCub, RGB-D)"
+    config_type = IcubToysConfig
+    learner_config_type = IcubToysLearnerConfig
+    modes = ("dynamic",)
+    presets = ("sgim-acts", "random")
+    policies = ()
+
+    def __init__(self):
+        self._databases = {}
+
+    def spaces(self, config):
+        (x0, x1), (y0, y1) = AREA
+        return Box((x0, y0, 0.0), (x1, y1, 1.0), names=("x", "y", "s")), {"object": Discrete(TOYS)}
+
+    def make_world(self, config):
+        from drake_curio.experiments.icub_toys.world import IcubToysWorld
+
+        return IcubToysWorld(config)
+
+    def make_learner(self, config, learner_config, seed):
+        policy_space, task_spaces = self.spaces(config)
+        return Learner(learner_config, policy_space, task_spaces, None, seed=seed,
+                       models={"object": RecognitionModel(learner_config.recognizer)})
+
+    def execute(self, world, decision):
+        return world.perform(decision.strategy, decision.goal, decision.theta)
+
+    def task_values(self, outcome):
+        return {"object": outcome}
+
+    def outcome_json(self, outcome) -> dict:
+        seen = outcome.recognition
+        recognition = {} if seen is None else {"b_m1": seen.b_m1, "p_m1": round(seen.p_m1, 6), "b_m2": seen.b_m2,
+                                               "p_m2": round(seen.p_m2, 6)}
+        return {"toy": outcome.toy, "moved": outcome.moved, "held": outcome.held, "switched": outcome.switched,
+                "lost": outcome.lost, "pose": outcome.pose, **recognition}
+
+    def evaluation_sets(self, config):
+        return {}
+
+    def database(self, learner, config):
+        from drake_curio.experiments.icub_toys.evaluation import evaluation_set
+
+        recognizer = learner.models["object"].recognizer
+        key = (recognizer.config, config.plant_step, config.settle, config.database)
+        if key not in self._databases:
+            self._databases[key] = evaluation_set(recognizer, config)
+        return self._databases[key]
+
+    def evaluate(self, learner, config, seed) -> dict[str, float]:
+        """``correct`` and ``f_<toy>`` of the frozen recogniser on the database (module docstring)."""
+        return self.database(learner, config).evaluate(learner.models["object"].recognizer)
+
+    def run_figures(self, records, config, out, label):
+        from drake_curio.experiments.icub_toys.figures import run_figures
+
+        return run_figures(records, out, label)
+
+    def report_figures(self, groups):
+        from drake_curio.experiments.icub_toys.figures import report_figures
+
+        return report_figures(groups)
+
+
+EXPERIMENT = IcubToys()
+
