@@ -51,6 +51,7 @@ numpy, never pydrake.
 from __future__ import annotations
 
 import dataclasses as dc
+import json
 import math
 from collections import Counter
 
@@ -363,7 +364,7 @@ class Recognizer:
     def restore(self, values: dict, arrays) -> None:
         """Set the recogniser to a :meth:`state` of one of the same
         configuration; a ValueError for anything else."""
-        if values.get("config") != dc.asdict(self.config):
+        if values.get("config") != json.loads(json.dumps(dc.asdict(self.config))):  # as a checkpoint's JSON reads
             raise ValueError(f"the checkpoint's recogniser configuration {values.get('config')} is not this one's")
         keypoints, colours = np.asarray(arrays["keypoint_words"], float), np.asarray(arrays["colour_words"], float)
         keys, views = np.asarray(arrays["mid_words"]), np.asarray(arrays["views"])

@@ -2,6 +2,7 @@
 (tests/learning/synthetic_views.py); on rendered ones:
 tests/experiments/icub_toys."""
 
+import json
 from collections import Counter
 
 import numpy as np
@@ -79,7 +80,7 @@ def test_a_restored_recogniser_recognises_as_the_original():
     original = _trained(views_per_object=2)
     values, arrays = original.state()
     twin = Recognizer()
-    twin.restore(values, {k: v.copy() for k, v in arrays.items()})
+    twin.restore(json.loads(json.dumps(values)), {k: v.copy() for k, v in arrays.items()})  # as a checkpoint holds it
     rng = np.random.default_rng(3)
     for name in OBJECTS:
         colour, depth = view(name, rng)

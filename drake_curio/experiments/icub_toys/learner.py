@@ -29,6 +29,7 @@ from __future__ import annotations
 import dataclasses as dc
 from typing import ClassVar
 
+from drake_curio.experiments.icub_toys.views import AREA_IN_IMAGE
 from drake_curio.learning.recognition import Recognizer, RecognizerConfig
 from drake_curio.learning.strategies import STRATEGIES as REGISTERED
 from drake_curio.learning.strategies import Preset, RandomPolicy, register_strategy
@@ -66,7 +67,8 @@ class IcubToysLearnerConfig(LearnerConfig):
     executions_per_goal: int = 3
     window: int = 6
     costs: tuple[tuple[str, float], ...] = (("push", 1.0), ("take-lift-drop", 1.5), ("ask", 3.0))
-    recognizer: RecognizerConfig = RecognizerConfig()
+    recognizer: RecognizerConfig = RecognizerConfig(area=AREA_IN_IMAGE)
+    """The recogniser, looking for proto-objects in the manipulation area of the image."""
 
 
 class RecognitionModel:

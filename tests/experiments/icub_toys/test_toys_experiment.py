@@ -1,0 +1,75 @@
+"""The icub-toys experiment through the generic runner and the CLI: a short
+SGIM-ACTS run (episodes of three trials on one toy with one strategy, the
+recogniser's competence logged, the database evaluated), a run killed
+after a checkpoint continuing to the same log, and the report's figures."""
+
+import json
+
+import numpy as np
+import pytest
+
+from drake_curio import experiments
+from drake_curio.cli import main
+from drake_curio.experiments.icub_toys.learner import STRATEGIES, IcubToysLearnerConfig
+from drake_curio.experiments.icub_toys.views import TOYS
+from drake_curio.experiments.icub_toys.world import IcubToysConfig
+from drake_curio.runner.learning_run import run_learner
+
+
+@pytest.fixture(autouse=True)
+def cache(tmp_path_factory, monkeypatch):
+    monkeypatch.setenv("DRAKE_CURIO_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
+
+
+def _lines(path):
+    return [{k: v for k, v in json.loads(line).items() if k != "wall_seconds"} for line in path.read_text().splitlines()]
+
+
+def test_a_short_run_logs_episodes_of_one_toy_and_strategy_and_evaluates_the_recogniser(tmp_path):
+    out = tmp_path / "run"
+    assert main(["run", "icub-toys", "--algorithm", "sgim-acts", "--episodes", "6", "--eval-every", "3",
+                 "--database", "2", "--seed", "1", "--out", str(out)]) == 0
+    records = _lines(out / "episodes.jsonl")
+    assert len(records) == 6
+    for episode in (records[:3], records[3:]):
+        assert len({(r["goal"], r["strategy"]) for r in episode}) == 1
+        assert episode[0]["goal"] in TOYS and episode[0]["strategy"] in STRATEGIES
+        assert all(r["outcome"]["toy"] == r["goal"] for r in episode)
+        assert all(-1.0 <= r["competence"] for r in episode)
+    assert records[0]["competence"] == -1.0  # nothing known yet: gamma = c1
+    header, *rows = (out / "evaluation.csv").read_text().splitlines()
+    assert header == "episode,correct," + ",".join(f"f_{toy}" for toy in sorted(TOYS))
+    assert [row.split(",")[0] for row in rows] == ["0", "3", "6"]
+    correct = [float(row.split(",")[1]) for row in rows]
+    assert correct[0] == 0 and 0 <= correct[-1] <= 10 and correct[-1] >= 2  # the toys seen are recognised
+    assert (out / "f_measure.png").exists()
+    assert main(["report", str(out), "--out", str(tmp_path / "report")]) == 0
+    figures = {p.name for p in (tmp_path / "report").glob("*.png")}
+    assert {"recognised_over_time.png", "shares.png", "evaluation_correct.png"} <= figures
+    assert any(name.startswith("f_measure_sgim-acts_unbiased") for name in figures)
+
+
+def test_a_run_killed_after_a_checkpoint_continues_to_the_same_log(tmp_path):
+    experiment = experiments.get("icub-toys")
+    world, learner = IcubToysConfig(seed=3, teacher="biased", database=1), IcubToysLearnerConfig(algorithm="random")
+
+    def kill_at_five(n, total):
+        if n == 5:
+            raise KeyboardInterrupt
+
+    whole, killed = tmp_path / "whole", tmp_path / "killed"
+    run_learner(experiment, world, learner, 7, whole, eval_every=3, checkpoint_every=3)
+    with pytest.raises(KeyboardInterrupt):
+        run_learner(experiment, world, learner, 7, killed, eval_every=3, checkpoint_every=3, progress=kill_at_five)
+    assert len(_lines(killed / "episodes.jsonl")) == 5
+    summary = run_learner(experiment, world, learner, 7, killed, eval_every=3, checkpoint_every=3, resume=True)
+    assert summary.resumed_at == 3
+    assert _lines(killed / "episodes.jsonl") == _lines(whole / "episodes.jsonl")
+    assert (killed / "evaluation.csv").read_text() == (whole / "evaluation.csv").read_text()
+
+
+def test_the_learner_configuration_names_its_own_presets():
+    with pytest.raises(ValueError, match="IcubToysLearnerConfig.algorithm='saggriac'; allowed: sgim-acts, random"):
+        IcubToysLearnerConfig(algorithm="saggriac")
+    assert experiments.get("icub-toys").presets == ("sgim-acts", "random")
+    assert np.isclose(IcubToysLearnerConfig().cost("ask"), 3.0)
