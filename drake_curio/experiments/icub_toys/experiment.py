@@ -4,8 +4,8 @@ caregiver).
 
 ``drake-curio run icub-toys --algorithm sgim-acts|random --teacher
 unbiased|biased --episodes N --eval-every K --seed S --out DIR``: N is the
-number of trials (executions), three per episode by default
-(:class:`~.learner.IcubToysLearnerConfig`), so ``--eval-every 3`` evaluates
+number of trials (executions), two per episode by default
+(:class:`~.learner.IcubToysLearnerConfig`), so ``--eval-every 2`` evaluates
 after each episode as Sec. V-C does.
 
 A trial is :meth:`~.world.IcubToysWorld.perform`; its outcome is the

@@ -57,14 +57,14 @@ PRESETS = {
 @dc.dataclass(frozen=True)
 class IcubToysLearnerConfig(LearnerConfig):
     """Seed 000's learner; values the source does not give are ours:
-    ``executions_per_goal`` 3 trials per episode, ``window`` delta = 6
+    ``executions_per_goal`` 2 trials per episode, ``window`` delta = 6
     competences per (object, strategy), ``p_random`` p1 = 0.1, the costs
     kappa push 1, take-lift-drop 1.5, ask 3 (the caregiver's effort counted
     highest), and the recogniser's configuration."""
 
     presets: ClassVar[dict[str, Preset]] = PRESETS
     algorithm: str = "sgim-acts"
-    executions_per_goal: int = 3
+    executions_per_goal: int = 2
     window: int = 6
     costs: tuple[tuple[str, float], ...] = (("push", 1.0), ("take-lift-drop", 1.5), ("ask", 3.0))
     recognizer: RecognizerConfig = RecognizerConfig(area=AREA_IN_IMAGE)

@@ -1,5 +1,5 @@
 """The icub-toys experiment through the generic runner and the CLI: a short
-SGIM-ACTS run (episodes of three trials on one toy with one strategy, the
+SGIM-ACTS run (episodes of two trials on one toy with one strategy, the
 recogniser's competence logged, the database evaluated), a run killed
 after a checkpoint continuing to the same log, and the report's figures."""
 
@@ -31,7 +31,7 @@ def test_a_short_run_logs_episodes_of_one_toy_and_strategy_and_evaluates_the_rec
                  "--database", "2", "--seed", "1", "--out", str(out)]) == 0
     records = _lines(out / "episodes.jsonl")
     assert len(records) == 6
-    for episode in (records[:3], records[3:]):
+    for episode in (records[:2], records[2:4], records[4:]):
         assert len({(r["goal"], r["strategy"]) for r in episode}) == 1
         assert episode[0]["goal"] in TOYS and episode[0]["strategy"] in STRATEGIES
         assert all(r["outcome"]["toy"] == r["goal"] for r in episode)
