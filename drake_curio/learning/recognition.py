@@ -28,7 +28,9 @@ each known view the cosine of the two TF-IDF vectors (idf = log((1 + N) /
 (1 + df)) + 1 over the N known views), the maximum-likelihood view first.
 The result holds the source's p_m1, p_m2 (the two highest likelihoods),
 b_m1, b_m2 (the objects of those views) and n_m1, n_m2 (the views each of
-those objects has).  Learning (:meth:`Recognizer.learn`): "if the
+those objects has); a view of likelihood 0 is no evidence: a view sharing
+no mid-level feature with any known one is recognised as nothing (b_m1
+None), and a second view of likelihood 0 is no b_m2.  Learning (:meth:`Recognizer.learn`): "if the
 probability of recognition is low, the view is stored as novel": a view
 whose best likelihood is below ``novelty``, or whose best view belongs to
 another object than the teacher's label, is stored as a new view of that
@@ -310,14 +312,14 @@ class Recognizer:
 
     def recognise(self, bag: Counter) -> Recognition:
         p = self.likelihoods(bag)
-        if not len(p):
+        if not len(p) or p.max() <= 0:  # no known view shares a mid-level feature: nothing recognised
             return Recognition()
         order = np.argsort(-p, kind="stable")
         views_of = Counter(self.labels)
         first = int(order[0])
         result = Recognition(p_m1=float(p[first]), b_m1=self.labels[first], n_m1=views_of[self.labels[first]],
                              view=first)
-        if len(order) > 1:
+        if len(order) > 1 and p[order[1]] > 0:
             second = int(order[1])
             result.p_m2, result.b_m2, result.n_m2 = float(p[second]), self.labels[second], views_of[self.labels[second]]
         return result

@@ -89,3 +89,15 @@ def test_a_restored_recogniser_recognises_as_the_original():
                                    original.likelihoods(original.bag(elements, grow=False)))
     with pytest.raises(ValueError, match="configuration"):
         Recognizer(RecognizerConfig(novelty=0.9)).restore(values, arrays)
+
+
+def test_a_view_sharing_no_feature_with_any_known_view_is_recognised_as_nothing():
+    recognizer = Recognizer()
+    recognizer.mid_words = {("k", 0): 0, ("k", 1): 1, ("c", 0): 2}
+    for label, bag in (("dog", Counter({0: 2})), ("ball", Counter({1: 1}))):
+        recognizer.learn(bag, label, recognizer.recognise(bag))
+    nothing = recognizer.recognise(Counter({2: 3}))
+    assert nothing.b_m1 is None and nothing.b_m2 is None and nothing.p_m1 == 0
+    assert competence("dog", nothing) == -1.0
+    one = recognizer.recognise(Counter({0: 1, 2: 1}))
+    assert one.b_m1 == "dog" and one.p_m1 > 0 and one.b_m2 is None  # the ball's view shares nothing: no second

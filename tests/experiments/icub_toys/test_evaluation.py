@@ -46,3 +46,37 @@ def test_a_trained_recogniser_scores_on_rendered_views_and_learns_nothing_from_t
     after = fresh.evaluate(recognizer)
     assert after["correct"] >= 17, after  # 19 when written
     assert (len(recognizer.views), len(recognizer.mid_words)) == known
+
+
+def test_the_database_cache_round_trips_and_is_used_instead_of_rendering(tmp_path, monkeypatch):
+    from drake_curio.experiments.icub_toys import evaluation, world
+    from drake_curio.experiments.icub_toys.world import IcubToysConfig
+
+    rng = np.random.default_rng(0)
+    found = EvaluationSet.__new__(EvaluationSet)
+    found.truth = ["dog", "ball", "car"]
+    kinds = ["k", "c", "k", "c", "c"]
+    features = [rng.normal(size=128).astype(np.float32) if k == "k" else rng.uniform(size=3) for k in kinds]
+    found.elements = [(rng.uniform(size=(5, 2)), kinds, features), None, (rng.uniform(size=(1, 2)), ["c"], [features[1]])]
+    path = tmp_path / "db.npz"
+    path.write_bytes(found.to_bytes())
+    back = EvaluationSet.from_file(path)
+    assert back.truth == found.truth and back.elements[1] is None
+    for mine, theirs in zip(found.elements[::2], back.elements[::2]):
+        np.testing.assert_allclose(theirs[0], mine[0])
+        assert theirs[1] == mine[1]
+        for a, b in zip(mine[2], theirs[2]):
+            np.testing.assert_allclose(b, a)
+    monkeypatch.setenv("DRAKE_CURIO_CACHE", str(tmp_path))
+    config, recognizer = IcubToysConfig(database=1), Recognizer()
+    (tmp_path / f"icub-toys-evaluation-{evaluation.cache_key(recognizer.config, config)}.npz").write_bytes(found.to_bytes())
+
+    def no_rendering(*args, **kwargs):
+        raise AssertionError("the cached database was rendered again")
+
+    monkeypatch.setattr(world, "IcubToysWorld", no_rendering)
+    assert evaluation.evaluation_set(recognizer, config).truth == found.truth
+    other = evaluation.cache_key(recognizer.config, IcubToysConfig(database=2))
+    assert other != evaluation.cache_key(recognizer.config, config)
+    assert evaluation.cache_key(RecognizerConfig(novelty=0.9), config) == evaluation.cache_key(recognizer.config, config)
+    assert evaluation.cache_key(RecognizerConfig(keypoints=50), config) != evaluation.cache_key(recognizer.config, config)
