@@ -16,6 +16,7 @@ import numpy as np
 
 from drake_curio.experiments.icub_toys.learner import STRATEGIES
 from drake_curio.experiments.icub_toys.views import TOYS
+from drake_curio.runner.files import RunFileError
 from drake_curio.runner.learning_run import read_finished_run
 
 
@@ -24,7 +25,11 @@ def load(root: Path) -> dict[tuple[str, str], list]:
     for directory in sorted(root.iterdir()):
         if not (directory / "config.json").exists():
             continue
-        run = read_finished_run(directory)
+        try:
+            run = read_finished_run(directory)
+        except RunFileError as error:  # under way
+            print(f"skipped: {error}", file=sys.stderr)
+            continue
         key = (run.config["learner"]["algorithm"], run.config["world"]["teacher"])
         runs[key].append((directory.name, run))
     return dict(sorted(runs.items(), key=lambda kv: (kv[0][1], kv[0][0] != "sgim-acts")))

@@ -79,6 +79,22 @@ class Station:
     def plant_context(self, diagram_context):
         return self.plant.GetMyContextFromRoot(diagram_context)
 
+    def set_contact(self, diagram_context, bodies, others, allowed: bool) -> None:
+        """Contact between the collision geometries of ``bodies`` and those of
+        ``others`` (body names) on (``allowed``) or off, in this context's
+        SceneGraph: a hand that holds an object, or opens around it."""
+        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
+
+        def geometries(names):
+            return GeometrySet([g for name in names
+                                for g in self.plant.GetCollisionGeometriesForBody(self.plant.GetBodyByName(name))])
+
+        declaration = CollisionFilterDeclaration()
+        a, b = geometries(bodies), geometries(others)
+        declaration = declaration.AllowBetween(a, b) if allowed else declaration.ExcludeBetween(a, b)
+        self.scene_graph.collision_filter_manager(self.scene_graph.GetMyMutableContextFromRoot(diagram_context)).Apply(
+            declaration)
+
 
 def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
                   before_finalize: Callable[[MultibodyPlant], None] | None = None) -> Station:

@@ -281,14 +281,7 @@ def set_grasp(world: IcubCupWorld, context, held: bool, closed: bool = True) -> 
 
 def _filter(world: IcubCupWorld, context, bodies, excluded: bool) -> None:
     """Contact between ``bodies`` and the cup off (``excluded``) or on."""
-    from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
-
-    plant, scene_graph = world.plant, world.station.scene_graph
-    hand = GeometrySet([g for body in bodies for g in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(body))])
-    cup = GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("cup")))
-    declaration = CollisionFilterDeclaration()
-    declaration = declaration.ExcludeBetween(hand, cup) if excluded else declaration.AllowBetween(hand, cup)
-    scene_graph.collision_filter_manager(scene_graph.GetMyMutableContextFromRoot(context)).Apply(declaration)
+    world.station.set_contact(context, bodies, ("cup",), not excluded)
 
 
 def hand_closed(world: IcubCupWorld, context) -> bool:

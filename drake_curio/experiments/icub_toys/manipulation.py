@@ -229,6 +229,13 @@ def _hover(point) -> np.ndarray:
     return np.r_[point[:2], TABLE_HEIGHT + HOVER]
 
 
+@dc.dataclass(frozen=True)
+class _Plan:
+    """The abstract state's value: a motion or None (Drake 1.58's bindings refuse None as an abstract value)."""
+
+    motion: Motion | None
+
+
 class ArmController(LeafSystem):
     """Output ``desired_state`` ([q, v] of the controlled joints): the
     current :class:`Motion`'s trajectory (held at its end), ``home`` at rest
@@ -241,18 +248,18 @@ class ArmController(LeafSystem):
         self._home = np.asarray(home, dtype=float).copy()
         if self._home.shape != (size,):
             raise ValueError(f"ArmController: home has shape {self._home.shape}, expected ({size},)")
-        self._motion = self.DeclareAbstractState(AbstractValue.Make(None))
+        self._motion = self.DeclareAbstractState(AbstractValue.Make(_Plan(None)))
         self.DeclareVectorOutputPort("desired_state", BasicVector(2 * size), self._desired,
                                      {self.abstract_state_ticket(self._motion), self.time_ticket()})
         self.DeclareVectorOutputPort("grip", BasicVector(1), self._grip,
                                      {self.abstract_state_ticket(self._motion), self.time_ticket()})
 
     def motion(self, context) -> Motion | None:
-        return context.get_abstract_state(self._motion).get_value()
+        return context.get_abstract_state(self._motion).get_value().motion
 
     def start(self, context, motion: Motion | None) -> None:
         """The world event that gives the arm its next motion (None: rest at home)."""
-        context.get_mutable_abstract_state(self._motion).set_value(motion)
+        context.get_mutable_abstract_state(self._motion).set_value(_Plan(motion))
 
     def _desired(self, context, output) -> None:
         motion = self.motion(context)

@@ -232,7 +232,7 @@ class IcubToysWorld:
         if motion is None:
             return False, False
         self.arm.start(self.arm.GetMyMutableContextFromRoot(context), motion)
-        self._filter_hand(context, toy, strategy == "take-lift-drop")
+        self.station.set_contact(context, ("r_hand",), (toy,), strategy != "take-lift-drop")
         held = False
         if motion.grip is not None:
             self.simulator.AdvanceTo(motion.grip[0])
@@ -241,7 +241,7 @@ class IcubToysWorld:
             self.simulator.AdvanceTo(motion.grip[1])
             self._grasp(context, toy, False)
         self.simulator.AdvanceTo(motion.end)
-        self._filter_hand(context, toy, False)
+        self.station.set_contact(context, ("r_hand",), (toy,), True)
         self.arm.start(self.arm.GetMyMutableContextFromRoot(context), None)
         self.simulator.AdvanceTo(motion.end + self.config.settle)
         return True, held
@@ -262,17 +262,6 @@ class IcubToysWorld:
     def _grasp(self, context, toy: str, held: bool) -> None:
         plant = self.station.plant
         plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), self.grasps[toy], held)
-
-    def _filter_hand(self, context, toy: str, excluded: bool) -> None:
-        """Contact between the right hand and ``toy`` off (``excluded``) or on."""
-        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
-
-        plant, scene_graph = self.station.plant, self.station.scene_graph
-        hand = GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("r_hand")))
-        body = GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(toy)))
-        declaration = CollisionFilterDeclaration()
-        declaration = declaration.ExcludeBetween(hand, body) if excluded else declaration.AllowBetween(hand, body)
-        scene_graph.collision_filter_manager(scene_graph.GetMyMutableContextFromRoot(context)).Apply(declaration)
 
     def perform(self, strategy: str, toy: str, theta) -> Trial:
         """One trial (module docstring): the caregiver switches to ``toy`` if
