@@ -73,7 +73,8 @@ def test_run_is_reproducible_from_its_seed(tmp_path):
     "argv, message",
     [
         (["run", "poppy-fishing", "--episodes", "5"],
-         "unknown experiment 'poppy-fishing'; valid: icub-cup, planar-arm, playroom-static, playroom-toy, poppy-tablet"),
+         "unknown experiment 'poppy-fishing'; valid: icub-cup, icub-toys, planar-arm, playroom-static, playroom-toy, "
+         "poppy-tablet"),
         (["run", "poppy-tablet", "--policy", "greedy", "--episodes", "5"], "unknown policy 'greedy'"),
         (["run", "poppy-tablet", "--mode", "fast", "--episodes", "5"], "unknown mode 'fast'; valid: kinematic, dynamic"),
     ],

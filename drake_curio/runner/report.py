@@ -257,7 +257,7 @@ def write_report(runs: list[dict], out: Path) -> Path:
     distances = {*runs[0].get("trees", {}), "overall"}  # the learner's own columns: distances per task space
     figures = {f"{'error' if column in distances and not stepwise else 'evaluation'}_{column}.png":
                error_figure(runs, column, stepwise, column in distances) for column in columns}
-    presets = experiment.learner_config_type.presets
+    presets = getattr(experiment.learner_config_type, "presets", PRESETS)  # a stepwise agent's configuration has none
     chooser = choosing_algorithm(runs, presets)
     tables = {}
     if chooser is not None:

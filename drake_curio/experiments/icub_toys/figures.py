@@ -42,7 +42,7 @@ def f_measure_figure(records: list[dict], evaluation: dict[str, np.ndarray], tit
         top.plot(evaluation["episode"], evaluation[f"f_{toy}"], color=colours[k], label=toy)
     top.set_ylabel("f-measure on the database")
     top.set_ylim(0, 1)
-    top.legend(fontsize=8, ncol=5, loc="upper left")
+    top.legend(fontsize=8, ncol=5, loc="center right")
     top.set_title(title, fontsize=10)
     for strategy in STRATEGIES:
         trials = [(i + 1, TOYS.index(r["outcome"]["toy"])) for i, r in enumerate(records) if r["strategy"] == strategy]
