@@ -34,6 +34,8 @@ from __future__ import annotations
 import dataclasses as dc
 
 import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem
 
 from drake_curio.experiments.icub_toys.manipulation import (ARM_JOINTS, GRASP_TOLERANCE, ArmController, ArmPlanner,
                                                              hold_point, reach_radius)
@@ -139,7 +141,12 @@ def _grasp_constraints(radii: dict[str, float], added: dict):
 
 
 class IcubToysWorld:
-    def __init__(self, config: IcubToysConfig = IcubToysConfig()):
+    """``learner``: a learner closing the loop inside the Diagram
+    (:func:`run_curious_toys`): a :class:`~drake_curio.systems.curiosity_controller.CuriosityController`
+    named ``learner``, one event per trial every ``TRIAL_PERIOD`` s, whose
+    ``outcome`` is a :class:`TrialSensor`'s."""
+
+    def __init__(self, config: IcubToysConfig = IcubToysConfig(), learner=None):
         from pydrake.systems.analysis import Simulator
         from pydrake.systems.framework import DiagramBuilder
 
@@ -164,6 +171,14 @@ class IcubToysWorld:
             builder.ExportOutput(station.GetOutputPort(f"{CAMERA}.{port}"), port)
         builder.ExportOutput(station.GetOutputPort("query_object"), "query_object")
         builder.ExportOutput(self.arm.GetOutputPort("grip"), "grip")
+        self.controller = self.sensor = None
+        if learner is not None:
+            from drake_curio.systems.curiosity_controller import CuriosityController
+
+            self.sensor = builder.AddNamedSystem("trial", TrialSensor())
+            self.controller = builder.AddNamedSystem(
+                "learner", CuriosityController(learner, TRIAL_PERIOD, _observe, settle=0.0))
+            builder.Connect(self.sensor.GetOutputPort("outcome"), self.controller.GetInputPort("outcome"))
         self.diagram = builder.Build()
         self.simulator = Simulator(self.diagram)
         plant_context = self.station.plant.GetMyMutableContextFromRoot(self.simulator.get_mutable_context())
@@ -323,3 +338,69 @@ class IcubToysWorld:
         plant = self.station.plant
         return plant.EvalBodyPoseInWorld(plant.GetMyContextFromRoot(self.context), plant.GetBodyByName(toy))
 
+
+TRIAL_PERIOD = 12.0
+"""Seconds between two events of the in-Diagram learner: longer than any trial
+(a caregiver's switch, a motion and the settling: at most about 9 s)."""
+
+
+class TrialSensor(LeafSystem):
+    """Output ``outcome``: the last :class:`Trial` (in a ``_Record``; its
+    ``trial`` None before the first), with the view the overhead camera took
+    when the trial ended.  The driver writes it then (:meth:`record`, a world
+    event) and the learner's next event reads it.  Read at the event
+    instead, the view would differ: one second of settling does not bring
+    every toy to rest (a bear on its side rolled 20 cm in the next 4 s,
+    docs/results/icub-toys.md), and the runner's path looks when the trial ends."""
+
+    def __init__(self):
+        super().__init__()
+        self._record = self.DeclareAbstractState(AbstractValue.Make(_Record(None)))
+        self.DeclareAbstractOutputPort("outcome", lambda: AbstractValue.Make(_Record(None)), self._outcome,
+                                       {self.abstract_state_ticket(self._record)})
+
+    def record(self, context, trial: Trial) -> None:
+        """The world event at a trial's end."""
+        context.get_mutable_abstract_state(self._record).set_value(_Record(trial))
+
+    def _outcome(self, context, output) -> None:
+        output.set_value(context.get_abstract_state(self._record).get_value())
+
+
+def _observe(record) -> dict:
+    """The learner's task values of the sensor's outcome."""
+    return {"object": record.trial}
+
+
+@dc.dataclass(frozen=True)
+class _Record:
+    """The sensor's state (Drake 1.58's bindings refuse None as an abstract value)."""
+
+    trial: Trial | None
+
+
+def run_curious_toys(world: IcubToysWorld, trials: int) -> None:
+    """The learner inside the Diagram for ``trials`` trials: at each event
+    (every TRIAL_PERIOD s) the controller absorbs the last trial's view and
+    chooses; just after it, the driver performs the decision as world events
+    (the caregiver, the arm's motion, the grasp: :meth:`IcubToysWorld.perform`)
+    and records the trial, with the view taken when it ended, in the sensor;
+    the world then runs on until the next event.  A last event absorbs the
+    last trial."""
+    if world.controller is None:
+        raise ValueError("run_curious_toys: the world was built without a learner")
+    context = world.simulator.get_mutable_context()
+    first = int(round(context.get_time() / TRIAL_PERIOD))
+    for k in range(first, first + trials):
+        world.simulator.AdvanceTo(k * TRIAL_PERIOD + AFTER_EVENT)
+        controller_context = world.controller.GetMyContextFromRoot(context)
+        decision = world.controller.GetOutputPort("decision").Eval(controller_context)
+        trial = world.perform(decision.strategy, decision.goal, decision.theta)
+        if context.get_time() > (k + 1) * TRIAL_PERIOD:
+            raise RuntimeError(f"icub-toys: trial {k} ran past the learner's period ({context.get_time():.1f} s)")
+        world.sensor.record(world.sensor.GetMyMutableContextFromRoot(context), trial)
+    world.simulator.AdvanceTo((first + trials) * TRIAL_PERIOD + AFTER_EVENT)
+
+
+AFTER_EVENT = 0.01
+"""How long after each learner event the driver acts (Drake handles an event at t when it advances past t)."""

@@ -73,3 +73,34 @@ def test_the_learner_configuration_names_its_own_presets():
         IcubToysLearnerConfig(algorithm="saggriac")
     assert experiments.get("icub-toys").presets == ("sgim-acts", "random")
     assert np.isclose(IcubToysLearnerConfig().cost("ask"), 3.0)
+
+
+def test_the_learner_inside_the_diagram_makes_the_runner_path_s_run(tmp_path):
+    """The CuriosityController in the world's Diagram (one event per trial,
+    the trial performed as world events just after it, its view absorbed at
+    the next event) chooses the trials the runner's path does for the same
+    seeds: the same policies, toys and strategies, and it judges and learns
+    every view.  The competences are not the same: between two events the
+    world runs on for the rest of the period, and a toy not yet at rest
+    (a toy on its side creeps, a bear rolls) starts the next trial elsewhere."""
+    from drake_curio.experiments.icub_toys.world import IcubToysWorld, run_curious_toys
+    from drake_curio.runner import seeds
+    from drake_curio.runner.learning_run import Episodic
+
+    experiment, config, learner_config = experiments.get("icub-toys"), IcubToysConfig(seed=4, database=1), \
+        IcubToysLearnerConfig()
+    path = Episodic(experiment, config, learner_config)
+    records = [path.execute(i) for i in range(4)]
+    learner = experiment.make_learner(config, learner_config, seeds.learner(config.seed))
+    world = IcubToysWorld(config, learner=learner)
+    run_curious_toys(world, 4)
+    inside = world.controller.learner_state(world.controller.GetMyContextFromRoot(world.context)).learner
+    np.testing.assert_array_equal(inside.memory.thetas, path.learner.memory.thetas)
+    outcomes = "outcomes.object"  # the toys' labels, one-hot
+    np.testing.assert_array_equal(inside.memory.to_arrays()[outcomes], path.learner.memory.to_arrays()[outcomes])
+    assert [r["goal"] for r in records] == [TOYS[i] for i in np.argmax(inside.memory.to_arrays()[outcomes], axis=1)]
+    mine = [(tuple(g), s, c) for leaf in inside.trees["object"].leaves() for g, s, c in leaf.entries]
+    theirs = [(tuple(g), s, c) for leaf in path.learner.trees["object"].leaves() for g, s, c in leaf.entries]
+    assert len(mine) == 2 and [m[:2] for m in mine] == [t[:2] for t in theirs]
+    assert all(-1.0 <= m[2] for m in mine)
+    assert set(inside.models["object"].recognizer.labels) == {r["goal"] for r in records}
