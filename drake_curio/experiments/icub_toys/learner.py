@@ -36,6 +36,7 @@ from drake_curio.learning.strategies import Preset, RandomPolicy, register_strat
 from drake_curio.learning.sgim import LearnerConfig
 
 STRATEGIES = ("push", "take-lift-drop", "ask")
+"""Seed 000 Sec. V-B's three strategies; ``ask`` the social one."""
 
 
 def _strategy(strategy_name: str) -> type:

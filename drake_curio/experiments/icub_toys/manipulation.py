@@ -50,6 +50,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_curio.experiments.icub_cup.roadmap import PALM, PALM_NORMAL
+from drake_curio.systems.maybe import Maybe
 
 ARM_JOINTS = ("torso_pitch", "torso_yaw", "r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow",
               "r_wrist_prosup", "r_wrist_pitch", "r_wrist_yaw")
@@ -77,7 +78,6 @@ SPEED = 0.25
 MIN_SEGMENT = 0.4
 RETURN = 1.0
 """Seconds to move between the looking pose and the first or last waypoint."""
-STRATEGIES = ("push", "take-lift-drop")
 TABLE_HEIGHT = 0.5
 """The table top's height (m; models/directives/icub_toys.dmd.yaml)."""
 
@@ -229,18 +229,11 @@ def _hover(point) -> np.ndarray:
     return np.r_[point[:2], TABLE_HEIGHT + HOVER]
 
 
-@dc.dataclass(frozen=True)
-class _Plan:
-    """The abstract state's value: a motion or None (Drake 1.58's bindings refuse None as an abstract value)."""
-
-    motion: Motion | None
-
-
 class ArmController(LeafSystem):
     """Output ``desired_state`` ([q, v] of the controlled joints): the
     current :class:`Motion`'s trajectory (held at its end), ``home`` at rest
     before any; output ``grip`` (1 between the motion's grip times).  The
-    motion is abstract state, set by the driver between two ``AdvanceTo``
+    motion is abstract state (a :class:`~drake_curio.systems.maybe.Maybe`), set by the driver between two ``AdvanceTo``
     calls (:meth:`start`, a world event: :mod:`drake_curio.systems.world_events`)."""
 
     def __init__(self, size: int, home: np.ndarray):
@@ -248,18 +241,18 @@ class ArmController(LeafSystem):
         self._home = np.asarray(home, dtype=float).copy()
         if self._home.shape != (size,):
             raise ValueError(f"ArmController: home has shape {self._home.shape}, expected ({size},)")
-        self._motion = self.DeclareAbstractState(AbstractValue.Make(_Plan(None)))
+        self._motion = self.DeclareAbstractState(AbstractValue.Make(Maybe()))
         self.DeclareVectorOutputPort("desired_state", BasicVector(2 * size), self._desired,
                                      {self.abstract_state_ticket(self._motion), self.time_ticket()})
         self.DeclareVectorOutputPort("grip", BasicVector(1), self._grip,
                                      {self.abstract_state_ticket(self._motion), self.time_ticket()})
 
     def motion(self, context) -> Motion | None:
-        return context.get_abstract_state(self._motion).get_value().motion
+        return context.get_abstract_state(self._motion).get_value().value
 
     def start(self, context, motion: Motion | None) -> None:
         """The world event that gives the arm its next motion (None: rest at home)."""
-        context.get_mutable_abstract_state(self._motion).set_value(_Plan(motion))
+        context.get_mutable_abstract_state(self._motion).set_value(Maybe(motion))
 
     def _desired(self, context, output) -> None:
         motion = self.motion(context)

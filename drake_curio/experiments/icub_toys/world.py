@@ -40,11 +40,11 @@ from pydrake.systems.framework import LeafSystem
 from drake_curio.experiments.icub_toys.manipulation import (ARM_JOINTS, GRASP_TOLERANCE, ArmController, ArmPlanner,
                                                              hold_point, reach_radius)
 from drake_curio.experiments.icub_toys.views import AREA, CAMERA, LOOKING, SCENE, TABLE_TOP, TOYS, place_toys
+from drake_curio.experiments.icub_toys.learner import STRATEGIES
 from drake_curio.systems.discrete_state import discrete_groups, set_discrete_groups
+from drake_curio.systems.maybe import Maybe
 
 TEACHERS = ("unbiased", "biased")
-STRATEGIES = ("push", "take-lift-drop", "ask")
-"""Seed 000 Sec. V-B's three strategies; ``ask`` the social one."""
 CONTROLLED = tuple(dict.fromkeys((*LOOKING, *ARM_JOINTS)))
 SIDES = ((0.0, 0.0), (np.pi, 0.0), (np.pi / 2, 0.0), (-np.pi / 2, 0.0), (0.0, np.pi / 2), (0.0, -np.pi / 2))
 """The sides a toy can be put down on: (roll, pitch) before its turn about the vertical."""
@@ -345,8 +345,8 @@ TRIAL_PERIOD = 12.0
 
 
 class TrialSensor(LeafSystem):
-    """Output ``outcome``: the last :class:`Trial` (in a ``_Record``; its
-    ``trial`` None before the first), with the view the overhead camera took
+    """Output ``outcome``: the last :class:`Trial` (in a
+    :class:`~drake_curio.systems.maybe.Maybe`, empty before the first), with the view the overhead camera took
     when the trial ended.  The driver writes it then (:meth:`record`, a world
     event) and the learner's next event reads it.  Read at the event
     instead, the view would differ: one second of settling does not bring
@@ -355,13 +355,13 @@ class TrialSensor(LeafSystem):
 
     def __init__(self):
         super().__init__()
-        self._record = self.DeclareAbstractState(AbstractValue.Make(_Record(None)))
-        self.DeclareAbstractOutputPort("outcome", lambda: AbstractValue.Make(_Record(None)), self._outcome,
+        self._record = self.DeclareAbstractState(AbstractValue.Make(Maybe()))
+        self.DeclareAbstractOutputPort("outcome", lambda: AbstractValue.Make(Maybe()), self._outcome,
                                        {self.abstract_state_ticket(self._record)})
 
     def record(self, context, trial: Trial) -> None:
         """The world event at a trial's end."""
-        context.get_mutable_abstract_state(self._record).set_value(_Record(trial))
+        context.get_mutable_abstract_state(self._record).set_value(Maybe(trial))
 
     def _outcome(self, context, output) -> None:
         output.set_value(context.get_abstract_state(self._record).get_value())
@@ -369,14 +369,7 @@ class TrialSensor(LeafSystem):
 
 def _observe(record) -> dict:
     """The learner's task values of the sensor's outcome."""
-    return {"object": record.trial}
-
-
-@dc.dataclass(frozen=True)
-class _Record:
-    """The sensor's state (Drake 1.58's bindings refuse None as an abstract value)."""
-
-    trial: Trial | None
+    return {"object": record.value}
 
 
 def run_curious_toys(world: IcubToysWorld, trials: int) -> None:
