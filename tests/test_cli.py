@@ -14,7 +14,7 @@ def test_scenes_lists_every_scene(capsys):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["view", "mars"], "unknown scene 'mars'; valid scenes: icub-cup, icub-table, icub-toys, planar-arm, "
+        (["view", "mars"], "unknown scene 'mars'; valid scenes: fishing-rod, icub-cup, icub-table, icub-toys, planar-arm, "
                            "playroom-static, playroom-toy, poppy-tablet"),
         (["snapshot", "mars", "--camera", "x", "--out", "x.png"], "unknown scene 'mars'"),
         (["snapshot", "poppy-tablet", "--camera", "eye", "--out", "x.png"], "valid cameras: tablet_camera"),
@@ -73,8 +73,8 @@ def test_run_is_reproducible_from_its_seed(tmp_path):
     "argv, message",
     [
         (["run", "poppy-fishing", "--episodes", "5"],
-         "unknown experiment 'poppy-fishing'; valid: icub-cup, icub-toys, planar-arm, playroom-static, playroom-toy, "
-         "poppy-tablet"),
+         "unknown experiment 'poppy-fishing'; valid: fishing-rod, icub-cup, icub-toys, planar-arm, playroom-static, "
+         "playroom-toy, poppy-tablet"),
         (["run", "poppy-tablet", "--policy", "greedy", "--episodes", "5"], "unknown policy 'greedy'"),
         (["run", "poppy-tablet", "--mode", "fast", "--episodes", "5"], "unknown mode 'fast'; valid: kinematic, dynamic"),
     ],

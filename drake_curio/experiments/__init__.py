@@ -27,6 +27,7 @@ BUILT_IN = {
     "playroom-static": "drake_curio.experiments.playroom.experiment:STATIC",
     "playroom-toy": "drake_curio.experiments.playroom.experiment:TOY",
     "icub-toys": "drake_curio.experiments.icub_toys.experiment:EXPERIMENT",
+    "fishing-rod": "drake_curio.experiments.fishing_rod.experiment:EXPERIMENT",
 }
 _registered: dict[str, Experiment] = {}
 _loaded: dict[str, Experiment] = {}

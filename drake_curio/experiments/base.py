@@ -142,6 +142,12 @@ class Experiment:
             "error": round(float(np.linalg.norm(np.asarray(predicted) - observed)), 9),
         }
 
+    def run_label(self, config: dict) -> str:
+        """The name a report gives a run's group (its config.json as a dict):
+        by default its algorithm; an experiment whose runs of one algorithm
+        differ by a world option that matters (seed 003's demonstrators) adds it."""
+        return config["learner"]["algorithm"]
+
     def write_replay(self, world, thetas, path: Path) -> bool:
         """A self-contained Meshcat page replaying ``thetas``; False when the
         experiment has none."""

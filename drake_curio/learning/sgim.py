@@ -180,20 +180,37 @@ class Teacher:
 
     A teacher answers requests (seeds 000, 001: the imitation strategy asks
     for the demonstration closest to a goal) and, with ``schedule`` = N,
-    also demonstrates on its own every N executions (seed 003: SGIM-D sees a
-    demonstration every 30 actions), its demonstrations in turn: the
-    learner's next goal episode at or after each N-th execution imitates
-    it."""
+    also demonstrates on its own every N executions from execution
+    ``start`` (default N; seed 003: SGIM-D sees a demonstration every 30
+    actions): the learner's next goal episode at or after each such
+    execution takes it (the preset's ``social`` strategy).  Which one:
+    ``choice`` ``in-turn`` (its demonstrations in order) or
+    ``least-explored`` (seed 003 Sec. IV-C.2: "a demonstration belonging to
+    a subspace randomly chosen among those it has explored the least": the
+    unit cube of the domain's first space cut into ``tiles`` x ... x
+    ``tiles`` tiles, the learner's outcomes counted in each tile that holds
+    a demonstration, a tile drawn among the least explored, a demonstration
+    drawn in it)."""
+
+    CHOICES = ("in-turn", "least-explored")
 
     def __init__(self, name: str, demonstrations: list[Demonstration], domain: tuple[str, ...],
-                 schedule: int | None = None):
+                 schedule: int | None = None, start: int | None = None, choice: str = "in-turn", tiles: int = 10):
         if not demonstrations:
             raise ValueError(f"Teacher {name!r} has no demonstrations")
         if not domain:
             raise ValueError(f"Teacher {name!r} has an empty domain")
         if schedule is not None and schedule < 1:
             raise ValueError(f"Teacher {name!r}: schedule={schedule}; must be >= 1 (executions between demonstrations)")
+        if start is not None and start < 0:
+            raise ValueError(f"Teacher {name!r}: start={start}; must be >= 0")
+        if choice not in self.CHOICES:
+            raise ValueError(f"Teacher {name!r}: choice={choice!r}; allowed: {', '.join(self.CHOICES)}")
+        if tiles < 1:
+            raise ValueError(f"Teacher {name!r}: tiles={tiles}; must be >= 1")
         self.name, self.demonstrations, self.domain, self.schedule = name, demonstrations, tuple(domain), schedule
+        self.start = schedule if start is None else start
+        self.choice, self.tiles = choice, tiles
 
 
 @dc.dataclass
@@ -223,6 +240,14 @@ class TaskModel(Protocol):
     def state(self) -> tuple[dict, dict[str, np.ndarray]]: ...
 
     def restore(self, values: dict, arrays) -> None: ...
+
+
+def _tile(points, tiles: int) -> np.ndarray:
+    """Flat index of each point's tile in the unit cube cut into ``tiles``
+    per axis (points on the upper faces in the last tile)."""
+    points = np.atleast_2d(np.asarray(points, dtype=float))
+    cells = np.clip((points * tiles).astype(int), 0, tiles - 1)
+    return np.ravel_multi_index(tuple(cells.T), (tiles,) * points.shape[1])
 
 
 def _above_minimum(interests: np.ndarray) -> np.ndarray:
@@ -270,7 +295,10 @@ class Learner:
         self.policy_dim = self.policy_space.dim
         self.task_dims = {name: space.dim for name, space in self.task_spaces.items()}
         scheduled = teacher is not None and teacher.schedule is not None
-        names = config.strategies + (("imitation",) if scheduled and "imitation" not in config.strategies else ())
+        social = config.preset.social
+        names = config.strategies + ((social,) if scheduled and social not in config.strategies else ())
+        if config.preset.choice == "last-demonstration" and not scheduled:
+            raise ValueError(f"algorithm {config.algorithm!r} needs a teacher that demonstrates on a schedule")
         self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in names}
         self.rng = np.random.default_rng(seed)
         self.memory = EpisodicMemory(self.policy_dim, self.task_dims)
@@ -281,9 +309,11 @@ class Learner:
         self._demonstrations = _Constant(self._to_unit_demonstration(d) for d in (teacher.demonstrations if teacher else ()))
         self.demonstration_counts = np.zeros(len(self._demonstrations), dtype=int)
         self.goal_episodes = 0
+        self.executions = 0
         self._current: dict | None = None
-        self._scheduled = {"given": 0, "next": teacher.schedule} if teacher and teacher.schedule else None
-        """The teacher's own demonstrations: how many given, at which execution the next is due."""
+        self._scheduled = {"given": 0, "next": teacher.start, "last": -1} if scheduled else None
+        """The teacher's own demonstrations: how many given, at which execution
+        the next is due, the latest (-1: none yet)."""
 
     def _new_tree(self, space: str) -> RegionTree:
         if isinstance(self.task_spaces[space], Discrete):
@@ -334,7 +364,7 @@ class Learner:
 
     def _new_goal_episode(self) -> dict:
         self.goal_episodes += 1
-        if self._scheduled is not None and len(self.memory) >= self._scheduled["next"]:
+        if self._scheduled is not None and self.executions >= self._scheduled["next"]:
             return self._demonstrated_episode()
         preset, spaces = self.config.preset, list(self.task_dims)
         strategies = preset.strategies
@@ -344,6 +374,8 @@ class Learner:
             counts = self.demonstration_counts
             least = np.flatnonzero(counts == counts.min())
             return self._imitation_of(int(self.rng.choice(least)))
+        if preset.choice == "last-demonstration":
+            return self._imitation_of(self._scheduled["last"], preset.social, shown=False)
         if preset.choice == "random-goal" or self.rng.random() < self.config.p_random:
             space = spaces[self.rng.integers(len(spaces))]
             strategy = strategies[self.rng.integers(len(strategies))]
@@ -363,19 +395,50 @@ class Learner:
         return self.config.window, self.config.cost(strategy)
 
     def _demonstrated_episode(self) -> dict:
-        """The teacher demonstrates on its schedule, its demonstrations in turn."""
-        demo = self._scheduled["given"] % len(self._demonstrations)
+        """The teacher demonstrates on its schedule (:class:`Teacher`'s choice)."""
+        if self.teacher.choice == "least-explored":
+            demo = self._least_explored_demonstration()
+        else:
+            demo = self._scheduled["given"] % len(self._demonstrations)
         self._scheduled["given"] += 1
         self._scheduled["next"] += self.teacher.schedule
-        return self._imitation_of(demo)
+        self._scheduled["last"] = demo
+        return self._imitation_of(demo, self.config.preset.social)
 
-    def _imitation_of(self, demo: int) -> dict:
-        """A goal episode imitating demonstration ``demo``, measured in the
-        teacher's domain (no goal where the demonstration reached nothing there)."""
+    def demonstration_tiles(self) -> np.ndarray:
+        """Each demonstration's tile (flat index) in the teacher's first
+        space, -1 where it reached nothing there."""
+        space, tiles = self.teacher.domain[0], self.teacher.tiles
+        return np.array([-1 if outcome[space] is None else _tile(outcome[space], tiles)[0]
+                         for _, outcome in self._demonstrations], dtype=int)
+
+    def _least_explored_demonstration(self) -> int:
+        """Seed 003 Sec. IV-C.2 (:class:`Teacher`): a tile that holds a
+        demonstration, drawn among those where the learner's outcomes are
+        fewest, then a demonstration drawn in it."""
+        space, tiles = self.teacher.domain[0], self.teacher.tiles
+        of_demo = self.demonstration_tiles()
+        offered = np.unique(of_demo[of_demo >= 0])
+        if offered.size == 0:
+            return int(self.rng.integers(len(self._demonstrations)))
+        reached = self.memory.outcomes[space].points
+        counts = np.bincount(_tile(reached, tiles), minlength=tiles ** self.task_dims[space]) if len(reached) else \
+            np.zeros(tiles ** self.task_dims[space], dtype=int)
+        least = offered[counts[offered] == counts[offered].min()]
+        tile = least[self.rng.integers(len(least))]
+        inside = np.flatnonzero(of_demo == tile)
+        return int(inside[self.rng.integers(len(inside))])
+
+    def _imitation_of(self, demo: int, strategy: str = "imitation", shown: bool = True) -> dict:
+        """A goal episode taking demonstration ``demo`` with ``strategy``
+        (imitation or observation), measured in the teacher's domain (no goal
+        where the demonstration reached nothing there); ``shown``: the teacher
+        shows it now (an observer stores it), not the learner recalling it."""
         space = self.teacher.domain[0]
-        episode = self._episode("imitation", space, None, **Imitation.demonstrate(self, space, demo))
-        if episode["goal"] is None:
-            episode["space"] = None
+        episode = self._episode(strategy, space, None, **Imitation.demonstrate(self, space, demo))
+        if episode["goal"] is None or not self.strategies[strategy].acts:
+            episode["space"], episode["goal"] = None, None  # an observer has no competence to measure
+        episode["shown"] = shown
         return episode
 
     def _episode(self, strategy, space, requested, **begun) -> dict:
@@ -402,9 +465,11 @@ class Learner:
 
     def region_probabilities(self, space: str, strategy: str) -> tuple[list, np.ndarray]:
         """The regions of ``space`` and their probabilities for ``strategy``
-        (step 3): interest / cost minus the minimum, uniform when equal."""
+        (step 3): interest / cost minus the minimum, uniform when equal; a
+        ``pooled`` preset's regions count every strategy's goals."""
         tree = self.trees[space]
-        return tree.leaves(), _above_minimum(tree.leaf_interests(strategy, *self._window_cost(strategy)))
+        counted = None if self.config.preset.pooled else strategy
+        return tree.leaves(), _above_minimum(tree.leaf_interests(counted, *self._window_cost(strategy)))
 
     def _draw_by_interest(self, spaces, strategies):
         options, p = self.choice_probabilities(spaces, strategies)
@@ -457,8 +522,10 @@ class Learner:
             goal = decision.goal if decision.space == space else None
             judged[space], outcome[space] = model.observe(goal, outcome.get(space))
         outcome = self._unit_outcome(outcome)
-        self.memory.add(self.policy_space.to_unit(decision.theta), outcome)
         c = self._current
+        self.executions += 1
+        if self.strategies[decision.strategy].acts or (c.get("shown") and c["done"] == 0):
+            self.memory.add(self.policy_space.to_unit(decision.theta), outcome)
         c["done"] += 1
         value = None
         if decision.space is not None:
@@ -484,6 +551,7 @@ class Learner:
             "task_dims": self.task_dims,
             "rng": self.rng.bit_generator.state,
             "goal_episodes": self.goal_episodes,
+            "executions": self.executions,
             "demonstration_counts": self.demonstration_counts.tolist(),
             "current": current,
             "trees": {space: tree.to_json() for space, tree in self.trees.items()},
@@ -519,6 +587,7 @@ class Learner:
             self._scheduled = {key: int(value) for key, value in values["scheduled"].items()}
         self.trees = {space: RegionTree.from_json(values["trees"][space]) for space in self.task_dims}
         self.memory = EpisodicMemory.from_arrays(self.policy_dim, self.task_dims, arrays)
+        self.executions = int(values.get("executions", len(self.memory)))
         if sorted(values.get("models", {})) != sorted(self.models):
             raise ValueError(f"learner state: task models of {sorted(values.get('models', {}))}, "
                              f"this learner has {sorted(self.models)}")

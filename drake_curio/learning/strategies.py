@@ -24,7 +24,12 @@ Strategies here
                   (seed 001 Sec. III-D) and repeat it with small variations
                   theta_d + epsilon (seed 003 Sec. IV-B); the goal becomes the
                   demonstrated outcome omega_d (seed 001 Sec. II-B), or stays
-                  the requested goal (``LearnerConfig.imitation_goal``).
+                  the requested goal (``LearnerConfig.imitation_goal``);
+  ``observation`` never acts (seed 003 Sec. IV-B, Observation learning): it
+                  watches a demonstration, whose (theta_d, omega_d) the
+                  learner stores once, when it is first shown; the world is
+                  not run (:attr:`Strategy.acts` is False: the experiment
+                  returns the demonstrated outcome).
 
 A later experiment adds its own with :func:`register_strategy` and names it
 in a :class:`Preset` (:func:`register_preset`).
@@ -45,6 +50,9 @@ class Strategy:
 
     name = ""
     needs_goal = True
+    acts = True
+    """False: the strategy does not move the robot; only a demonstration's
+    first showing is stored (observation)."""
 
     def __init__(self, cost: float = 1.0):
         if not cost > 0:
@@ -118,6 +126,13 @@ class Imitation(Strategy):
         return np.clip(theta_d + noise, 0.0, 1.0)
 
 
+class Observation(Imitation):
+    name, acts = "observation", False
+
+    def propose(self, learner, episode, rng):
+        return learner.demonstration_theta(episode["demonstration"]).copy()
+
+
 STRATEGIES: dict[str, Callable[[float], Strategy]] = {}
 """Strategy name -> factory taking the cost."""
 
@@ -130,11 +145,11 @@ def register_strategy(factory: type[Strategy]) -> type[Strategy]:
     return factory
 
 
-for _factory in (RandomPolicy, AutonomousExploration, Imitation):
+for _factory in (RandomPolicy, AutonomousExploration, Imitation, Observation):
     register_strategy(_factory)
 
 
-CHOICES = ("interest", "greatest-interest", "random-goal", "none", "least-demonstrated")
+CHOICES = ("interest", "greatest-interest", "random-goal", "none", "least-demonstrated", "last-demonstration")
 
 
 @dc.dataclass(frozen=True)
@@ -148,17 +163,27 @@ class Preset:
     baseline of SAGG-RIAC's authors), ``"none"`` (no goal: the strategy
     alone, e.g. motor babbling) or ``"least-demonstrated"`` (one of the least
     chosen demonstrations, in the teacher's domain: seed 001 Sec. III-E.2's
-    Imitation learner)."""
+    Imitation learner) or ``"last-demonstration"`` (the scheduled teacher's
+    latest demonstration again, until the next: seed 003 Sec. IV-B's
+    Imitation and Observation learners).
+
+    ``social``: the strategy the scheduled teacher's demonstrations are
+    taken with (imitation; observation for a learner that never acts).
+    ``pooled``: a region's interest counts the goals of every strategy
+    attempted in it (SGIM-D's one Goal Interest Mapping, seed 003 Alg.
+    II.1, updated after both regimes), not only the chosen strategy's."""
 
     name: str
     strategies: tuple[str, ...]
     choice: str = "interest"
     description: str = ""
+    social: str = "imitation"
+    pooled: bool = False
 
     def __post_init__(self):
         if self.choice not in CHOICES:
             raise ValueError(f"Preset {self.name}: choice {self.choice!r}; allowed: {', '.join(CHOICES)}")
-        unknown = [s for s in self.strategies if s not in STRATEGIES]
+        unknown = [s for s in (*self.strategies, self.social) if s not in STRATEGIES]
         if not self.strategies or unknown:
             raise ValueError(f"Preset {self.name}: unknown strategies {unknown}; registered: {', '.join(STRATEGIES)}")
 

@@ -35,19 +35,27 @@ def load_run(directory: Path) -> dict:
         window, costs = int(learner.get("window", 0)), dict(map(tuple, learner.get("costs", ())))
         trees = run.meta["learner"].get("trees", {})
         algorithm = learner["algorithm"]
+        label = _experiment(run.config["experiment"]).run_label(run.config)
     except (KeyError, TypeError, ValueError, AttributeError) as error:
         raise RunFileError(f"{directory} is not a readable run directory ({type(error).__name__}: {error})") from None
     return {"dir": Path(directory), "config": run.config, "evaluation": run.evaluation, "episodes": run.records,
-            "experiment": run.config["experiment"], "algorithm": algorithm, "trees": trees,
+            "experiment": run.config["experiment"], "algorithm": algorithm, "label": label, "trees": trees,
             "window": window, "costs": costs}
 
 
+def _experiment(name: str):
+    from drake_curio import experiments
+
+    return experiments.get(name)
+
+
 def by_algorithm(runs) -> dict[str, list[dict]]:
-    """The runs of each algorithm (sorted by name); runs of one algorithm
-    must have one length and evaluation period."""
+    """The runs of each group (an algorithm, or the experiment's
+    :meth:`~drake_curio.experiments.base.Experiment.run_label`; sorted by
+    name); runs of one group must have one length and evaluation period."""
     groups = defaultdict(list)
     for run in runs:
-        groups[run["algorithm"]].append(run)
+        groups[run.get("label", run["algorithm"])].append(run)
     for algorithm, group in groups.items():
         shapes = {(run["config"]["episodes"], run["config"]["eval_every"]) for run in group}
         if len(shapes) > 1:
@@ -86,8 +94,15 @@ def choosing_algorithm(runs, presets=PRESETS) -> str | None:
     """The algorithm whose choices the report shows: of those choosing by
     interest, the one with the most strategies (SGIM-ACTSCL in seed 001,
     SGIM-ACTS in seed 000); ``presets``: the experiment's algorithm names."""
-    candidates = [a for a in by_algorithm(runs) if a in presets and presets[a].choice in INTEREST_CHOICES]
-    return max(candidates, key=lambda a: (len(presets[a].strategies), a), default=None)
+    groups = by_algorithm(runs)
+    candidates = [label for label, group in groups.items()
+                  if _preset(group, presets) is not None and _preset(group, presets).choice in INTEREST_CHOICES]
+    return max(candidates, key=lambda label: (len(_preset(groups[label], presets).strategies), label), default=None)
+
+
+def _preset(group, presets):
+    """The preset of a group's runs (None: not one of ``presets``)."""
+    return presets.get(group[0]["algorithm"])
 
 
 def share_figure(runs, field, algorithm, bins=10):
@@ -97,7 +112,7 @@ def share_figure(runs, field, algorithm, bins=10):
     if not group:
         return figure
     episodes = min(len(run["episodes"]) for run in group)
-    edges = np.linspace(0, episodes, bins + 1).astype(int)
+    edges = np.unique(np.linspace(0, episodes, min(bins, episodes) + 1).astype(int))  # no empty window in a short run
     values = sorted({str(e[field]) for run in group for e in run["episodes"]})
     for value in values:
         shares = []
@@ -221,7 +236,7 @@ def interest_figure(runs, algorithm, space, presets=PRESETS):
         return plt.subplots(figsize=(6.4, 3))[0]
     run = group[0]
     tree, window, costs = RegionTree.from_json(run["trees"][space]), run["window"], run["costs"]
-    strategies = presets[algorithm].strategies
+    strategies = _preset(group, presets).strategies
     leaves = tree.leaves()
     figure, axes = plt.subplots(1, len(strategies), figsize=(4.2 * len(strategies), 3.6), squeeze=False)
     for ax, strategy in zip(axes[0], strategies):
@@ -266,7 +281,7 @@ def write_report(runs: list[dict], out: Path) -> Path:
             if len({str(e[field]) for run in group for e in run["episodes"]}) > 1:
                 figures[f"{field}_over_time.png"] = share_figure(runs, field, chooser)
                 tables[field] = share_table(runs, field, chooser)
-        if len(presets[chooser].strategies) > 1:
+        if len(_preset(group, presets).strategies) > 1:
             figures["strategy_x_task_space.png"] = synergy_figure(runs, chooser)
         planar = [space for space, tree in group[0]["trees"].items() if tree["dim"] == 2]
         if planar:

@@ -40,6 +40,10 @@ class RobotConfig:
     passive_joints: list[str] = dc.field(default_factory=list)
     gains: dict[str, list[float]] = dc.field(default_factory=dict)
     """Per-joint ``[kp, kd]`` overriding ``kp`` and ``kd``."""
+    effort_limit: float = 0.0
+    """The actuators' torque (force) limit; 0: none.  Drake clamps the PD
+    actuation to it: a motor's limit, which keeps a step in the desired
+    state from becoming an impulse (the fishing arm's first via-point)."""
 
 
 @dc.dataclass

@@ -150,7 +150,7 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
         if name in passive:
             continue
         kp, kd = robot_cfg.gains.get(name, [robot_cfg.kp, robot_cfg.kd])
-        actuator = plant.AddJointActuator(name, joint, effort_limit=np.inf)
+        actuator = plant.AddJointActuator(name, joint, effort_limit=robot_cfg.effort_limit or np.inf)
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
     _exclude_self_collisions(plant, scene_graph, robot)
     if before_finalize is not None:

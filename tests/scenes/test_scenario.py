@@ -2,7 +2,7 @@ import pytest
 
 from drake_curio.scenes.scenario import Scenario, UnknownName, load_scenario, scene_names
 
-SCENES = ["icub-cup", "icub-table", "icub-toys", "planar-arm", "playroom-static", "playroom-toy", "poppy-tablet"]
+SCENES = ["fishing-rod", "icub-cup", "icub-table", "icub-toys", "planar-arm", "playroom-static", "playroom-toy", "poppy-tablet"]
 WITH_CAMERAS = ["icub-cup", "icub-table", "icub-toys", "poppy-tablet"]
 
 

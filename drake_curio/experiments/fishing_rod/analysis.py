@@ -1,0 +1,82 @@
+"""Seed 003's findings as tests at the last evaluation, over finished run
+directories (or compare directories):
+
+    python -m drake_curio.experiments.fishing_rod.analysis DIR [DIR ...]
+
+prints, per group (algorithm, and demonstrator for the social learners),
+the final ``distance`` of every run, their mean and standard deviation, and
+Welch's t-tests of the comparisons the source reports (Sec. V-A, VI-A):
+SGIM-D against every other learner for each demonstrator, demonstrator 2
+against 1, 3 against 1 and 4 against 3 for SGIM-D, demonstrator 5 against
+Random and SAGG-RIAC, and Observation with demonstrators 1 and 2 against 3.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+from scipy.stats import ttest_ind
+
+COLUMN = "distance"
+
+
+def finals(runs) -> dict[str, np.ndarray]:
+    """Each group's final ``distance`` per run, in seed order."""
+    from drake_curio.runner.report import by_algorithm
+
+    return {label: np.array([run["evaluation"][COLUMN][-1] for run in sorted(group, key=lambda r: r["config"]["world"]["seed"])])
+            for label, group in by_algorithm(runs).items()}
+
+
+def comparisons(groups: dict[str, np.ndarray]) -> list[tuple[str, str]]:
+    """The (A, B) pairs of the module docstring present in ``groups``."""
+    def social(algorithm, n):
+        return f"{algorithm} (demonstrator {n})"
+
+    pairs = []
+    for n in range(1, 6):
+        mine = social("sgim-d", n)
+        others = ["random", "saggriac", social("imitation", n), social("observation", n)]
+        pairs += [(mine, other) for other in others]
+    pairs += [(social("sgim-d", 2), social("sgim-d", 1)), (social("sgim-d", 3), social("sgim-d", 1)),
+              (social("sgim-d", 4), social("sgim-d", 3)), (social("sgim-d", 5), "random"),
+              (social("sgim-d", 5), "saggriac"), (social("observation", 1), social("observation", 3)),
+              (social("observation", 2), social("observation", 3))]
+    return [(a, b) for a, b in pairs if a in groups and b in groups]
+
+
+def table(groups: dict[str, np.ndarray]) -> str:
+    lines = ["| group | runs | final distance, each run | mean ± std |", "|---|---|---|---|"]
+    for label, values in groups.items():
+        spread = values.std(ddof=1) if len(values) > 1 else 0.0
+        lines.append(f"| {label} | {len(values)} | {' / '.join(f'{v:.3f}' for v in values)} | "
+                     f"{values.mean():.3f} ± {spread:.3f} |")
+    lines += ["", "| A | B | mean A − mean B | Welch p | A lower, p < 0.05 |", "|---|---|---|---|---|"]
+    for a, b in comparisons(groups):
+        x, y = groups[a], groups[b]
+        p = ttest_ind(x, y, equal_var=False).pvalue if min(len(x), len(y)) > 1 else float("nan")
+        lines.append(f"| {a} | {b} | {x.mean() - y.mean():+.3f} | {p:.3g} | "
+                     f"{'yes' if p < 0.05 and x.mean() < y.mean() else 'no'} |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    from drake_curio.runner.compare import JOBS_FILE, read_jobs
+    from drake_curio.runner.report import load_run
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("dirs", nargs="+", type=Path)
+    args = parser.parse_args(argv)
+    dirs = []
+    for directory in args.dirs:
+        jobs = directory / JOBS_FILE
+        dirs += [Path(job.out) for job in read_jobs(jobs) if (Path(job.out) / "checkpoint.npz").exists()] \
+            if jobs.exists() else [directory]
+    print(table(finals([load_run(d) for d in dirs])))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

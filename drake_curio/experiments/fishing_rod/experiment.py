@@ -1,0 +1,130 @@
+"""The fishing-rod experiment of seed 003 on the Experiment interface: the
+arm casts with via-point actions a in A = [0, 1]^25 (Sec. IV-A) and learns
+where the hook lands, y in Y = [-1, 1]^2 (:mod:`.world`); five learners
+(:mod:`.learner`), five demonstrators (:mod:`.datasets`, chosen by the world
+option ``demonstrator``).
+
+Evaluation (Sec. IV-C.1), every ``eval_every`` actions: the goals, one per
+tile of the reachable space (``data/evaluation.json``), and the frozen
+learner's mean distance from each to the nearest outcome it has reached:
+``hook`` in Y's unit square (the learner's own, as in seed 001) and
+``distance`` in Y's units (twice that).  Observation's outcomes are the
+demonstrations it has seen.
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+import numpy as np
+
+from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.fishing_rod import datasets
+from drake_curio.experiments.fishing_rod.learner import PRESETS, SCHEDULE, SOCIAL, FishingLearnerConfig
+from drake_curio.experiments.fishing_rod.world import HOOK, MODES, POLICY, Cast, FishingRodConfig
+from drake_curio.learning.sgim import Demonstration, Learner, Teacher
+
+
+@functools.lru_cache(maxsize=8)
+def load_teacher(demonstrator: int) -> Teacher:
+    """Demonstrator ``demonstrator``'s set as a teacher that shows one every
+    SCHEDULE actions from the first, in a tile of Y the learner has explored
+    least (Sec. IV-B, IV-C.2)."""
+    stored = datasets.load(datasets.demonstrator_file(demonstrator))
+    demos = [Demonstration(np.asarray(d["theta"]), {"hook": np.asarray(d["hook"])}) for d in stored["demonstrations"]]
+    return Teacher(f"demonstrator {demonstrator}", demos, ("hook",), schedule=SCHEDULE, start=0,
+                   choice="least-explored", tiles=stored["tiles"])
+
+
+@functools.lru_cache(maxsize=1)
+def evaluation_goals() -> np.ndarray:
+    goals = np.asarray(datasets.load("evaluation.json")["goals"], dtype=float)
+    goals.flags.writeable = False
+    return goals
+
+
+class FishingRodExperiment(Experiment):
+    name = "fishing-rod"
+    description = "a 6-DOF arm learns to cast a fishing line, with five demonstrators (seed 003: SGIM-D)"
+    config_type = FishingRodConfig
+    learner_config_type = FishingLearnerConfig
+    modes = MODES
+    presets = tuple(PRESETS)
+
+    def spaces(self, config):
+        return POLICY, {"hook": HOOK}
+
+    def make_world(self, config):
+        from drake_curio.experiments.fishing_rod.world import FishingRodWorld
+
+        return FishingRodWorld(config)
+
+    def make_learner(self, config, learner_config, seed):
+        teacher = self.teacher(config) if learner_config.algorithm in SOCIAL else None
+        return Learner(learner_config, POLICY, {"hook": HOOK}, teacher, seed=seed)
+
+    def execute(self, world, decision) -> Cast:
+        """A cast; an observer's "action" is the demonstration it watches,
+        whose outcome the teacher shows (nothing is simulated)."""
+        if decision.strategy == "observation":
+            hook = self.teacher(world.config).demonstrations[decision.demonstration].outcome["hook"]
+            return Cast(np.asarray(hook), None, None)
+        return world.execute(decision.theta)
+
+    def task_values(self, outcome: Cast):
+        return {"hook": outcome.hook}
+
+    def outcome_json(self, outcome: Cast) -> dict:
+        return outcome.to_json()
+
+    def teacher(self, config) -> Teacher:
+        return load_teacher(config.demonstrator)
+
+    def run_label(self, config: dict) -> str:
+        algorithm = config["learner"]["algorithm"]
+        return f"{algorithm} (demonstrator {config['world']['demonstrator']})" if algorithm in SOCIAL else algorithm
+
+    def evaluation_sets(self, config):
+        return {"hook": evaluation_goals()}
+
+    def evaluate(self, learner, config, seed) -> dict[str, float]:
+        reached = learner.memory.outcomes["hook"]
+        diagonal = float(np.linalg.norm(np.subtract(HOOK.upper, HOOK.lower)))
+        if len(reached.points) == 0:
+            return {"distance": diagonal}
+        unit = np.minimum(reached.nearest_distances(HOOK.to_unit(evaluation_goals())), np.sqrt(2))
+        return {"distance": float(np.mean(unit) * 2.0)}
+
+    def run_figures(self, records, config, out: Path, label: str) -> list[Path]:
+        from drake_curio.experiments.fishing_rod.figures import explored_figure
+        from drake_curio.figures import save
+
+        hooks = np.array([r["outcome"]["hook"] for r in records if r["outcome"]["hook"] is not None]).reshape(-1, 2)
+        title = f"{label}: {len(hooks)} of {len(records)} casts reached Y"
+        return [save(explored_figure([(title, hooks)]), Path(out) / "explored.png")]
+
+    def report_figures(self, groups):
+        from drake_curio.experiments.fishing_rod.figures import (
+            demonstration_sets_figure, demonstrations_figure, explored_figure,
+        )
+
+        examples = []
+        for label, group in groups.items():
+            for run in group[:2]:
+                hooks = np.array([e["outcome"]["hook"] for e in run["episodes"] if e["outcome"]["hook"] is not None])
+                examples.append((f"{label}, seed {run['config']['world']['seed']}", hooks.reshape(-1, 2)))
+        return [("explored", "Seed 003 Fig. 7: the outcomes explored, two runs per learner", explored_figure(examples)),
+                ("demonstrations_joint1", "Seed 003 Fig. 9: the demonstrated trajectories of joint 1",
+                 demonstrations_figure()),
+                ("goals_and_demonstrations", "Seed 003 Fig. 5: the evaluation goals and the demonstration sets in Y",
+                 demonstration_sets_figure(evaluation_goals()))]
+
+    def write_replay(self, world, thetas, path: Path) -> bool:
+        from drake_curio.experiments.fishing_rod.figures import write_replay
+
+        write_replay(world, thetas, path)
+        return True
+
+
+EXPERIMENT = FishingRodExperiment()

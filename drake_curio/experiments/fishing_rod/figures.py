@@ -1,0 +1,90 @@
+"""Seed 003's figures: the outcomes explored (Fig. 7), the demonstrated
+trajectories of joint 1 (Fig. 9), the demonstration sets and evaluation
+goals in Y (Fig. 5), and a Meshcat replay of casts."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from drake_curio.figures import plt
+
+BINS = 20
+
+
+def explored_figure(panels: list[tuple[str, np.ndarray]], columns: int = 4):
+    """One 2-D histogram of outcomes in Y per (title, hooks (n, 2)) panel (Fig. 7)."""
+    rows = max(1, -(-len(panels) // columns))
+    figure, axes = plt.subplots(rows, columns, figsize=(3.0 * columns, 2.9 * rows), squeeze=False)
+    for ax in axes.ravel():
+        ax.set_visible(False)
+    for ax, (title, hooks) in zip(axes.ravel(), panels):
+        ax.set_visible(True)
+        ax.hist2d(hooks[:, 0], hooks[:, 1], bins=BINS, range=[[-1, 1], [-1, 1]], cmap="magma", cmin=1)
+        ax.set_aspect("equal")
+        ax.set_title(f"{title}\n{len(hooks)} outcomes", fontsize=7)
+        ax.set_xlabel("y1", fontsize=7)
+        ax.set_ylabel("y2", fontsize=7)
+        ax.tick_params(labelsize=6)
+    figure.tight_layout()
+    return figure
+
+
+def demonstrations_figure(demonstrators=(1, 2, 3)):
+    """Joint 1's demonstrated trajectories, one panel per demonstrator (Fig. 9)."""
+    from drake_curio.experiments.fishing_rod.experiment import load_teacher
+    from drake_curio.experiments.fishing_rod.world import VIA_POINTS
+
+    figure, axes = plt.subplots(1, len(demonstrators), figsize=(4 * len(demonstrators), 3), sharey=True, squeeze=False)
+    for ax, n in zip(axes[0], demonstrators):
+        demos = load_teacher(n).demonstrations
+        for demo in demos:
+            tau = VIA_POINTS.to_parameters(demo.theta).tau
+            t = np.linspace(0.0, tau, 60)
+            ax.plot(t, VIA_POINTS.positions(demo.theta, t)[:, 0], lw=0.6, alpha=0.6)
+        ax.set_title(f"demonstrator {n}: {len(demos)} demonstrations", fontsize=9)
+        ax.set_xlabel("time (s)")
+    axes[0][0].set_ylabel("joint 1 (rad)")
+    figure.tight_layout()
+    return figure
+
+
+def demonstration_sets_figure(goals: np.ndarray):
+    """The evaluation goals and each demonstrator's outcomes in Y (Fig. 5)."""
+    from drake_curio.experiments.fishing_rod.experiment import load_teacher
+    from drake_curio.experiments.fishing_rod.world import DEMONSTRATORS
+
+    figure, axes = plt.subplots(1, 1 + len(DEMONSTRATORS), figsize=(3 * (1 + len(DEMONSTRATORS)), 3.1))
+    panels = [(f"{len(goals)} evaluation goals", goals)]
+    for n in DEMONSTRATORS:
+        hooks = np.array([d.outcome["hook"] for d in load_teacher(n).demonstrations])
+        panels.append((f"demonstrator {n}: {len(hooks)}", hooks))
+    for ax, (title, points) in zip(axes, panels):
+        ax.plot(points[:, 0], points[:, 1], ".", ms=2.5)
+        ax.set_xlim(-1, 1)
+        ax.set_ylim(-1, 1)
+        ax.set_aspect("equal")
+        ax.set_title(title, fontsize=8)
+    figure.tight_layout()
+    return figure
+
+
+def write_replay(world, thetas, html: Path, frame_every: float = 1 / 30) -> None:
+    """A self-contained Meshcat page of the casts of ``thetas`` one after the
+    other, each simulated in ``world`` (with its noise) and shown at 30 frames
+    per second of simulated time."""
+    from drake_curio.scenes.viewing import write_pose_replay
+
+    frames, clock = [], 0.0
+    for theta in thetas:
+        cast_frames: list = []
+
+        def record(t, q, cast_frames=cast_frames):
+            if not cast_frames or t - cast_frames[-1][0] >= frame_every - 1e-9:
+                cast_frames.append((t, q.copy()))
+
+        world.execute(theta, record=record)
+        frames += [(clock + t, q) for t, q in cast_frames]
+        clock += (cast_frames[-1][0] if cast_frames else 0.0) + 0.5
+    write_pose_replay(world.station, frames, html)

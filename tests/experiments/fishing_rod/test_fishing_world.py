@@ -1,0 +1,74 @@
+"""The fishing world: the model file, c_org, and casts that land where their
+movement sends them, reproducibly with the world's seed."""
+
+import numpy as np
+import pytest
+
+from drake_curio.experiments.fishing_rod import model
+from drake_curio.experiments.fishing_rod.datasets import structured_theta
+from drake_curio.experiments.fishing_rod.world import (
+    C_ORG, HOOK, VIA_POINTS, Cast, FishingRodConfig, FishingRodWorld, to_task,
+)
+from drake_curio.scenes.scenario import load_scenario
+
+
+@pytest.fixture(scope="module")
+def world():
+    return FishingRodWorld(FishingRodConfig(noise=0.0))
+
+
+def test_the_model_file_is_what_the_generator_writes():
+    assert model.model_path().read_text() == model.urdf()
+
+
+def test_c_org_is_the_scene_home_and_the_hook_hangs_at_the_natural_position(world):
+    home = load_scenario("fishing-rod").robot.home
+    assert [home.get(f"joint{j + 1}", 0.0) for j in range(6)] == list(C_ORG)
+    hanging = world.hook_position(world.simulator.get_context())
+    np.testing.assert_allclose(hanging, [1.589, 0.0, 0.5 + 0.05 * 0 + 0.765 - 0.5 - model.LINE_LENGTH], atol=2e-3)
+    np.testing.assert_allclose(to_task(hanging[:2]), [0.0, 0.5], atol=1e-3)
+
+
+def test_holding_c_org_never_reaches_the_water(world):
+    cast = world.execute(structured_theta(C_ORG, 0.8))
+    assert cast.hook is None and cast.landed is None and not cast.diverged
+
+
+def test_lowering_the_rod_drops_the_hook_in_front_and_a_turn_sends_it_to_the_side(world):
+    lowered = np.array(C_ORG) + [0.0, 0.0, 0.0, 0.0, 0.6, 0.0]  # wrist pitch down
+    straight = world.execute(structured_theta(lowered, 0.8))
+    assert straight.hook is not None and HOOK.contains(straight.hook)
+    assert abs(straight.hook[0]) < 0.02 and 0.0 < straight.time < 0.8 * 1.5 + 1.5  # in the arm's plane, in time
+    left = world.execute(structured_theta(lowered + [0.8, 0, 0, 0, 0, 0], 0.8))
+    right = world.execute(structured_theta(lowered - [0.8, 0, 0, 0, 0, 0], 0.8))
+    assert left.hook[0] > 0.03 and right.hook[0] < -0.03  # y1 is the world's y: left of the arm is positive
+    np.testing.assert_allclose(left.hook[0], -right.hook[0], atol=0.02)  # the arm is symmetric
+
+
+def test_noise_gives_nearby_different_outcomes_reproducible_by_seed():
+    theta = structured_theta(np.array(C_ORG) + [0.3, 0.0, 0.0, 0.0, 0.6, 0.0], 0.8)
+    noisy = [FishingRodWorld(FishingRodConfig(noise=0.02, seed=s)) for s in (1, 1)]
+    first = [noisy[0].execute(theta).hook for _ in range(3)]
+    again = [noisy[1].execute(theta).hook for _ in range(3)]
+    np.testing.assert_array_equal(first, again)
+    spread = np.ptp(np.array(first), axis=0).max()
+    assert 0.0 < spread < 0.1
+
+
+def test_a_cast_is_written_and_read_back():
+    cast = Cast(np.array([0.1, -0.2]), np.array([0.2, 0.3]), 1.25)
+    back = Cast.from_json(cast.to_json())
+    np.testing.assert_array_equal(back.hook, cast.hook)
+    np.testing.assert_array_equal(back.landed, cast.landed)
+    assert back.time == cast.time and not back.diverged
+    assert Cast.from_json(Cast(None, None, None, diverged=True).to_json()).diverged
+
+
+def test_bad_configurations_are_refused_by_name():
+    with pytest.raises(ValueError, match="demonstrator=6"):
+        FishingRodConfig(demonstrator=6)
+    with pytest.raises(ValueError, match="time_step=0.5"):
+        FishingRodConfig(time_step=0.5)
+    with pytest.raises(ValueError, match=r"theta\[24\]"):
+        FishingRodWorld.execute(None, np.r_[np.zeros(24), 3.0])
+    assert VIA_POINTS.dim == 25
