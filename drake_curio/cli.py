@@ -143,8 +143,8 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     run.add_argument("--policy", default=None, help="random: uniform policies, no learner")
     run.add_argument("--algorithm", default=None, help="one of the experiment's algorithms (drake-curio experiments)")
     run.add_argument("--eval-every", type=_positive_int, default=None, help="evaluate every K episodes (default 100)")
-    run.add_argument("--episodes", "--steps", dest="episodes", type=_positive_int, required=True,
-                     help="episodes, or steps of a stepwise experiment")
+    run.add_argument("--episodes", "--steps", "--actions", dest="episodes", type=_positive_int, required=True,
+                     help="episodes (actions, executions), or steps of a stepwise experiment")
     run.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")
     run.add_argument("--seed", type=_nonnegative_int, default=0)
     run.add_argument("--out", type=_path, default=None, help="run directory (default out/<experiment>-<policy>-<mode>-s<seed>)")
@@ -162,7 +162,7 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     compare.add_argument("experiment", help="an experiment (drake-curio experiments lists them)")
     compare.add_argument("--algorithms", default="all", help="comma-separated, or all (default)")
     compare.add_argument("--seeds", type=_integer(1, MAX_SEEDS), default=2, help="seeds 0 .. K-1 (default 2)")
-    compare.add_argument("--episodes", type=_positive_int, required=True)
+    compare.add_argument("--episodes", "--actions", dest="episodes", type=_positive_int, required=True)
     compare.add_argument("--jobs", type=_integer(1, MAX_JOBS), default=None,
                          help=f"parallel processes (default 1, at most {MAX_JOBS}; never more than the jobs)")
     compare.add_argument("--mode", default=None, help="a fidelity mode of the experiment (default its first)")

@@ -62,19 +62,53 @@ def table(groups: dict[str, np.ndarray]) -> str:
     return "\n".join(lines)
 
 
+def curves(runs) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Each group's evaluation times and ``distance`` per run."""
+    from drake_curio.runner.report import by_algorithm
+
+    return {label: (np.asarray(group[0]["evaluation"]["episode"]),
+                    np.array([run["evaluation"][COLUMN] for run in group]))
+            for label, group in by_algorithm(runs).items()}
+
+
+def write_figures(runs, out: Path) -> list[Path]:
+    """Fig. 6 (SGIM-D with each demonstrator beside Random and SAGG-RIAC) and
+    Fig. 8 (the social learners with demonstrators 1-3) of the runs."""
+    from drake_curio.experiments.fishing_rod.figures import errors_figure
+    from drake_curio.figures import save
+
+    found = curves(runs)
+
+    def some(labels):
+        return {label: found[label] for label in labels if label in found}
+
+    solo = ["random", "saggriac"]
+    figures = {"fig6_sgim_d_per_demonstrator.png": errors_figure(
+        some(solo + [f"sgim-d (demonstrator {n})" for n in range(1, 6)]), "SGIM-D with each demonstrator (Fig. 6)")}
+    for n in (1, 2, 3):
+        social = [f"{algorithm} (demonstrator {n})" for algorithm in ("sgim-d", "imitation", "observation")]
+        figures[f"fig8_demonstrator_{n}.png"] = errors_figure(some(solo + social), f"demonstrator {n} (Fig. 8)")
+    return [save(figure, Path(out) / name) for name, figure in figures.items()]
+
+
 def main(argv=None) -> int:
     from drake_curio.runner.compare import JOBS_FILE, read_jobs
     from drake_curio.runner.report import load_run
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("dirs", nargs="+", type=Path)
+    parser.add_argument("--figures", type=Path, default=None, help="also write Figs. 6 and 8 into this directory")
     args = parser.parse_args(argv)
     dirs = []
     for directory in args.dirs:
         jobs = directory / JOBS_FILE
         dirs += [Path(job.out) for job in read_jobs(jobs) if (Path(job.out) / "checkpoint.npz").exists()] \
             if jobs.exists() else [directory]
-    print(table(finals([load_run(d) for d in dirs])))
+    runs = [load_run(d) for d in dirs]
+    print(table(finals(runs)))
+    if args.figures is not None:
+        for path in write_figures(runs, args.figures):
+            print(path)
     return 0
 
 

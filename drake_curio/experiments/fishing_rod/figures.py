@@ -31,6 +31,24 @@ def explored_figure(panels: list[tuple[str, np.ndarray]], columns: int = 4):
     return figure
 
 
+def errors_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], title: str):
+    """Mean distance to the evaluation goals over the actions, one line per
+    group (label -> (actions, distances (runs, evaluations))), the mean and
+    each run's curve thin beside it (Figs. 6 and 8)."""
+    figure, axes = plt.subplots(figsize=(6.4, 4.2))
+    for k, (label, (x, ys)) in enumerate(curves.items()):
+        colour = f"C{k % 10}"
+        for y in ys:
+            axes.plot(x, y, color=colour, lw=0.5, alpha=0.35)
+        axes.plot(x, ys.mean(axis=0), color=colour, lw=2, marker="o", ms=3, label=f"{label} (n={len(ys)})")
+    axes.set_xlabel("actions")
+    axes.set_ylabel("mean distance to the evaluation goals (Y)")
+    axes.set_title(title, fontsize=10)
+    axes.legend(fontsize=7)
+    figure.tight_layout()
+    return figure
+
+
 def demonstrations_figure(demonstrators=(1, 2, 3)):
     """Joint 1's demonstrated trajectories, one panel per demonstrator (Fig. 9)."""
     from drake_curio.experiments.fishing_rod.experiment import load_teacher
@@ -74,6 +92,8 @@ def write_replay(world, thetas, html: Path, frame_every: float = 1 / 30) -> None
     """A self-contained Meshcat page of the casts of ``thetas`` one after the
     other, each simulated in ``world`` (with its noise) and shown at 30 frames
     per second of simulated time."""
+    from drake_curio.experiments.fishing_rod.world import SCENE
+    from drake_curio.scenes.station import build_station
     from drake_curio.scenes.viewing import write_pose_replay
 
     frames, clock = [], 0.0
@@ -87,4 +107,4 @@ def write_replay(world, thetas, html: Path, frame_every: float = 1 / 30) -> None
         world.execute(theta, record=record)
         frames += [(clock + t, q) for t, q in cast_frames]
         clock += (cast_frames[-1][0] if cast_frames else 0.0) + 0.5
-    write_pose_replay(world.station, frames, html)
+    write_pose_replay(build_station(SCENE), frames, html)  # a station of its own: the world's is in its Diagram

@@ -85,7 +85,7 @@ def test_a_killed_imitation_run_continues_to_the_same_log(tmp_path):
 def test_the_report_groups_social_runs_by_demonstrator(tmp_path):
     for algorithm, demonstrator in (("random", 1), ("sgim-d", 4), ("sgim-d", 5)):
         assert main(["run", "fishing-rod", "--algorithm", algorithm, "--demonstrator", str(demonstrator),
-                     "--episodes", "6", "--eval-every", "3", "--out", str(tmp_path / f"{algorithm}{demonstrator}")]) == 0
+                     "--actions", "6", "--eval-every", "3", "--out", str(tmp_path / f"{algorithm}{demonstrator}")]) == 0
     assert main(["report", *(str(tmp_path / n) for n in ("random1", "sgim-d4", "sgim-d5")),
                  "--out", str(tmp_path / "report")]) == 0
     page = (tmp_path / "report" / "report.html").read_text()

@@ -72,3 +72,19 @@ def test_bad_configurations_are_refused_by_name():
     with pytest.raises(ValueError, match=r"theta\[24\]"):
         FishingRodWorld.execute(None, np.r_[np.zeros(24), 3.0])
     assert VIA_POINTS.dim == 25
+
+
+def test_the_arm_s_motors_are_limited_and_the_line_is_passive(world):
+    plant = world.station.plant
+    limits = [plant.get_joint_actuator(i).effort_limit() for i in plant.GetJointActuatorIndices(world.station.robot)]
+    assert limits == [load_scenario("fishing-rod").robot.effort_limit] * 6
+    assert plant.num_actuated_dofs() == 6 and plant.num_velocities() == 6 + 2 * model.LINE_LINKS
+
+
+def test_a_replay_of_casts_is_one_self_contained_page(world, tmp_path):
+    from drake_curio.experiments.fishing_rod.figures import write_replay
+
+    lowered = np.array(C_ORG) + [0.0, 0.0, 0.0, 0.0, 0.6, 0.0]
+    write_replay(world, [structured_theta(lowered, 0.6)], tmp_path / "casts.html")
+    page = (tmp_path / "casts.html").read_text()
+    assert page.startswith("<!DOCTYPE html>") and "hook" in page and len(page) > 100_000

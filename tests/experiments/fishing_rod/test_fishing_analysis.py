@@ -1,0 +1,28 @@
+"""The source's comparisons at the last evaluation, from runs' final distances."""
+
+import numpy as np
+
+from drake_curio.experiments.fishing_rod.analysis import comparisons, finals, table
+
+
+def _run(label, algorithm, seed, distances):
+    return {"label": label, "algorithm": algorithm, "config": {"episodes": 3000, "eval_every": 1000, "world": {"seed": seed}},
+            "evaluation": {"episode": [0, 1000, 2000, 3000], "distance": distances}}
+
+
+def test_sgim_d_is_tested_against_every_other_learner_and_the_demonstrators_against_each_other():
+    runs = []
+    for seed in range(4):
+        runs.append(_run("random", "random", seed, [0.9, 0.5, 0.4, 0.30 + 0.01 * seed]))
+        runs.append(_run("sgim-d (demonstrator 1)", "sgim-d", seed, [0.9, 0.3, 0.2, 0.10 + 0.01 * seed]))
+        runs.append(_run("sgim-d (demonstrator 2)", "sgim-d", seed, [0.9, 0.3, 0.2, 0.12 - 0.01 * seed]))
+    groups = finals(runs)
+    np.testing.assert_allclose(groups["random"], [0.30, 0.31, 0.32, 0.33])
+    pairs = comparisons(groups)
+    assert ("sgim-d (demonstrator 1)", "random") in pairs and ("sgim-d (demonstrator 2)", "sgim-d (demonstrator 1)") in pairs
+    assert all(a in groups and b in groups for a, b in pairs)
+    text = table(groups)
+    row = next(line for line in text.splitlines() if line.startswith("| sgim-d (demonstrator 1) | random |"))
+    assert "-0.200" in row and row.endswith("| yes |")  # lower, and significantly
+    row = next(line for line in text.splitlines() if line.startswith("| sgim-d (demonstrator 2) | sgim-d (demonstrator 1)"))
+    assert row.endswith("| no |")  # equal means: not lower
