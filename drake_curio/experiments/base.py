@@ -160,6 +160,18 @@ class Experiment:
                 if f.name not in ("mode", "seed") and f.type in (int, float, str, bool, "int", "float", "str", "bool")]
 
 
+def load_data(path: Path, schema) -> dict:
+    """An experiment's data file (JSON) with its ``schema`` checked; a
+    ValueError naming the file and how to regenerate it (its ``regenerate``
+    entry) otherwise."""
+    import json
+
+    data = json.loads(Path(path).read_text())
+    if data.get("schema") != schema:
+        raise ValueError(f"{path}: schema {data.get('schema')!r}, expected {schema!r}; regenerate: {data.get('regenerate')}")
+    return data
+
+
 class SeededNoise:
     """A world's noise generator, seeded from its configuration, and its state
     as the JSON values a checkpoint saves (``noise_state``)."""

@@ -20,6 +20,19 @@ import dataclasses as dc
 import numpy as np
 
 
+def unit_vector(theta, dim: int) -> np.ndarray:
+    """``theta`` as a float array in [0, 1]^dim, or a ValueError naming its
+    shape or its first bad entries: how a policy space checks a policy."""
+    theta = np.asarray(theta, dtype=float)
+    if theta.shape != (dim,):
+        raise ValueError(f"theta has shape {theta.shape}; expected ({dim},)")
+    bad = np.flatnonzero(~np.isfinite(theta) | (theta < 0.0) | (theta > 1.0))
+    if bad.size:
+        shown = ", ".join(f"theta[{i}]={float(theta[i])}" for i in bad[:5])
+        raise ValueError(f"theta must lie in [0, 1]^{dim}: {shown}" + (" ..." if bad.size > 5 else ""))
+    return theta
+
+
 @dc.dataclass(frozen=True)
 class Box:
     lower: tuple[float, ...]

@@ -30,6 +30,8 @@ import dataclasses as dc
 
 import numpy as np
 
+from drake_curio.learning.spaces import unit_vector
+
 N_POINTS = 4
 
 
@@ -88,14 +90,7 @@ class ViaPointSpace:
 
     def validate(self, theta) -> np.ndarray:
         """theta as a float array, or a ValueError naming what is wrong."""
-        theta = np.asarray(theta, dtype=float)
-        if theta.shape != (self.dim,):
-            raise ValueError(f"theta has shape {theta.shape}; expected ({self.dim},)")
-        bad = np.flatnonzero(~np.isfinite(theta) | (theta < 0.0) | (theta > 1.0))
-        if bad.size:
-            shown = ", ".join(f"theta[{i}]={float(theta[i])}" for i in bad[:5])
-            raise ValueError(f"theta must lie in [0, 1]^{self.dim}: {shown}" + (" ..." if bad.size > 5 else ""))
-        return theta
+        return unit_vector(theta, self.dim)
 
     def to_parameters(self, theta) -> ViaPointParameters:
         theta = self.validate(theta)

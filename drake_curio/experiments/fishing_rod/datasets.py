@@ -43,6 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_curio.experiments.base import load_data
 from drake_curio.experiments.fishing_rod.world import C_ORG, HOOK, JOINT_RANGES, POLICY, VIA_POINTS, FishingRodConfig
 from drake_curio.learning.viapoints import ViaPointParameters, via_point_times
 
@@ -196,11 +197,7 @@ def demonstrator_file(n: int) -> str:
 
 
 def load(name: str) -> dict:
-    path = DATA_DIR / name
-    data = json.loads(path.read_text())
-    if data.get("schema") != SCHEMA:
-        raise ValueError(f"{path}: schema {data.get('schema')!r}, expected {SCHEMA}; regenerate: {REGENERATE}")
-    return data
+    return load_data(DATA_DIR / name, SCHEMA)
 
 
 def main(argv=None) -> int:

@@ -42,6 +42,7 @@ import numpy as np
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
+from drake_curio.experiments.base import load_data
 from drake_curio.experiments.poppy_tablet.world import TIP_FRAME, TIP_RADIUS, PoppyTablet, PoppyTabletConfig
 from drake_curio.learning.dmp import DmpConfig, fit
 from drake_curio.experiments.poppy_tablet.tablet import ActiveArea, Outcome
@@ -165,11 +166,7 @@ def check_disjoint(evaluation: dict, teacher: dict) -> None:
 
 
 def load(name: str) -> dict:
-    path = DATA_DIR / name
-    data = json.loads(path.read_text())
-    if data.get("schema") != SCHEMA:
-        raise ValueError(f"{path}: schema {data.get('schema')!r}, expected {SCHEMA}; regenerate: {data.get('regenerate')}")
-    return data
+    return load_data(DATA_DIR / name, SCHEMA)
 
 
 def main(argv=None) -> None:
