@@ -14,14 +14,21 @@ BINS = 20
 
 
 def explored_figure(panels: list[tuple[str, np.ndarray]], columns: int = 4):
-    """One 2-D histogram of outcomes in Y per (title, hooks (n, 2)) panel (Fig. 7)."""
+    """One 2-D histogram of outcomes in Y per (title, hooks (n, 2)) panel
+    (Fig. 7), counts on a log scale (random casts pile up at the natural
+    position)."""
+    from matplotlib.colors import LogNorm
+
     rows = max(1, -(-len(panels) // columns))
     figure, axes = plt.subplots(rows, columns, figsize=(3.0 * columns, 2.9 * rows), squeeze=False)
     for ax in axes.ravel():
         ax.set_visible(False)
     for ax, (title, hooks) in zip(axes.ravel(), panels):
         ax.set_visible(True)
-        ax.hist2d(hooks[:, 0], hooks[:, 1], bins=BINS, range=[[-1, 1], [-1, 1]], cmap="magma", cmin=1)
+        if len(hooks):
+            ax.hist2d(hooks[:, 0], hooks[:, 1], bins=BINS, range=[[-1, 1], [-1, 1]], cmap="magma", cmin=1, norm=LogNorm())
+        ax.set_xlim(-1, 1)
+        ax.set_ylim(-1, 1)
         ax.set_aspect("equal")
         ax.set_title(f"{title}\n{len(hooks)} outcomes", fontsize=7)
         ax.set_xlabel("y1", fontsize=7)

@@ -33,7 +33,19 @@ def test_sgim_d_imitates_each_demonstration_briefly_then_explores(tmp_path):
     assert header.split(",")[:2] == ["episode", "hook"] and "distance" in header
     assert [row.split(",")[0] for row in rows] == ["0", "12", "24", "36"]
     errors = [float(row.split(",")[header.split(",").index("distance")]) for row in rows]
+    units = [float(row.split(",")[1]) for row in rows]
+    np.testing.assert_allclose(errors, 2 * np.array(units), atol=2e-6)  # Y is twice its unit square (6 decimals logged)
     assert errors[-1] < errors[0] and (out / "explored.png").exists()
+
+
+def test_only_the_social_learners_see_the_teacher():
+    experiment = experiments.get("fishing-rod")
+    config = FishingRodConfig(demonstrator=2)
+    for algorithm in ("random", "saggriac", "imitation", "observation", "sgim-d"):
+        learner = experiment.make_learner(config, FishingLearnerConfig(algorithm=algorithm), 0)
+        assert (learner.teacher is not None) == (algorithm in ("imitation", "observation", "sgim-d"))
+        if learner.teacher is not None:
+            assert learner.teacher.name == "demonstrator 2" and learner.teacher.schedule == 30
 
 
 def test_observation_never_casts_and_learns_the_demonstrations_it_is_shown(tmp_path):
