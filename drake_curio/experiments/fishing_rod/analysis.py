@@ -4,7 +4,8 @@ directories (or compare directories):
     python -m drake_curio.experiments.fishing_rod.analysis DIR [DIR ...]
 
 prints, per group (algorithm, and demonstrator for the social learners),
-the final ``distance`` of every run, their mean and standard deviation, and
+the ``distance`` of every run at the last evaluation (``--at N``: after N
+actions), their mean and standard deviation, and
 Welch's t-tests of the comparisons the source reports (Sec. V-A, VI-A):
 SGIM-D against every other learner for each demonstrator, demonstrator 2
 against 1, 3 against 1 and 4 against 3 for SGIM-D, demonstrator 5 against
@@ -22,12 +23,17 @@ from scipy.stats import ttest_ind
 COLUMN = "distance"
 
 
-def finals(runs) -> dict[str, np.ndarray]:
-    """Each group's final ``distance`` per run, in seed order."""
+def finals(runs, at: int | None = None) -> dict[str, np.ndarray]:
+    """Each group's ``distance`` per run (seed order) at the last evaluation,
+    or at the evaluation after ``at`` actions (groups that have none left out)."""
     from drake_curio.runner.report import by_algorithm
 
-    return {label: np.array([run["evaluation"][COLUMN][-1] for run in sorted(group, key=lambda r: r["config"]["world"]["seed"])])
-            for label, group in by_algorithm(runs).items()}
+    def value(run):
+        episodes = list(run["evaluation"]["episode"])
+        return run["evaluation"][COLUMN][-1 if at is None else episodes.index(at)]
+
+    return {label: np.array([value(run) for run in sorted(group, key=lambda r: r["config"]["world"]["seed"])])
+            for label, group in by_algorithm(runs).items() if at is None or at in group[0]["evaluation"]["episode"]}
 
 
 def comparisons(groups: dict[str, np.ndarray]) -> list[tuple[str, str]]:
@@ -48,7 +54,7 @@ def comparisons(groups: dict[str, np.ndarray]) -> list[tuple[str, str]]:
 
 
 def table(groups: dict[str, np.ndarray]) -> str:
-    lines = ["| group | runs | final distance, each run | mean ± std |", "|---|---|---|---|"]
+    lines = ["| group | runs | distance, each run | mean ± std |", "|---|---|---|---|"]
     for label, values in groups.items():
         spread = values.std(ddof=1) if len(values) > 1 else 0.0
         lines.append(f"| {label} | {len(values)} | {' / '.join(f'{v:.3f}' for v in values)} | "
@@ -97,6 +103,7 @@ def main(argv=None) -> int:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("dirs", nargs="+", type=Path)
+    parser.add_argument("--at", type=int, default=None, help="compare at the evaluation after this many actions")
     parser.add_argument("--figures", type=Path, default=None, help="also write Figs. 6 and 8 into this directory")
     args = parser.parse_args(argv)
     dirs = []
@@ -105,7 +112,7 @@ def main(argv=None) -> int:
         dirs += [Path(job.out) for job in read_jobs(jobs) if (Path(job.out) / "checkpoint.npz").exists()] \
             if jobs.exists() else [directory]
     runs = [load_run(d) for d in dirs]
-    print(table(finals(runs)))
+    print(table(finals(runs, args.at)))
     if args.figures is not None:
         for path in write_figures(runs, args.figures):
             print(path)

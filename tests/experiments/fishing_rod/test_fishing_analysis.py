@@ -18,6 +18,8 @@ def test_sgim_d_is_tested_against_every_other_learner_and_the_demonstrators_agai
         runs.append(_run("sgim-d (demonstrator 2)", "sgim-d", seed, [0.9, 0.3, 0.2, 0.12 - 0.01 * seed]))
     groups = finals(runs)
     np.testing.assert_allclose(groups["random"], [0.30, 0.31, 0.32, 0.33])
+    np.testing.assert_allclose(finals(runs, at=1000)["random"], [0.5] * 4)
+    assert finals(runs, at=4000) == {}
     pairs = comparisons(groups)
     assert ("sgim-d (demonstrator 1)", "random") in pairs and ("sgim-d (demonstrator 2)", "sgim-d (demonstrator 1)") in pairs
     assert all(a in groups and b in groups for a, b in pairs)
