@@ -29,11 +29,8 @@ def real_time_factor(casts: int) -> None:
     simulated, began = 0.0, time.perf_counter()
     outcomes = []
     for theta in thetas:
-        before = world.simulator.get_context().get_time()
-        outcome = world.execute(theta)
-        simulated += world.simulator.get_context().get_time() if outcome.time is None else outcome.time
-        del before
-        outcomes.append(outcome)
+        outcomes.append(world.execute(theta))
+        simulated += world.simulator.get_context().get_time()  # where the cast stopped
     wall = time.perf_counter() - began
     landed = sum(o.hook is not None for o in outcomes)
     print(f"1. {casts} random casts at 1 ms: real-time factor {simulated / wall:.2f} "

@@ -36,6 +36,34 @@ def finals(runs, at: int | None = None) -> dict[str, np.ndarray]:
             for label, group in by_algorithm(runs).items() if at is None or at in group[0]["evaluation"]["episode"]}
 
 
+def exploration(runs, at: int | None = None) -> dict[str, dict[str, np.ndarray]]:
+    """Per group and run (the first ``at`` actions, or all): the tiles of Y
+    (0.1 wide) the outcomes reached, the share of casts landing in Y and the
+    casts that diverged (an observer's are the demonstrations it watched)."""
+    from drake_curio.experiments.fishing_rod.datasets import tile_of
+    from drake_curio.runner.report import by_algorithm
+
+    found = {}
+    for label, group in by_algorithm(runs).items():
+        rows = {"tiles": [], "landed": [], "diverged": []}
+        for run in sorted(group, key=lambda r: r["config"]["world"]["seed"]):
+            episodes = run["episodes"][:at]
+            hooks = np.array([e["outcome"]["hook"] for e in episodes if e["outcome"]["hook"] is not None]).reshape(-1, 2)
+            rows["tiles"].append(len(np.unique(tile_of(hooks))) if len(hooks) else 0)
+            rows["landed"].append(len(hooks) / len(episodes))
+            rows["diverged"].append(sum(bool(e["outcome"].get("diverged")) for e in episodes))
+        found[label] = {key: np.array(values) for key, values in rows.items()}
+    return found
+
+
+def exploration_table(found: dict[str, dict[str, np.ndarray]]) -> str:
+    lines = ["| group | tiles of Y reached, each run | casts landing in Y | diverged casts |", "|---|---|---|---|"]
+    for label, rows in found.items():
+        lines.append(f"| {label} | {' / '.join(str(int(t)) for t in rows['tiles'])} | "
+                     f"{100 * rows['landed'].mean():.1f} % | {int(rows['diverged'].sum())} |")
+    return "\n".join(lines)
+
+
 def comparisons(groups: dict[str, np.ndarray]) -> list[tuple[str, str]]:
     """The (A, B) pairs of the module docstring present in ``groups``."""
     def social(algorithm, n):
@@ -113,6 +141,8 @@ def main(argv=None) -> int:
             if jobs.exists() else [directory]
     runs = [load_run(d) for d in dirs]
     print(table(finals(runs, args.at)))
+    print()
+    print(exploration_table(exploration(runs, args.at)))
     if args.figures is not None:
         for path in write_figures(runs, args.figures):
             print(path)

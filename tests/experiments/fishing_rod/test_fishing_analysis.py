@@ -28,3 +28,16 @@ def test_sgim_d_is_tested_against_every_other_learner_and_the_demonstrators_agai
     assert "-0.200" in row and row.endswith("| yes |")  # lower, and significantly
     row = next(line for line in text.splitlines() if line.startswith("| sgim-d (demonstrator 2) | sgim-d (demonstrator 1)"))
     assert row.endswith("| no |")  # equal means: not lower
+
+
+def test_exploration_counts_tiles_landings_and_divergences():
+    from drake_curio.experiments.fishing_rod.analysis import exploration
+
+    run = _run("random", "random", 0, [0.9, 0.5, 0.4, 0.3])
+    run["episodes"] = [{"outcome": {"hook": [0.01, 0.01], "diverged": False}},
+                       {"outcome": {"hook": [0.02, 0.03], "diverged": False}},  # the same 0.1 tile
+                       {"outcome": {"hook": [-0.55, 0.95], "diverged": False}},
+                       {"outcome": {"hook": None, "diverged": True}}]
+    found = exploration([run])["random"]
+    assert found["tiles"].tolist() == [2] and found["landed"].tolist() == [0.75] and found["diverged"].tolist() == [1]
+    assert exploration([run], at=2)["random"]["tiles"].tolist() == [1]
