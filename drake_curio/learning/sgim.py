@@ -297,8 +297,9 @@ class Learner:
         scheduled = teacher is not None and teacher.schedule is not None
         social = config.preset.social
         names = config.strategies + ((social,) if scheduled and social not in config.strategies else ())
-        if config.preset.choice == "last-demonstration" and not scheduled:
-            raise ValueError(f"algorithm {config.algorithm!r} needs a teacher that demonstrates on a schedule")
+        if config.preset.choice == "last-demonstration" and not (scheduled and teacher.start == 0):
+            raise ValueError(f"algorithm {config.algorithm!r} needs a teacher that demonstrates on a schedule "
+                             f"from the first execution (start=0): it repeats the latest demonstration")
         self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in names}
         self.rng = np.random.default_rng(seed)
         self.memory = EpisodicMemory(self.policy_dim, self.task_dims)
@@ -486,7 +487,9 @@ class Learner:
         untried = [t for t in triples if len(t[1].competences(t[2])) < MIN_TRIES]
         if untried:
             return untried[self.rng.integers(len(untried))]
-        interests = np.array([region.interest(strategy, *self._window_cost(strategy)) for _, region, strategy in triples])
+        pooled = self.config.preset.pooled
+        interests = np.array([region.interest(None if pooled else strategy, *self._window_cost(strategy))
+                              for _, region, strategy in triples])
         best = np.flatnonzero(interests == interests.max())
         return triples[best[self.rng.integers(len(best))]]
 
@@ -524,8 +527,11 @@ class Learner:
         outcome = self._unit_outcome(outcome)
         c = self._current
         self.executions += 1
-        if self.strategies[decision.strategy].acts or (c.get("shown") and c["done"] == 0):
+        if self.strategies[decision.strategy].acts:
             self.memory.add(self.policy_space.to_unit(decision.theta), outcome)
+        elif c.get("shown") and c["done"] == 0:  # an observer stores what the teacher showed, whatever it was told
+            theta_d, shown = self._demonstrations[c["demonstration"]]
+            self.memory.add(theta_d, {space: None if value is None else np.asarray(value) for space, value in shown.items()})
         c["done"] += 1
         value = None
         if decision.space is not None:
@@ -598,11 +604,13 @@ class Learner:
 
     # -- report ------------------------------------------------------------------
     def interest_map(self) -> dict:
-        """Per task space and strategy: the regions' bounds and interest."""
+        """Per task space and strategy: the regions' bounds and interest (a
+        ``pooled`` preset's over every strategy's goals, as it chooses)."""
         return {
             space: [
                 {"lower": r.lower.tolist(), "upper": r.upper.tolist(), "goals": len(r.entries),
-                 **{s: r.interest(s, self.config.window, self.config.cost(s)) for s in self.config.strategies}}
+                 **{s: r.interest(None if self.config.preset.pooled else s, self.config.window, self.config.cost(s))
+                   for s in self.config.strategies}}
                 for r in tree.leaves()
             ]
             for space, tree in self.trees.items()

@@ -120,7 +120,7 @@ class Imitation(Strategy):
 
     def propose(self, learner, episode, rng):
         theta_d = learner.demonstration_theta(episode["demonstration"])
-        if episode["done"] == 0:
+        if episode["done"] == 0 and episode.get("shown", True):  # as demonstrated, then varied
             return theta_d.copy()
         noise = rng.normal(0, learner.config.imitation_std, size=learner.policy_dim)
         return np.clip(theta_d + noise, 0.0, 1.0)

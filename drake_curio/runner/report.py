@@ -236,7 +236,8 @@ def interest_figure(runs, algorithm, space, presets=PRESETS):
         return plt.subplots(figsize=(6.4, 3))[0]
     run = group[0]
     tree, window, costs = RegionTree.from_json(run["trees"][space]), run["window"], run["costs"]
-    strategies = _preset(group, presets).strategies
+    preset = _preset(group, presets)
+    strategies = (None,) if preset.pooled else preset.strategies  # a pooled map counts every strategy's goals
     leaves = tree.leaves()
     figure, axes = plt.subplots(1, len(strategies), figsize=(4.2 * len(strategies), 3.6), squeeze=False)
     for ax, strategy in zip(axes[0], strategies):
@@ -245,12 +246,12 @@ def interest_figure(runs, algorithm, space, presets=PRESETS):
         collection = PatchCollection(patches, cmap="viridis", edgecolor="0.3", linewidth=0.4)
         collection.set_array(interests)
         ax.add_collection(collection)
-        goals = np.array([g for r in leaves for g, s, _ in r.entries if s == strategy]).reshape(-1, 2)
+        goals = np.array([g for r in leaves for g, s, _ in r.entries if strategy in (None, s)]).reshape(-1, 2)
         ax.plot(goals[:, 0], goals[:, 1], ".", ms=1.5, color="white", alpha=0.6)
         figure.colorbar(collection, ax=ax, label="competence progress")
         ax.set_xlim(0, 1)
         ax.set_ylim(0, 1)
-        ax.set_title(f"{strategy}: {len(goals)} goals", fontsize=9)
+        ax.set_title(f"{strategy or 'all strategies'}: {len(goals)} goals", fontsize=9)
     figure.suptitle(f"{run['dir'].name}: interest map of {space} after {run['config']['episodes']} executions "
                     f"({len(leaves)} regions)", fontsize=10)
     return figure

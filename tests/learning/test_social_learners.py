@@ -37,7 +37,8 @@ def _run(config, teacher, n, seed=0):
     decisions = []
     for _ in range(n):
         decision = learner.choose()
-        learner.absorb(decision, {"y": decision.theta[:2].copy()} if decision.strategy == "observation"
+        # An observer is told a wrong outcome: it must store the demonstration's own.
+        learner.absorb(decision, {"y": np.array([0.99, 0.99])} if decision.strategy == "observation"
                        else _world(decision.theta))
         decisions.append(decision)
     return learner, decisions
@@ -81,7 +82,7 @@ def test_imitation_repeats_the_latest_demonstration_with_small_variations_until_
         assert len({d.demonstration for d in block}) == 1
         theta_d = learner.demonstration_theta(block[0].demonstration)
         deviations = np.array([np.abs(d.theta - theta_d).max() for d in block])
-        assert deviations.max() < 0.06 and np.count_nonzero(deviations) >= 20
+        assert deviations.max() < 0.06 and deviations[0] == 0 and np.count_nonzero(deviations) == 29  # a_d once
     assert len({decisions[n].demonstration for n in (0, 30, 60)}) == 3
     assert len(learner.memory) == 90
 
@@ -101,9 +102,28 @@ def test_observation_never_acts_and_stores_each_demonstration_once():
     assert restored.executions == 95 and restored.choose().demonstration == decisions[-1].demonstration
 
 
-def test_a_learner_of_the_latest_demonstration_needs_a_scheduled_teacher():
-    with pytest.raises(ValueError, match="needs a teacher that demonstrates on a schedule"):
-        Learner(FishingLearnerConfig(algorithm="imitation"), 4, {"y": 2}, Teacher("t", _demos(), ("y",)))
+def test_a_learner_of_the_latest_demonstration_needs_a_teacher_on_a_schedule_from_the_first_action():
+    for teacher in (Teacher("t", _demos(), ("y",)), Teacher("t", _demos(), ("y",), schedule=30)):  # none, from 30
+        with pytest.raises(ValueError, match="needs a teacher that demonstrates on a schedule from the first"):
+            Learner(FishingLearnerConfig(algorithm="imitation"), 4, {"y": 2}, teacher)
+
+
+def test_least_explored_falls_back_to_any_demonstration_when_none_reaches_the_domain():
+    blind = [Demonstration(np.full(4, 0.5), {"y": None, "z": np.array([0.5, 0.5])}) for _ in range(3)]
+    learner = Learner(FishingLearnerConfig(algorithm="sgim-d"), 4, {"y": 2, "z": 2},
+                      Teacher("t", blind, ("y",), schedule=30, start=0, choice="least-explored"), seed=0)
+    assert learner.demonstration_tiles().tolist() == [-1, -1, -1]
+    decision = learner.choose()
+    assert decision.strategy == "imitation" and decision.demonstration in (0, 1, 2) and decision.space is None
+
+
+def test_sgim_d_records_the_imitated_goals_in_its_one_interest_map():
+    learner, decisions = _run(FishingLearnerConfig(algorithm="sgim-d"), _teacher(), 60)
+    entries = [entry for region in learner.trees["y"].leaves() for entry in region.entries]
+    imitated = [entry for entry in entries if entry[1] == "imitation"]
+    assert len(imitated) == 2 and len(entries) == 12  # 2 demonstrated goals, 10 autonomous ones
+    for entry, n in zip(imitated, (0, 30)):
+        np.testing.assert_allclose(entry[0], learner.demonstration_outcome(decisions[n].demonstration, "y"))
 
 
 def test_sgim_d_counts_the_imitated_goals_in_its_regions_interest():

@@ -41,6 +41,7 @@ def exploration(runs, at: int | None = None) -> dict[str, dict[str, np.ndarray]]
     (0.1 wide) the outcomes reached, the share of casts landing in Y and the
     casts that diverged (an observer's are the demonstrations it watched)."""
     from drake_curio.experiments.fishing_rod.datasets import tile_of
+    from drake_curio.experiments.fishing_rod.experiment import explored
     from drake_curio.runner.report import by_algorithm
 
     found = {}
@@ -48,7 +49,7 @@ def exploration(runs, at: int | None = None) -> dict[str, dict[str, np.ndarray]]
         rows = {"tiles": [], "landed": [], "diverged": []}
         for run in sorted(group, key=lambda r: r["config"]["world"]["seed"]):
             episodes = run["episodes"][:at]
-            hooks = np.array([e["outcome"]["hook"] for e in episodes if e["outcome"]["hook"] is not None]).reshape(-1, 2)
+            hooks = explored(episodes)
             rows["tiles"].append(len(np.unique(tile_of(hooks))) if len(hooks) else 0)
             rows["landed"].append(len(hooks) / len(episodes))
             rows["diverged"].append(sum(bool(e["outcome"].get("diverged")) for e in episodes))

@@ -122,12 +122,14 @@ def _map(function, jobs, workers: int) -> list:
         return list(pool.map(function, jobs))
 
 
-def _split(thetas, seed: int, workers: int) -> list:
-    return [(seed + k, chunk) for k, chunk in enumerate(np.array_split(np.asarray(thetas), max(workers, 1)))]
+CHUNKS = 2
+"""Casts are made in this many chunks, chunk k with noise seeded seed + k,
+whatever the number of workers: the files do not depend on --jobs."""
 
 
 def _cast_many(thetas, seed: int, workers: int) -> list:
-    return [hook for chunk in _map(_cast_all, _split(thetas, seed, workers), workers) for hook in chunk]
+    chunks = [(seed + k, chunk) for k, chunk in enumerate(np.array_split(np.asarray(thetas), CHUNKS))]
+    return [hook for chunk in _map(_cast_all, chunks, workers) for hook in chunk]
 
 
 # -- the data -------------------------------------------------------------------

@@ -37,6 +37,16 @@ def load_teacher(demonstrator: int) -> Teacher:
                    choice="least-explored", tiles=stored["tiles"])
 
 
+def explored(records) -> np.ndarray:
+    """The outcomes in Y of a run's log records (n, 2): every cast, and of an
+    observer's watching only each demonstration's first showing (the one it
+    learns from; it watches it again until the next, every SCHEDULE
+    actions)."""
+    hooks = [r["outcome"]["hook"] for r in records if r["outcome"]["hook"] is not None
+             and (r["strategy"] != "observation" or (r["execution"] == 0 and r["episode"] % SCHEDULE == 0))]
+    return np.array(hooks, dtype=float).reshape(-1, 2)
+
+
 @functools.lru_cache(maxsize=1)
 def evaluation_goals() -> np.ndarray:
     goals = np.asarray(datasets.load("evaluation.json")["goals"], dtype=float)
@@ -100,8 +110,8 @@ class FishingRodExperiment(Experiment):
         from drake_curio.experiments.fishing_rod.figures import explored_figure
         from drake_curio.figures import save
 
-        hooks = np.array([r["outcome"]["hook"] for r in records if r["outcome"]["hook"] is not None]).reshape(-1, 2)
-        title = f"{label}: {len(hooks)} of {len(records)} casts reached Y"
+        hooks = explored(records)
+        title = f"{label}: {len(hooks)} outcomes in Y of {len(records)} actions"
         return [save(explored_figure([(title, hooks)]), Path(out) / "explored.png")]
 
     def report_figures(self, groups):
@@ -112,8 +122,7 @@ class FishingRodExperiment(Experiment):
         examples = []
         for label, group in groups.items():
             for run in group[:2]:
-                hooks = np.array([e["outcome"]["hook"] for e in run["episodes"] if e["outcome"]["hook"] is not None])
-                examples.append((f"{label}, seed {run['config']['world']['seed']}", hooks.reshape(-1, 2)))
+                examples.append((f"{label}, seed {run['config']['world']['seed']}", explored(run["episodes"])))
         return [("explored", "Seed 003 Fig. 7: the outcomes explored, two runs per learner", explored_figure(examples)),
                 ("demonstrations_joint1", "Seed 003 Fig. 9: the demonstrated trajectories of joint 1",
                  demonstrations_figure()),

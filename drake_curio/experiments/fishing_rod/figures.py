@@ -97,12 +97,14 @@ def demonstration_sets_figure(goals: np.ndarray):
 
 def write_replay(world, thetas, html: Path, frame_every: float = 1 / 30) -> None:
     """A self-contained Meshcat page of the casts of ``thetas`` one after the
-    other, each simulated in ``world`` (with its noise) and shown at 30 frames
-    per second of simulated time."""
+    other, simulated again in ``world`` with its noise drawn from the start of
+    its seed's stream (a run's first casts as the run made them) and shown at
+    30 frames per second of simulated time."""
     from drake_curio.experiments.fishing_rod.world import SCENE
     from drake_curio.scenes.station import build_station
     from drake_curio.scenes.viewing import write_pose_replay
 
+    world.noise_state = np.random.default_rng(world.config.seed).bit_generator.state  # the run's first casts again
     frames, clock = [], 0.0
     for theta in thetas:
         cast_frames: list = []

@@ -18,7 +18,7 @@
                  region tree hold both, and a region's interest counts the
                  goals of both (``pooled``).
 
-The teacher (:func:`~drake_curio.experiments.fishing_rod.demonstrations.teacher`)
+The teacher (:func:`~drake_curio.experiments.fishing_rod.experiment.load_teacher`)
 demonstrates every 30 actions from the first (Sec. IV-B, Fig. 4), choosing
 a tile of Y among those the learner has explored least (Sec. IV-C.2); only
 the three social learners see it.

@@ -34,10 +34,14 @@ def test_exploration_counts_tiles_landings_and_divergences():
     from drake_curio.experiments.fishing_rod.analysis import exploration
 
     run = _run("random", "random", 0, [0.9, 0.5, 0.4, 0.3])
-    run["episodes"] = [{"outcome": {"hook": [0.01, 0.01], "diverged": False}},
-                       {"outcome": {"hook": [0.02, 0.03], "diverged": False}},  # the same 0.1 tile
-                       {"outcome": {"hook": [-0.55, 0.95], "diverged": False}},
-                       {"outcome": {"hook": None, "diverged": True}}]
+    run["episodes"] = [{"episode": n, "execution": 0, "strategy": "random", "outcome": outcome} for n, outcome in enumerate([
+        {"hook": [0.01, 0.01], "diverged": False}, {"hook": [0.02, 0.03], "diverged": False},  # the same 0.1 tile
+        {"hook": [-0.55, 0.95], "diverged": False}, {"hook": None, "diverged": True}])]
     found = exploration([run])["random"]
     assert found["tiles"].tolist() == [2] and found["landed"].tolist() == [0.75] and found["diverged"].tolist() == [1]
     assert exploration([run], at=2)["random"]["tiles"].tolist() == [1]
+    watching = _run("observation (demonstrator 1)", "observation", 0, [0.9, 0.5, 0.4, 0.3])
+    watching["episodes"] = [{"episode": n, "execution": n % 5, "strategy": "observation",
+                             "outcome": {"hook": [0.05 + 0.1 * (n // 30), 0.0], "diverged": False}} for n in range(60)]
+    seen = exploration([watching])["observation (demonstrator 1)"]
+    assert seen["tiles"].tolist() == [2] and seen["landed"].tolist() == [2 / 60]  # each shown once, not 30 times
