@@ -79,7 +79,7 @@ def comparisons(groups: dict[str, np.ndarray]) -> list[tuple[str, str]]:
               (social("sgim-d", 4), social("sgim-d", 3)), (social("sgim-d", 5), "random"),
               (social("sgim-d", 5), "saggriac"), (social("observation", 1), social("observation", 3)),
               (social("observation", 2), social("observation", 3))]
-    return [(a, b) for a, b in pairs if a in groups and b in groups]
+    return [pair for k, pair in enumerate(pairs) if pair[0] in groups and pair[1] in groups and pair not in pairs[:k]]
 
 
 def table(groups: dict[str, np.ndarray]) -> str:

@@ -44,10 +44,12 @@ def errors_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], title: str):
     each run's curve thin beside it (Figs. 6 and 8)."""
     figure, axes = plt.subplots(figsize=(6.4, 4.2))
     for k, (label, (x, ys)) in enumerate(curves.items()):
-        colour = f"C{k % 10}"
+        colour, kept = f"C{k % 10}", np.asarray(x) > 0  # nothing reached before the first action: the diagonal
+        x, ys = np.asarray(x)[kept], np.asarray(ys)[:, kept]
         for y in ys:
             axes.plot(x, y, color=colour, lw=0.5, alpha=0.35)
         axes.plot(x, ys.mean(axis=0), color=colour, lw=2, marker="o", ms=3, label=f"{label} (n={len(ys)})")
+    axes.set_yscale("log")
     axes.set_xlabel("actions")
     axes.set_ylabel("mean distance to the evaluation goals (Y)")
     axes.set_title(title, fontsize=10)

@@ -45,3 +45,14 @@ def test_exploration_counts_tiles_landings_and_divergences():
                              "outcome": {"hook": [0.05 + 0.1 * (n // 30), 0.0], "diverged": False}} for n in range(60)]
     seen = exploration([watching])["observation (demonstrator 1)"]
     assert seen["tiles"].tolist() == [2] and seen["landed"].tolist() == [2 / 60]  # each shown once, not 30 times
+
+
+def test_figs_6_and_8_are_drawn_from_the_groups_present(tmp_path):
+    from drake_curio.experiments.fishing_rod.analysis import write_figures
+
+    runs = [_run(label, label.split(" ")[0], seed, [2.8, 0.5, 0.4, 0.3 - 0.01 * seed])
+            for label in ("random", "sgim-d (demonstrator 3)") for seed in range(2)]
+    names = sorted(path.name for path in write_figures(runs, tmp_path))
+    assert names == ["fig6_sgim_d_per_demonstrator.png", "fig8_demonstrator_1.png", "fig8_demonstrator_2.png",
+                     "fig8_demonstrator_3.png"]
+    assert all((tmp_path / name).stat().st_size > 10_000 for name in names)
