@@ -233,7 +233,7 @@ def test_a_snapshot_onto_a_directory_is_refused_in_one_line_and_leaves_nothing(t
     (["compare", "planar-arm", "--episodes", "5", "--jobs", str(2**31)], "--jobs: must be <= 256"),
     (["compare", "planar-arm", "--episodes", "5", "--plan", "--seeds", str(10**18)], "--seeds: must be <= 10000"),
     (["run", "planar-arm", "--algorithm", "saggriac", "--episodes", "5", "--out", ""], "--out: an empty path"),
-    (["run", "planar-arm", "--episodes", "9" * 5000], "--episodes/--steps: not a usable integer"),
+    (["run", "planar-arm", "--episodes", "9" * 5000], "--episodes/--steps/--actions: not a usable integer"),
     (["view", "poppy-tablet", "--seconds", "inf"], "--seconds: must be > 0 and <= 3600"),
     (["view", "poppy-tablet", "--seconds", "1e18"], "--seconds: must be > 0 and <= 3600"),
     (["run", "planar-arm", "--algorithm", "saggriac"], "the following arguments are required: --episodes"),
