@@ -5,7 +5,8 @@
    reaches the water);
 2. the plant's step: the same 60 random actions (no noise) at 0.5, 1, 2 and
    5 ms, each outcome's distance in Y to the 0.5 ms one's, the casts whose
-   success differs, and the casts that diverged;
+   success differs, and the casts that diverged; and, for scale, the world's
+   noise (0.02 rad on the line's initial angles) at 1 ms against no noise;
 3. the learner's overhead per action (choose + absorb, no simulation) of
    SAGG-RIAC and SGIM-D with Nelder-Mead at 5000 stored exemplars (a smooth
    stand-in world: the outcome a fixed nonlinear map of the action).
@@ -45,15 +46,21 @@ def time_steps(casts: int = 60) -> None:
         world = FishingRodWorld(FishingRodConfig(noise=0.0, time_step=step))
         began = time.perf_counter()
         results[step] = ([world.execute(theta) for theta in thetas], time.perf_counter() - began)
+    noisy = FishingRodWorld(FishingRodConfig(seed=5))  # the learning runs' world: 1 ms, noise 0.02 rad
+    began = time.perf_counter()
+    results["noise"] = ([noisy.execute(theta) for theta in thetas], time.perf_counter() - began)
     reference = results[0.0005][0]
     print(f"2. the plant's step, {casts} random actions without noise, against 0.5 ms")
     print(f"{'step':>8s} {'median |dy|':>12s} {'90th pct':>10s} {'max':>8s} {'success differs':>16s} "
           f"{'diverged':>9s} {'ms/cast':>8s}")
     for step, (outcomes, wall) in results.items():
+        if step == "noise":
+            reference = results[0.001][0]  # the noise's own spread, for scale: 1 ms with noise against 1 ms without
         both = [(a.hook, b.hook) for a, b in zip(outcomes, reference) if a.hook is not None and b.hook is not None]
         d = np.array([np.linalg.norm(a - b) for a, b in both]) if both else np.array([np.nan])
         differs = sum((a.hook is None) != (b.hook is None) for a, b in zip(outcomes, reference))
-        print(f"{step * 1000:>6.1f}ms {np.median(d):>12.4f} {np.percentile(d, 90):>10.4f} {d.max():>8.4f} "
+        name = "1 ms + noise vs 1 ms" if step == "noise" else f"{step * 1000:>6.1f}ms"
+        print(f"{name:>8s} {np.median(d):>12.4f} {np.percentile(d, 90):>10.4f} {d.max():>8.4f} "
               f"{differs:>16d} {sum(o.diverged for o in outcomes):>9d} {wall / casts * 1000:>8.1f}")
 
 
