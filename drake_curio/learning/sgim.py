@@ -72,7 +72,7 @@ import numpy as np
 from drake_curio.learning.interest import WORST_COMPETENCE, RegionTree, competence
 from drake_curio.learning.memory import EpisodicMemory
 from drake_curio.learning.models import inverse_nearest
-from drake_curio.learning.spaces import Discrete, Space, as_space
+from drake_curio.learning.spaces import Discrete, Space, as_space, tile_index
 from drake_curio.learning.strategies import PRESETS, STRATEGIES, Imitation, Preset
 
 
@@ -242,14 +242,6 @@ class TaskModel(Protocol):
     def restore(self, values: dict, arrays) -> None: ...
 
 
-def _tile(points, tiles: int) -> np.ndarray:
-    """Flat index of each point's tile in the unit cube cut into ``tiles``
-    per axis (points on the upper faces in the last tile)."""
-    points = np.atleast_2d(np.asarray(points, dtype=float))
-    cells = np.clip((points * tiles).astype(int), 0, tiles - 1)
-    return np.ravel_multi_index(tuple(cells.T), (tiles,) * points.shape[1])
-
-
 def _above_minimum(interests: np.ndarray) -> np.ndarray:
     """Probabilities proportional to ``interests`` minus their minimum;
     uniform when all are equal (seed 000 Alg. IV.3)."""
@@ -410,7 +402,7 @@ class Learner:
         """Each demonstration's tile (flat index) in the teacher's first
         space, -1 where it reached nothing there."""
         space, tiles = self.teacher.domain[0], self.teacher.tiles
-        return np.array([-1 if outcome[space] is None else _tile(outcome[space], tiles)[0]
+        return np.array([-1 if outcome[space] is None else tile_index(outcome[space], tiles)[0]
                          for _, outcome in self._demonstrations], dtype=int)
 
     def _least_explored_demonstration(self) -> int:
@@ -423,8 +415,7 @@ class Learner:
         if offered.size == 0:
             return int(self.rng.integers(len(self._demonstrations)))
         reached = self.memory.outcomes[space].points
-        counts = np.bincount(_tile(reached, tiles), minlength=tiles ** self.task_dims[space]) if len(reached) else \
-            np.zeros(tiles ** self.task_dims[space], dtype=int)
+        counts = np.bincount(tile_index(reached, tiles), minlength=tiles ** self.task_dims[space])
         least = offered[counts[offered] == counts[offered].min()]
         tile = least[self.rng.integers(len(least))]
         inside = np.flatnonzero(of_demo == tile)

@@ -33,6 +33,15 @@ def unit_vector(theta, dim: int) -> np.ndarray:
     return theta
 
 
+def tile_index(points, tiles: int) -> np.ndarray:
+    """Flat (row-major) index of each point's tile in the unit cube cut into
+    ``tiles`` per axis, points on the upper faces in the last tile: the
+    tiles of seed 003 Sec. IV-C (the evaluation goals', the teacher's)."""
+    points = np.atleast_2d(np.asarray(points, dtype=float))
+    cells = np.clip((points * tiles).astype(int), 0, tiles - 1)
+    return np.ravel_multi_index(tuple(cells.T), (tiles,) * points.shape[1])
+
+
 @dc.dataclass(frozen=True)
 class Box:
     lower: tuple[float, ...]

@@ -47,4 +47,4 @@ class DmpTrajectorySource(TrajectorySource):
 
     @property
     def space(self) -> PolicySpace:
-        return self._policy.space
+        return self._movement.space

@@ -61,11 +61,11 @@ class TrajectorySource(LeafSystem):
         x0 = np.asarray(movement.x0, dtype=float)
         if x0.shape != (movement.n_joints,):
             raise ValueError(f"{type(self).__name__}: x0 has shape {x0.shape}; expected ({movement.n_joints},)")
-        self._policy, self._dt = movement, dt
+        self._movement, self._dt = movement, dt
         self._at_rest = np.concatenate([x0, np.zeros_like(x0)])
         self._theta_in = self.DeclareVectorInputPort("theta", movement.dim)
         self._start_in = self.DeclareVectorInputPort("episode_start", 1)
-        self._movement = self.DeclareCacheEntry(
+        self._samples = self.DeclareCacheEntry(
             "movement",
             ValueProducer(allocate=lambda: AbstractValue.Make(np.zeros((1, 2 * movement.n_joints))),
                           calc=self._calc_movement),
@@ -83,7 +83,7 @@ class TrajectorySource(LeafSystem):
             prerequisites_of_calc={
                 self.time_ticket(),
                 self.input_port_ticket(self._start_in.get_index()),
-                self._movement.ticket(),
+                self._samples.ticket(),
             },
         )
 
@@ -93,7 +93,11 @@ class TrajectorySource(LeafSystem):
 
     def movement(self, theta) -> np.ndarray:
         """Samples [x, xdot] (N + 1, 2 J) of theta's movement, one per ``dt``."""
-        return self._policy.samples(theta, self._dt)
+        return self._movement.samples(theta, self._dt)
+
+    def duration(self, theta) -> float:
+        """How long theta's movement lasts (s); the last sample is held after it."""
+        return self._movement.duration(theta)
 
     def _calc_movement(self, context, value) -> None:
         value.set_value(self.movement(self._theta_in.Eval(context)))
@@ -104,7 +108,7 @@ class TrajectorySource(LeafSystem):
         if start < 0:
             output.SetFromVector([NO_EPISODE])
             return
-        output.SetFromVector([start + self._policy.duration(self._theta_in.Eval(context))])
+        output.SetFromVector([start + self.duration(self._theta_in.Eval(context))])
 
     def _calc_desired_state(self, context, output: BasicVector) -> None:
         start = self._start_in.Eval(context)[0]
@@ -112,7 +116,7 @@ class TrajectorySource(LeafSystem):
         if start < 0 or elapsed < -0.5 * self._dt:
             output.SetFromVector(self._at_rest)
             return
-        samples = self._movement.Eval(context)
+        samples = self._samples.Eval(context)
         output.SetFromVector(samples[min(int(round(elapsed / self._dt)), len(samples) - 1)])
 
 

@@ -45,6 +45,7 @@ import numpy as np
 
 from drake_curio.experiments.base import load_data
 from drake_curio.experiments.fishing_rod.world import C_ORG, HOOK, JOINT_RANGES, POLICY, VIA_POINTS, FishingRodConfig
+from drake_curio.learning.spaces import tile_index
 from drake_curio.learning.viapoints import ViaPointParameters, via_point_times
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
@@ -57,9 +58,8 @@ REGENERATE = "python -m drake_curio.experiments.fishing_rod.datasets"
 
 
 def tile_of(y) -> np.ndarray:
-    """Flat tile index of points of Y (TILES x TILES squares)."""
-    cells = np.clip(((np.atleast_2d(y) + 1.0) / 2.0 * TILES).astype(int), 0, TILES - 1)
-    return cells[:, 0] * TILES + cells[:, 1]
+    """Flat tile index of points of Y (TILES x TILES squares), the teacher's tiles."""
+    return tile_index(HOOK.to_unit(np.atleast_2d(y)), TILES)
 
 
 def tile_bounds(tile: int) -> tuple[np.ndarray, np.ndarray]:

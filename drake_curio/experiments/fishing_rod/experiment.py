@@ -99,12 +99,8 @@ class FishingRodExperiment(Experiment):
         return {"hook": evaluation_goals()}
 
     def evaluate(self, learner, config, seed) -> dict[str, float]:
-        reached = learner.memory.outcomes["hook"]
-        diagonal = float(np.linalg.norm(np.subtract(HOOK.upper, HOOK.lower)))
-        if len(reached.points) == 0:
-            return {"distance": diagonal}
-        unit = np.minimum(reached.nearest_distances(HOOK.to_unit(evaluation_goals())), np.sqrt(2))
-        return {"distance": float(np.mean(unit) * 2.0)}
+        """``distance``: the learner's own ``hook`` in Y's units (Y is twice its unit square)."""
+        return {"distance": 2.0 * learner.evaluate({"hook": evaluation_goals()})["hook"]}
 
     def run_figures(self, records, config, out: Path, label: str) -> list[Path]:
         from drake_curio.experiments.fishing_rod.figures import explored_figure

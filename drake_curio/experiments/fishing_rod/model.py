@@ -5,7 +5,7 @@ dimensions below; a test checks the file equals what this writes.
 Seed 003 Sec. IV-A gives "a simulated 6 degrees-of-freedom robotic arm
 holding a fishing rod" with "a flexible line" and no dimensions; these are
 ours.  Frames: x forward over the water, z up; the arm's base is welded
-``BASE_HEIGHT`` above the water (the plane z = 0) by the scene's directives.
+0.5 m above the water (the plane z = 0) by the scene's directives.
 
 arm     joint1 yaw (z) at the base, a 5 cm turret; joint2 shoulder pitch (y)
         and the 30 cm upper arm; joint3 elbow pitch (y) and the 30 cm
@@ -30,11 +30,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
-from drake_curio.scenes.packages import models_dir
-
-BASE_HEIGHT = 0.5
 LINE_LENGTH = 0.6
 LINE_LINKS = 8
 LINE_LINK_MASS = 0.003
@@ -111,11 +106,9 @@ def urdf() -> str:
 
 
 def model_path() -> Path:
+    from drake_curio.scenes.packages import models_dir
+
     return models_dir() / MODEL
-
-
-def joint_axes() -> np.ndarray:
-    return np.array([[float(v) for v in axis.split()] for _, axis, *_ in ARM])
 
 
 if __name__ == "__main__":

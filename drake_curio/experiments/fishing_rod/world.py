@@ -36,6 +36,7 @@ import dataclasses as dc
 import numpy as np
 
 from drake_curio.experiments.base import SeededNoise
+from drake_curio.experiments.fishing_rod.model import LINE_LINKS
 from drake_curio.learning.spaces import Box
 from drake_curio.learning.viapoints import ViaPointSpace
 
@@ -124,13 +125,6 @@ def to_task(landed_xy) -> np.ndarray:
     return np.stack([y / HALF_WIDTH, (x - X_CENTRE) / HALF_WIDTH], axis=-1)
 
 
-def movement(x0=None):
-    """The via-point movement from c_org (the scene's home) or ``x0``."""
-    from drake_curio.systems.trajectory_source import ViaPointMovement
-
-    return ViaPointMovement(VIA_POINTS, np.array(C_ORG) if x0 is None else x0)
-
-
 def build_fishing_rod(time_step: float = 0.001):
     """(diagram, station, source): the station at ``time_step`` and the
     via-point source feeding its desired state; inputs ``theta`` and
@@ -139,13 +133,13 @@ def build_fishing_rod(time_step: float = 0.001):
 
     from drake_curio.scenes.scenario import load_scenario
     from drake_curio.scenes.station import build_station
-    from drake_curio.systems.trajectory_source import TrajectorySource
+    from drake_curio.systems.trajectory_source import TrajectorySource, ViaPointMovement
 
     station = build_station(dc.replace(load_scenario(SCENE), time_step=time_step))
     builder = DiagramBuilder()
     plant_station = builder.AddNamedSystem("station", station.diagram)
-    x0 = station.home_controlled_state()[:len(station.controlled_joints)]
-    source = builder.AddNamedSystem("via_points", TrajectorySource(movement(x0), dt=time_step))
+    x0 = station.home_controlled_state()[:len(station.controlled_joints)]  # c_org
+    source = builder.AddNamedSystem("via_points", TrajectorySource(ViaPointMovement(VIA_POINTS, x0), dt=time_step))
     builder.Connect(source.GetOutputPort("desired_state"), plant_station.GetInputPort(f"{station.robot_name}.desired_state"))
     builder.ExportInput(source.GetInputPort("theta"), "theta")
     builder.ExportInput(source.GetInputPort("episode_start"), "episode_start")
@@ -167,10 +161,9 @@ class FishingRodWorld(SeededNoise):
         self._initial = self.simulator.get_context().Clone()
         plant = self.station.plant
         self._hook = plant.GetBodyByName("hook")
-        self._line = [plant.GetJointByName(f"line_joint{k}") for k in range(_line_links(plant))]
+        self._line = [plant.GetJointByName(f"line_joint{k}") for k in range(LINE_LINKS)]
         self._theta = self.diagram.GetInputPort("theta")
         self._start = self.diagram.GetInputPort("episode_start")
-        self.movement = movement()
 
     def hook_position(self, context) -> np.ndarray:
         plant_context = self.station.plant.GetMyContextFromRoot(context)
@@ -209,7 +202,7 @@ class FishingRodWorld(SeededNoise):
         self.simulator.set_monitor(monitor)
         try:
             self.simulator.Initialize()
-            self.simulator.AdvanceTo(self.movement.duration(theta) + self.config.fall_time)
+            self.simulator.AdvanceTo(self.source.duration(theta) + self.config.fall_time)
         except RuntimeError as error:
             if "NaN" not in str(error):
                 raise
@@ -222,12 +215,3 @@ class FishingRodWorld(SeededNoise):
         hook = to_task(point[:2])
         return Cast(hook if HOOK.contains(hook) else None, point[:2], float(t))
 
-
-def _line_links(plant) -> int:
-    return sum(1 for i in range(plant.num_joints()) if plant.get_joint(_joint_index(i)).name().startswith("line_joint"))
-
-
-def _joint_index(i: int):
-    from pydrake.multibody.tree import JointIndex
-
-    return JointIndex(i)

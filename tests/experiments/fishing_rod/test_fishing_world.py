@@ -25,7 +25,7 @@ def test_c_org_is_the_scene_home_and_the_hook_hangs_at_the_natural_position(worl
     home = load_scenario("fishing-rod").robot.home
     assert [home.get(f"joint{j + 1}", 0.0) for j in range(6)] == list(C_ORG)
     hanging = world.hook_position(world.simulator.get_context())
-    np.testing.assert_allclose(hanging, [1.589, 0.0, 0.5 + 0.05 * 0 + 0.765 - 0.5 - model.LINE_LENGTH], atol=2e-3)
+    np.testing.assert_allclose(hanging, [1.589, 0.0, 0.765 - model.LINE_LENGTH], atol=2e-3)  # the rod's tip at z = 0.765
     np.testing.assert_allclose(to_task(hanging[:2]), [0.0, 0.5], atol=1e-3)
 
 
