@@ -14,6 +14,7 @@
                                    [--mode M] [--eval-every K] [--config FILE] [--out DIR] [--plan]
                                    [world options]
     drake-curio report DIR [DIR ...] [--out DIR]
+    drake-curio replay DIR --episodes K..M [--out FILE.html]
 
 ``drake-curio run EXPERIMENT --help`` lists that experiment's world options
 (its configuration's scalar parameters).
@@ -183,6 +184,13 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
                        help="where to write the roadmap (default: the experiment's data file)")
     build.set_defaults(run=_trm_build)
 
+    replay = sub.add_parser("replay", help="a Meshcat page of chosen executions of a run, executed again from its log")
+    replay.add_argument("dir", type=_path, help="a run directory of drake-curio run --algorithm")
+    replay.add_argument("--episodes", required=True, metavar="K..M",
+                        help="executions K to M (numbers as in episodes.jsonl, from 0), or one: K")
+    replay.add_argument("--out", type=_path, default=None, help="the page (default DIR/replay-K-M.html)")
+    replay.set_defaults(run=_replay)
+
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
     report.add_argument("dirs", nargs="+", type=_path, help="run directories, or compare directories (their jobs)")
     report.add_argument("--out", type=_path, default=Path("out/report"))
@@ -195,6 +203,14 @@ def _trm_build(args) -> int:
     from drake_curio import experiments
 
     print(experiments.get("icub-cup").build_roadmap(args.out))
+    return 0
+
+
+def _replay(args) -> int:
+    from drake_curio.runner.replay import TOLERANCE, replay_run
+
+    page = replay_run(args.dir, args.episodes, args.out)
+    print(f"{page}: executions {args.episodes} executed again, each within {TOLERANCE:g} of its log line")
     return 0
 
 

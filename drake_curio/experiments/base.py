@@ -20,7 +20,8 @@ registered by name (:mod:`drake_curio.experiments`).  It declares
   reads it (a value or None per task space) and as the log records it;
 * :meth:`teacher`, :meth:`evaluation_sets` (points in each task space) and
   :meth:`evaluate` (extra evaluation columns, e.g. exploit-mode error);
-* :meth:`run_figures`, :meth:`report_figures` and :meth:`write_replay`.
+* :meth:`run_figures`, :meth:`report_figures`, and for a replay
+  :meth:`replay_station` and :meth:`replay_frames`.
 
 Two interaction styles (``style``) share the runner:
 
@@ -49,6 +50,21 @@ import numpy as np
 
 from drake_curio.learning.sgim import Learner, LearnerConfig, Teacher
 from drake_curio.learning.spaces import Space
+
+
+@dc.dataclass
+class ReportFigure:
+    """A figure of the report: a matplotlib figure with its words."""
+
+    stem: str
+    """The PNG's file name without ``.png``."""
+    title: str
+    """What it is, in a few words (the report's heading for it)."""
+    caption: str
+    """What it shows and how to read it."""
+    figure: Any
+    source: str = ""
+    """The source's figure it corresponds to (e.g. "seed 003 Fig. 7"), or empty."""
 
 
 class Experiment:
@@ -123,11 +139,17 @@ class Experiment:
         policies")."""
         return []
 
-    def report_figures(self, groups: dict[str, list[dict]]) -> list[tuple[str, str, Any]]:
-        """(file stem, title, matplotlib figure) the report adds; ``groups``:
-        the loaded runs of each algorithm (dicts with "config", "episodes",
-        "evaluation", ...: :func:`drake_curio.runner.report.load_run`)."""
+    def report_figures(self, groups: dict[str, list[dict]]) -> list[ReportFigure]:
+        """The figures the report adds; ``groups``: the loaded runs of each
+        algorithm (dicts with "config", "episodes", "evaluation", ...:
+        :func:`drake_curio.runner.report.load_run`)."""
         return []
+
+    source_figures: dict[str, str] = {}
+    """The source's figures the report's own figures correspond to, by kind:
+    ``error`` (or ``error_<column>``: an evaluation column over time),
+    ``strategy_over_time``, ``task_space_over_time``, ``strategy_x_task_space``,
+    ``interest_map``; e.g. ``{"error": "seed 001 Fig. 5"}``."""
 
     def step_record(self, agent, world, s, m, predicted, observed) -> dict:
         """A stepwise run's log line for one step (beyond "episode", "reached"
@@ -148,10 +170,18 @@ class Experiment:
         differ by a world option that matters (seed 003's demonstrators) adds it."""
         return config["learner"]["algorithm"]
 
-    def write_replay(self, world, thetas, path: Path) -> bool:
-        """A self-contained Meshcat page replaying ``thetas``; False when the
-        experiment has none."""
-        return False
+    def replay_station(self, config):
+        """The :class:`~drake_curio.scenes.station.Station` a replay shows
+        (its scene's view frames the page); None: the experiment has no
+        replay (:mod:`drake_curio.runner.replay`)."""
+        return None
+
+    def replay_frames(self, world, decision) -> tuple[Any, list]:
+        """Execute ``decision`` in ``world`` as :meth:`execute` does and return
+        (its outcome, its frames): (time from the execution's start, pose)
+        pairs, a pose as :func:`~drake_curio.scenes.viewing.write_pose_replay`
+        reads it (joint positions by name, or the plant's position vector)."""
+        raise NotImplementedError(f"{self.name} has no replay")
 
     # -- derived -------------------------------------------------------------------
     def options(self) -> list[dc.Field]:

@@ -13,6 +13,7 @@ import numpy as np
 from drake_curio.experiments.base import Experiment
 from drake_curio.runner import seeds
 from drake_curio.runner.files import EPISODES_FILE, EpisodeLog, RunDirectoryInUse, locked
+from drake_curio.runner.replay import replay_page
 
 REPLAY_EPISODES = 5
 
@@ -46,7 +47,7 @@ def _run_random(experiment: Experiment, config, episodes: int, out: Path, html: 
     policy_space, _ = experiment.spaces(config)
     policies = np.random.default_rng(seeds.policies(config.seed))
     start = time.perf_counter()
-    thetas, records = [], []
+    records = []
     with EpisodeLog(log_path) as log:
         for episode in range(episodes):
             theta = policy_space.from_unit(policies.uniform(size=policy_space.dim))
@@ -62,10 +63,11 @@ def _run_random(experiment: Experiment, config, episodes: int, out: Path, html: 
             }
             log.append(record)
             records.append(record)
-            thetas.append(theta)
     seconds = time.perf_counter() - start
     reached = sum(r["reached"] for r in records)
     files = [log_path, *experiment.run_figures(records, config, out, "random policies")]
-    if html and experiment.write_replay(world, thetas[:REPLAY_EPISODES], out / "replay.html"):
-        files.append(out / "replay.html")
+    if html and experiment.replay_station(config) is not None:  # the first episodes, executed again and checked
+        last = min(REPLAY_EPISODES, episodes) - 1
+        files.append(replay_page(experiment, experiment.make_world(config), records, 0, last, episodes,
+                                 out / "replay.html", log_path))
     return RandomRunSummary(episodes, reached, seconds, files)

@@ -10,16 +10,18 @@ figures (:meth:`~drake_curio.experiments.base.Experiment.report_figures`)."""
 
 from __future__ import annotations
 
-import base64
-import html
+import dataclasses as dc
+import json
 from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 
+from drake_curio.experiments.base import ReportFigure
 from drake_curio.figures import plt, save
 from drake_curio.learning.interest import RegionTree
 from drake_curio.learning.strategies import PRESETS
+from drake_curio.runner import page
 from drake_curio.runner.files import RunFileError, write_atomic
 from drake_curio.runner.learning_run import read_finished_run
 
@@ -65,17 +67,23 @@ def by_algorithm(runs) -> dict[str, list[dict]]:
 
 
 def error_figure(runs, column="overall", stepwise: bool = False, distance: bool = True):
-    """An evaluation column over the run, mean and spread per algorithm: on
-    a log scale the episodic runs' distances, on a linear one a stepwise
-    run's counts and an experiment's own columns (``distance`` False)."""
+    """An evaluation column over the run per algorithm: every run faint, the
+    mean thick and, for two runs or more, a band of one standard deviation
+    (ddof 1); on a log scale the episodic runs' distances, on a linear one a
+    stepwise run's counts and an experiment's own columns (``distance`` False)."""
     figure, axes = plt.subplots(figsize=(6.4, 4))
-    for algorithm, group in by_algorithm(runs).items():
+    for k, (algorithm, group) in enumerate(by_algorithm(runs).items()):
+        colour = f"C{k}"
         x = group[0]["evaluation"]["episode"]
         ys = np.array([run["evaluation"][column] for run in group])
-        mean = ys.mean(axis=0)
-        std = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(mean)
-        axes.plot(x, mean, label=f"{algorithm} (n={len(ys)})")
-        axes.fill_between(x, mean - std, mean + std, alpha=0.2)
+        if len(ys) == 1:
+            axes.plot(x, ys[0], color=colour, lw=1.6, label=f"{algorithm} (1 run)")
+            continue
+        for y in ys:
+            axes.plot(x, y, color=colour, lw=0.6, alpha=0.3)
+        mean, std = ys.mean(axis=0), ys.std(axis=0, ddof=1)
+        axes.plot(x, mean, color=colour, lw=2, label=f"{algorithm} (mean of {len(ys)} runs)")
+        axes.fill_between(x, mean - std, mean + std, color=colour, alpha=0.15, lw=0)
     if stepwise or not distance:
         axes.set_xlabel("steps" if stepwise else "executions")
         axes.set_ylabel(column.replace("_", " "))
@@ -161,10 +169,12 @@ def synergy_figure(runs, algorithm):
 def summary_table(runs, stepwise: bool = False) -> list[dict]:
     """Per algorithm: the final evaluation columns and the share of
     executions reaching a task space, mean ± standard deviation over runs
-    (ddof 1), and Welch's t-test p-value of the final overall distance
-    against the algorithm lowest on it (the first column where there is no
-    overall one).  For stepwise runs (counts, not distances): each column's
-    mean ± standard deviation and every run's value, seed by seed."""
+    (ddof 1; a single run's value alone), and where two algorithms or more
+    have two runs or more, Welch's t-test p-value of the final overall
+    distance (the first column where there is no overall one) against the
+    lowest of them ("n < 2" for an algorithm of one run).  For stepwise runs
+    (counts, not distances): each column's mean ± standard deviation and
+    every run's value, seed by seed."""
     from scipy.stats import ttest_ind
 
     groups = by_algorithm(runs)
@@ -173,30 +183,37 @@ def summary_table(runs, stepwise: bool = False) -> list[dict]:
               for a, group in groups.items()}
     if stepwise:
         return [{"algorithm": algorithm, "runs": len(group),
-                 **{k: f"{v.mean():g} ± {_std(v):g} ({' / '.join(f'{x:g}' for x in v)})"
+                 **{k: spread(v, "g") + (f" ({' / '.join(f'{x:g}' for x in v)})" if len(v) > 1 else "")
                     for k, v in finals[algorithm].items()}}
                 for algorithm, group in groups.items()]
     main = "overall" if "overall" in columns else columns[0]  # the column the learners are ranked by
-    lowest = min(finals, key=lambda a: finals[a][main].mean())
+    tested = [a for a in finals if len(finals[a][main]) > 1]
+    reference = min(tested, key=lambda a: finals[a][main].mean()) if len(tested) > 1 else None
     rows = []
     for algorithm, group in groups.items():
         final = finals[algorithm]
-        reached = np.array([np.mean([e["reached"] for e in run["episodes"]]) for run in group])
-        if algorithm == lowest:
-            p = "lowest"
-        elif min(len(final[main]), len(finals[lowest][main])) < 2:
-            p = "-"
-        else:
-            p = f"{ttest_ind(final[main], finals[lowest][main], equal_var=False).pvalue:.3f}"
-        rows.append({"algorithm": algorithm, "runs": len(group),
-                     **{k: f"{v.mean():.4f} ± {_std(v):.4f}" for k, v in final.items()},
-                     "reached": f"{100 * reached.mean():.1f} % ± {100 * _std(reached):.1f}",
-                     f"{main} vs lowest (Welch p)": p})
+        reached = np.array([100 * np.mean([e["reached"] for e in run["episodes"]]) for run in group])
+        row = {"algorithm": algorithm, "runs": len(group), **{k: spread(v, ".4f") for k, v in final.items()},
+               "reached (%)": spread(reached, ".1f")}
+        if reference is not None:
+            if algorithm == reference:
+                p = "reference (lowest)"
+            elif algorithm not in tested:
+                p = "n < 2"
+            else:
+                p = f"{ttest_ind(final[main], finals[reference][main], equal_var=False).pvalue:.3f}"
+            row[f"{main}: Welch p vs {reference}"] = p
+        rows.append(row)
     return rows
 
 
-def _std(values) -> float:
-    return float(np.std(values, ddof=1)) if len(values) > 1 else 0.0
+def spread(values, form: str) -> str:
+    """Mean ± standard deviation (ddof 1) of ``values`` in the format
+    ``form``; one value alone, with no spread."""
+    values = np.asarray(values, dtype=float)
+    if len(values) == 1:
+        return f"{values[0]:{form}}"
+    return f"{values.mean():{form}} ± {np.std(values, ddof=1):{form}}"
 
 
 def share_table(runs, field: str, algorithm: str, window: int = 500) -> list[dict]:
@@ -214,14 +231,6 @@ def share_table(runs, field: str, algorithm: str, window: int = 500) -> list[dic
         rows.append({"executions": f"{a}-{min(a + window, episodes)}",
                      **{v: f"{100 * chosen.count(v) / len(chosen):.0f} %" for v in values}})
     return rows
-
-
-def _html_table(rows: list[dict]) -> str:
-    if not rows:
-        return ""
-    head = "".join(f"<th>{html.escape(k)}</th>" for k in rows[0])
-    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in row.values()) + "</tr>" for row in rows)
-    return f"<table border=1><tr>{head}</tr>{body}</table>"
 
 
 def interest_figure(runs, algorithm, space, presets=PRESETS):
@@ -257,9 +266,96 @@ def interest_figure(runs, algorithm, space, presets=PRESETS):
     return figure
 
 
+def report_figures(runs: list[dict], experiment) -> list[ReportFigure]:
+    """Every figure of the report over ``runs`` (one experiment): each
+    evaluation column over time, the chooser's strategies and task spaces
+    over time, their pairing and its final interest map, then the
+    experiment's own (:meth:`~drake_curio.experiments.base.Experiment.report_figures`)."""
+    groups = by_algorithm(runs)
+    stepwise = experiment.style == "stepwise"
+    unit = "steps" if stepwise else "executions"
+    every = runs[0]["config"]["eval_every"]
+    sources = experiment.source_figures
+    distances = {*runs[0].get("trees", {}), "overall"}  # the learner's own columns: distances per task space
+    drawn = ("thick the mean over an algorithm's runs with a band of one standard deviation, faint each run"
+             if any(len(group) > 1 for group in groups.values()) else "one line per run")
+    panels = []
+    for column in (k for k in runs[0]["evaluation"] if k != "episode"):
+        if column in distances and not stepwise:
+            where = "every task space's evaluation set, averaged" if column == "overall" else f"the {column} evaluation set"
+            panels.append(ReportFigure(
+                f"error_{column}", f"Distance to {'the evaluation sets' if column == 'overall' else column}",
+                f"Every {every} {unit}, the frozen learner's mean distance (in the task space's unit cube, log "
+                f"scale, lower is better) from each point of {where} to the closest outcome reached so far; "
+                f"{drawn}.", error_figure(runs, column, stepwise, True),
+                sources.get(f"error_{column}", sources.get("error", ""))))
+        else:
+            panels.append(ReportFigure(
+                f"evaluation_{column}", column.replace("_", " ").capitalize(),
+                f"The evaluation column {column} every {every} {unit}; {drawn}.",
+                error_figure(runs, column, stepwise, False),
+                sources.get(f"error_{column}", sources.get("error", ""))))
+    presets = getattr(experiment.learner_config_type, "presets", PRESETS)  # a stepwise agent's configuration has none
+    chooser = choosing_algorithm(runs, presets)
+    if chooser is not None:
+        group = groups[chooser]
+        pooled = f"pooled over {chooser}'s {len(group)} run{'s' if len(group) > 1 else ''}"
+        for field, words in (("strategy", "strategy"), ("task_space", "task space")):
+            if len({str(e[field]) for run in group for e in run["episodes"]}) > 1:
+                panels.append(ReportFigure(
+                    f"{field}_over_time", f"Choice of {words} over time",
+                    f"The share of executions given to each {words} in ten consecutive windows, {pooled}.",
+                    share_figure(runs, field, chooser), sources.get(f"{field}_over_time", "")))
+        if len(_preset(group, presets).strategies) > 1:
+            panels.append(ReportFigure(
+                "strategy_x_task_space", "Strategy and task space together",
+                f"The share of {chooser}'s executions of each strategy with each task space over the whole run: "
+                f"bars the mean over runs, whiskers one standard deviation.",
+                synergy_figure(runs, chooser), sources.get("strategy_x_task_space", "")))
+        planar = [space for space, tree in group[0]["trees"].items() if tree["dim"] == 2]
+        if planar:
+            panels.append(ReportFigure(
+                f"interest_map_{planar[0]}", f"Interest map of {planar[0]}",
+                f"The regions of {planar[0]} in {chooser}'s first run at its end, coloured by competence "
+                f"progress (seed 003 eq. 1), with the goals attempted in each (white dots).",
+                interest_figure(runs, chooser, planar[0], presets), sources.get("interest_map", "")))
+    return panels + list(experiment.report_figures(groups))
+
+
+def changed_parameters(experiment, group: list[dict]) -> list[str]:
+    """The world and learner parameters of a group's runs that differ from
+    the experiment's defaults (mode and seed aside), as "name = value"
+    ("a / b" where the runs differ among themselves)."""
+    from drake_curio.runner.config import from_mapping
+
+    first = group[0]["config"]
+    defaults = {"world": _json(dc.asdict(experiment.config_type())),
+                "learner": _json(dc.asdict(from_mapping(experiment.learner_config_type,
+                                                        {"algorithm": first["learner"]["algorithm"]}, "learner")))}
+    changed = []
+    for section, default in defaults.items():
+        for key in sorted({k for run in group for k in run["config"][section]}):
+            if key in ("mode", "seed", "algorithm"):
+                continue
+            values = []
+            for run in group:
+                value = run["config"][section].get(key)
+                if value not in values:
+                    values.append(value)
+            if values != [default.get(key)]:
+                changed.append(f"{section}.{key} = {' / '.join(json.dumps(v) for v in values)}")
+    return changed
+
+
+def _json(value):
+    return json.loads(json.dumps(value))
+
+
 def write_report(runs: list[dict], out: Path) -> Path:
     """The figures and report.html of ``runs`` (from :func:`load_run`, all of
-    one experiment) in ``out``."""
+    one experiment) in ``out``: one self-contained page (:mod:`.page`) with
+    the runs' parameters, the summary, every figure with its caption, and
+    links to the run directories and their replays."""
     from drake_curio import experiments
 
     out = Path(out)
@@ -268,36 +364,73 @@ def write_report(runs: list[dict], out: Path) -> Path:
         raise RunFileError(f"report runs of one experiment at a time; these are of {', '.join(names)}")
     experiment = experiments.get(names[0])
     groups = by_algorithm(runs)
-    columns = [k for k in runs[0]["evaluation"] if k != "episode"]
     stepwise = experiment.style == "stepwise"
-    distances = {*runs[0].get("trees", {}), "overall"}  # the learner's own columns: distances per task space
-    figures = {f"{'error' if column in distances and not stepwise else 'evaluation'}_{column}.png":
-               error_figure(runs, column, stepwise, column in distances) for column in columns}
-    presets = getattr(experiment.learner_config_type, "presets", PRESETS)  # a stepwise agent's configuration has none
-    chooser = choosing_algorithm(runs, presets)
-    tables = {}
-    if chooser is not None:
-        group = groups[chooser]
-        for field in ("strategy", "task_space"):
-            if len({str(e[field]) for run in group for e in run["episodes"]}) > 1:
-                figures[f"{field}_over_time.png"] = share_figure(runs, field, chooser)
-                tables[field] = share_table(runs, field, chooser)
-        if len(_preset(group, presets).strategies) > 1:
-            figures["strategy_x_task_space.png"] = synergy_figure(runs, chooser)
-        planar = [space for space, tree in group[0]["trees"].items() if tree["dim"] == 2]
-        if planar:
-            figures[f"interest_map_{planar[0]}.png"] = interest_figure(runs, chooser, planar[0], presets)
-    for stem, _, figure in experiment.report_figures(groups):
-        figures[f"{stem}.png"] = figure
-    paths = [save(figure, out / name) for name, figure in figures.items()]
-    images = "".join(
-        f'<h2>{html.escape(p.stem)}</h2><img src="data:image/png;base64,{base64.b64encode(p.read_bytes()).decode()}">'
-        for p in paths
-    )
-    choices = "".join(f"<h2>{chooser}: {field} per 500 executions</h2>{_html_table(rows)}"
-                      for field, rows in tables.items() if rows)
-    summary = _html_table(summary_table(runs, stepwise))
-    page = (f"<!doctype html><meta charset='utf-8'><title>drake-curio report</title>"
-            f"<h1>{html.escape(experiment.name)}: {len(runs)} runs</h1>{summary}{choices}{images}")
-    write_atomic(out / "report.html", page)
-    return out / "report.html"
+    target = out / "report.html"
+    panels = report_figures(runs, experiment)
+    paths = {panel.stem: save(panel.figure, out / f"{panel.stem}.png") for panel in panels}
+    unit = "steps" if stepwise else "executions"
+    n = len(runs)
+    body = [f"<h1>{page.esc(experiment.name)}</h1><p class='lead'>{page.esc(experiment.description)}</p>",
+            page.facts(_header(experiment, groups, unit)),
+            "<h2>Summary</h2>",
+            page.table(summary_table(runs, stepwise), _summary_note(groups, unit))]
+    chooser = choosing_algorithm(runs, getattr(experiment.learner_config_type, "presets", PRESETS))
+    for field in ("strategy", "task_space") if chooser else ():
+        rows = share_table(runs, field, chooser)
+        if len(rows[0]) > 2:
+            body.append(f"<h3>{page.esc(chooser)}: {field.replace('_', ' ')} per 500 executions</h3>{page.table(rows)}")
+    body.append("<h2>Figures</h2>")
+    for panel in panels:
+        source = f" It corresponds to {panel.source}." if panel.source else " The source has no counterpart of it."
+        body.append(page.figure(paths[panel.stem], panel.title, panel.caption + source, panel.stem))
+    body += ["<h2>Runs</h2>", page.table(_run_rows(groups, target))]
+    write_atomic(target, page.document(f"{experiment.name}: report over {n} run{'s' * (n > 1)}", "\n".join(body)))
+    return target
+
+
+def _header(experiment, groups: dict[str, list[dict]], unit: str) -> list[tuple[str, str]]:
+    """The report's facts: algorithms and seeds, length, mode, the parameters
+    changed from the defaults, the code the runs executed."""
+    def distinct(values):
+        return ", ".join(page.esc(v) for v in dict.fromkeys(values))
+
+    runs = [run for group in groups.values() for run in group]
+    algorithms = "<br>".join(
+        f"<b>{page.esc(label)}</b>: {len(group)} run{'s' * (len(group) > 1)}, seed{'s' * (len(group) > 1)} "
+        f"{', '.join(str(run['config']['world']['seed']) for run in group)}" for label, group in groups.items())
+    changed = "<br>".join(
+        f"<b>{page.esc(label)}</b>: {page.esc('; '.join(found))}"
+        for label, group in groups.items() if (found := changed_parameters(experiment, group)))
+    return [("Algorithms", algorithms),
+            ("Length", distinct(f"{run['config']['episodes']} {unit}, evaluated every {run['config']['eval_every']}"
+                                for run in runs)),
+            ("Mode", distinct(run["config"]["world"].get("mode") for run in runs)),
+            ("Changed from the defaults", changed or "nothing"),
+            ("Code", distinct(f"drake_curio {run['config'].get('version')} at {run['config'].get('commit') or 'no commit'}"
+                              for run in runs))]
+
+
+def _run_rows(groups: dict[str, list[dict]], target: Path) -> list[dict]:
+    """One row per run: its group, seed, final evaluation, directory and replays (links from ``target``)."""
+    rows = []
+    for label, group in groups.items():
+        for run in group:
+            final = {k: f"{v[-1]:.4g}" for k, v in run["evaluation"].items() if k != "episode"}
+            replays = sorted(run["dir"].glob("*.html"))
+            rows.append({"algorithm": label, "seed": run["config"]["world"]["seed"],
+                         "final evaluation": ", ".join(f"{k} {v}" for k, v in final.items()),
+                         "directory": page.link(run["dir"], target, run["dir"].name),
+                         "replays": page.Html(" ".join(page.link(p, target, p.stem) for p in replays) or "none")})
+    return rows
+
+
+def _summary_note(groups: dict[str, list[dict]], unit: str) -> str:
+    """What the summary table's cells are."""
+    lengths = ", ".join(dict.fromkeys(str(group[0]["config"]["episodes"]) for group in groups.values()))
+    note = f"At the last evaluation ({unit} {lengths})"
+    if any(len(group) > 1 for group in groups.values()):
+        note += ": mean ± standard deviation over an algorithm's runs (ddof 1), a single run's value alone"
+    tested = sum(len(group) > 1 for group in groups.values())
+    if tested > 1 and unit != "steps":  # a stepwise summary gives every run's value, no test
+        note += "; Welch's t-test of the final distance against the lowest algorithm of two runs or more"
+    return note + "."

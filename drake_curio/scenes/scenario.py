@@ -47,6 +47,15 @@ class RobotConfig:
 
 
 @dc.dataclass
+class ViewConfig:
+    """Where a Meshcat page's camera stands and what it looks at (world
+    frame, metres): a scene's replays open framed on its robot and workspace."""
+
+    position: list[float] = dc.field(default_factory=lambda: [2.0, -2.0, 1.5])
+    target: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.5])
+
+
+@dc.dataclass
 class Scenario:
     name: str = ""
     description: str = ""
@@ -55,8 +64,13 @@ class Scenario:
     time_step: float = 0.001
     robot: RobotConfig = dc.field(default_factory=RobotConfig)
     cameras: list[CameraConfig] = dc.field(default_factory=list)
+    view: ViewConfig = dc.field(default_factory=ViewConfig)
 
     def validate(self):
+        view = self.view
+        if len(view.position) != 3 or len(view.target) != 3 or list(view.position) == list(view.target):
+            raise ValueError(f"scene {self.name}: view.position={view.position}, view.target={view.target}; "
+                             f"need two different points of three coordinates")
         if self.robot.kind not in ROBOT_KINDS:
             raise ValueError(f"scene {self.name}: robot.kind={self.robot.kind!r}; allowed: {', '.join(ROBOT_KINDS)}")
         if not self.time_step > 0:

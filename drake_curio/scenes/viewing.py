@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses as dc
+import json
 import time
 from pathlib import Path
 
@@ -60,6 +61,7 @@ def hold_home(station: Station | str, meshcat: Meshcat | None = None) -> HomeHol
             meshcat,
             MeshcatVisualizerParams(role=Role.kIllustration),
         )
+        frame_view(meshcat, station)
     diagram = builder.Build()
     diagram.set_name(f"{station.scenario.name}_home")
     return HomeHold(diagram, station, visualizer, meshcat)
@@ -131,11 +133,39 @@ def _imwrite(path: Path, image: np.ndarray) -> None:
     write_atomic(Path(path), encoded.tobytes())
 
 
-def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | None = None) -> None:
+def frame_view(meshcat: Meshcat, station: Station) -> None:
+    """Point ``meshcat``'s camera as the scene's ``view`` says (it is kept in
+    a page StaticHtml writes, so a replay opens framed on the robot)."""
+    view = station.scenario.view
+    meshcat.SetCameraPose(np.asarray(view.position, dtype=float), np.asarray(view.target, dtype=float))
+
+
+def with_labels(page: str, labels) -> str:
+    """A StaticHtml page with a text overlay that shows, as the animation
+    plays, the label of the moment: ``labels`` are (start time, text) pairs
+    in the recording's time.  The overlay reads the page's ``viewer.animator.time``."""
+    if not labels:
+        return page
+    events = json.dumps([[float(t), str(text)] for t, text in labels])
+    overlay = (
+        "<div id='replay-label' style='position:fixed;top:12px;left:12px;z-index:1000;max-width:70%;"
+        "font:15px/1.4 system-ui,sans-serif;background:rgba(255,255,255,.88);color:#1d2330;padding:6px 10px;"
+        "border-radius:4px;pointer-events:none'></div>\n<script>(function(){"
+        f"const events={events};const box=document.getElementById('replay-label');"
+        "function show(){const a=(typeof viewer!=='undefined'&&viewer.animator)?viewer.animator:null;"
+        "const t=a?a.time:0;let text=events[0][1];for(const e of events){if(t>=e[0]-1e-6)text=e[1];}"
+        "box.textContent=text;}show();setInterval(show,100);})();</script>\n")
+    end = page.rfind("</body>")  # the last one: the embedded viewer's code may hold the string too
+    return page[:end] + overlay + page[end:] if end >= 0 else page + overlay
+
+
+def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | None = None, labels=()) -> None:
     """A self-contained Meshcat page (StaticHtml) of ``station`` shown in the
     poses ``frames``: (time, {joint name: position}) pairs, the other joints
     at their default positions, or (time, the plant's whole position vector)
-    pairs (free bodies too).  Kinematic playback: nothing is simulated."""
+    pairs (free bodies too), framed by the scene's view, with ``labels``
+    ((start time, text) pairs) shown over it as it plays.  Kinematic
+    playback: nothing is simulated."""
     from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
     from pydrake.systems.framework import DiagramBuilder
 
@@ -167,4 +197,5 @@ def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | N
         visualizer.ForcedPublish(visualizer_context)
     visualizer.StopRecording()
     visualizer.PublishRecording()
-    write_atomic(Path(html), meshcat.StaticHtml())
+    frame_view(meshcat, station)
+    write_atomic(Path(html), with_labels(meshcat.StaticHtml(), labels))

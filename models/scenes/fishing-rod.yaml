@@ -15,3 +15,7 @@ robot:
   kd: 15.0
   effort_limit: 20.0
 cameras: []
+# The Meshcat camera of this scene's replays (world frame, metres).
+view:
+  position: [-0.9, -2.1, 1.4]
+  target: [0.6, 0.0, 0.35]

@@ -67,3 +67,7 @@ cameras:
   depth: true
   label: true
   z_far: 3.0
+# The Meshcat camera of this scene's replays (world frame, metres).
+view:
+  position: [1.15, -0.85, 1.2]
+  target: [0.3, 0.0, 0.7]

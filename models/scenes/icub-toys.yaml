@@ -67,3 +67,7 @@ cameras:
   depth: true
   label: true
   z_far: 3.0
+# The Meshcat camera of this scene's replays (world frame, metres).
+view:
+  position: [1.25, -0.9, 1.25]
+  target: [0.35, 0.0, 0.7]

@@ -10,3 +10,7 @@ robot:
   kp: 20.0
   kd: 2.0
 cameras: []
+# The Meshcat camera of this scene's replays (world frame, metres).
+view:
+  position: [0.4, -0.7, 2.0]
+  target: [0.4, 0.0, 0.5]

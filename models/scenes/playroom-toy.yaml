@@ -13,3 +13,7 @@ robot:
   kd: 49.0
   gains: {y: [400.0, 40.0]}
 cameras: []
+# The Meshcat camera of this scene's replays (world frame, metres).
+view:
+  position: [1.0, -0.5, 2.5]
+  target: [1.0, 0.9, 0.0]

@@ -35,3 +35,7 @@ cameras:
   depth: true
   label: true
   z_far: 3.0
+# The Meshcat camera of this scene's replays (world frame, metres).
+view:
+  position: [0.8, -0.6, 1.25]
+  target: [0.18, 0.0, 0.82]

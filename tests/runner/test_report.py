@@ -23,8 +23,8 @@ def test_summary_table_gives_mean_and_spread_over_seeds_of_the_last_evaluation()
     table = summary_table(runs)
     assert [row["algorithm"] for row in table] == ["random", "saggriac"]
     assert table[1]["overall"] == "0.2000 ± 0.1414" and table[1]["runs"] == 2  # ddof 1
-    assert table[1]["overall vs lowest (Welch p)"] == "lowest" and table[0]["overall vs lowest (Welch p)"] == "-"
-    assert table[0]["reached"] == "0.0 % ± 0.0"
+    assert table[0]["overall"] == "0.5000" and table[0]["reached (%)"] == "0.0"  # one run: no spread
+    assert not any("Welch" in key for row in table for key in row)  # one algorithm of two runs or more: no test
     assert pair_shares(fake_run("random", [], 0.5)) == {}
 
 
@@ -58,10 +58,21 @@ def test_the_p_value_is_welchs_for_unequal_spreads_and_run_counts():
     t_pooled = (a.mean() - b.mean()) / np.sqrt(pooled * (1 / a.size + 1 / b.size))
     student = 2 * student_t.sf(abs(t_pooled), a.size + b.size - 2)
     assert f"{welch:.3f}" != f"{student:.3f}"
-    assert row["overall vs lowest (Welch p)"] == f"{welch:.3f}"
+    assert row["overall: Welch p vs saggriac"] == f"{welch:.3f}"
+
+
+def test_the_reference_of_the_test_is_the_lowest_algorithm_of_two_runs_or_more():
+    runs = [fake_run("random", [("random", None)], 0.05)]  # lowest, but alone: never the reference
+    runs += [fake_run("saggriac", [("autonomous", "omega1")], v) for v in (0.10, 0.12)]
+    runs += [fake_run("imitation", [("imitation", "omega1")], v) for v in (0.30, 0.34)]
+    table = {row["algorithm"]: row["overall: Welch p vs saggriac"] for row in summary_table(runs)}
+    assert table["random"] == "n < 2" and table["saggriac"] == "reference (lowest)"
+    assert float(table["imitation"]) < 0.05
 
 
 def test_a_stepwise_summary_gives_every_runs_value_beside_mean_and_spread():
     runs = [fake_run("ccsa", [], v) for v in (1.0, 3.0, 2.0)]
     (row,) = summary_table(runs, stepwise=True)
-    assert row["overall"] == "2 ± 1 (1 / 3 / 2)" and row["runs"] == 3 and "reached" not in row
+    assert row["overall"] == "2 ± 1 (1 / 3 / 2)" and row["runs"] == 3 and "reached (%)" not in row
+    (single,) = summary_table(runs[:1], stepwise=True)
+    assert single["overall"] == "1"

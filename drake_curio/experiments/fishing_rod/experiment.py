@@ -19,10 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.base import Experiment, ReportFigure
 from drake_curio.experiments.fishing_rod import datasets
 from drake_curio.experiments.fishing_rod.learner import PRESETS, SCHEDULE, SOCIAL, FishingLearnerConfig
-from drake_curio.experiments.fishing_rod.world import HOOK, MODES, POLICY, Cast, FishingRodConfig
+from drake_curio.experiments.fishing_rod.world import HOOK, MODES, POLICY, SCENE, Cast, FishingRodConfig
 from drake_curio.learning.sgim import Demonstration, Learner, Teacher
 
 
@@ -57,6 +57,7 @@ def evaluation_goals() -> np.ndarray:
 class FishingRodExperiment(Experiment):
     name = "fishing-rod"
     description = "a 6-DOF arm learns to cast a fishing line, with five demonstrators (seed 003: SGIM-D)"
+    source_figures = {"error_distance": "seed 003 Figs. 6 and 8"}
     config_type = FishingRodConfig
     learner_config_type = FishingLearnerConfig
     modes = MODES
@@ -119,17 +120,34 @@ class FishingRodExperiment(Experiment):
         for label, group in groups.items():
             for run in group[:2]:
                 examples.append((f"{label}, seed {run['config']['world']['seed']}", explored(run["episodes"])))
-        return [("explored", "Seed 003 Fig. 7: the outcomes explored, two runs per learner", explored_figure(examples)),
-                ("demonstrations_joint1", "Seed 003 Fig. 9: the demonstrated trajectories of joint 1",
-                 demonstrations_figure()),
-                ("goals_and_demonstrations", "Seed 003 Fig. 5: the evaluation goals and the demonstration sets in Y",
-                 demonstration_sets_figure(evaluation_goals()))]
+        return [ReportFigure("explored", "Where the hook landed",
+                             "Histograms in Y of the hook's landing points over each run, two runs per learner "
+                             "(log colour scale).", explored_figure(examples), source="seed 003 Fig. 7"),
+                ReportFigure("demonstrations_joint1", "The demonstrators' movements",
+                             "Joint 1's trajectories in the casts of each demonstrator (1 and 2: exemplars of a "
+                             "SAGG-RIAC learner; 3: monotone structured casts).", demonstrations_figure(),
+                             source="seed 003 Fig. 9"),
+                ReportFigure("goals_and_demonstrations", "The evaluation goals and the demonstrations",
+                             "The 304 evaluation goals in Y and where each demonstrator's casts land.",
+                             demonstration_sets_figure(evaluation_goals()), source="seed 003 Fig. 5")]
 
-    def write_replay(self, world, thetas, path: Path) -> bool:
-        from drake_curio.experiments.fishing_rod.figures import write_replay
+    def replay_station(self, config):
+        from drake_curio.scenes.station import build_station
 
-        write_replay(world, thetas, path)
-        return True
+        return build_station(SCENE)  # a station of its own: the world's is in its Diagram
+
+    def replay_frames(self, world, decision, frame_every: float = 1 / 30):
+        """The cast simulated, at 30 frames a second of simulated time (an
+        observer's decision moves nothing: no frames)."""
+        if decision.strategy == "observation":
+            return self.execute(world, decision), []
+        frames: list = []
+
+        def record(t, q):
+            if not frames or t - frames[-1][0] >= frame_every - 1e-9:
+                frames.append((t, q.copy()))
+
+        return world.execute(decision.theta, record=record), frames
 
 
 EXPERIMENT = FishingRodExperiment()

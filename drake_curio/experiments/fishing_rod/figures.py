@@ -4,7 +4,6 @@ goals in Y (Fig. 5), and a Meshcat replay of casts."""
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 
@@ -95,27 +94,3 @@ def demonstration_sets_figure(goals: np.ndarray):
         ax.set_title(title, fontsize=8)
     figure.tight_layout()
     return figure
-
-
-def write_replay(world, thetas, html: Path, frame_every: float = 1 / 30) -> None:
-    """A self-contained Meshcat page of the casts of ``thetas`` one after the
-    other, simulated again in ``world`` with its noise drawn from the start of
-    its seed's stream (a run's first casts as the run made them) and shown at
-    30 frames per second of simulated time."""
-    from drake_curio.experiments.fishing_rod.world import SCENE
-    from drake_curio.scenes.station import build_station
-    from drake_curio.scenes.viewing import write_pose_replay
-
-    world.noise_state = np.random.default_rng(world.config.seed).bit_generator.state  # the run's first casts again
-    frames, clock = [], 0.0
-    for theta in thetas:
-        cast_frames: list = []
-
-        def record(t, q, cast_frames=cast_frames):
-            if not cast_frames or t - cast_frames[-1][0] >= frame_every - 1e-9:
-                cast_frames.append((t, q.copy()))
-
-        world.execute(theta, record=record)
-        frames += [(clock + t, q) for t, q in cast_frames]
-        clock += (cast_frames[-1][0] if cast_frames else 0.0) + 0.5
-    write_pose_replay(build_station(SCENE), frames, html)  # a station of its own: the world's is in its Diagram

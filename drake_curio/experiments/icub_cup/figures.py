@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_curio.experiments.base import ReportFigure
 from drake_curio.experiments.icub_cup.systems import ACTIONS, STEPS, TOPPLED
 
 
@@ -136,7 +137,7 @@ def first_reward(records: list[dict]) -> int | None:
     return next((k + 1 for k, r in enumerate(records) if r["reward"] > 0), None)
 
 
-def report_figures(groups: dict[str, list[dict]]) -> list[tuple[str, str, object]]:
+def report_figures(groups: dict[str, list[dict]]) -> list[ReportFigure]:
     """Across runs: the steps to the first external reward per run (a run
     without one drawn at its length, hollow), and each run's topples and
     grasps over steps."""
@@ -150,7 +151,9 @@ def report_figures(groups: dict[str, list[dict]]) -> list[tuple[str, str, object
             ax.plot(first or len(records), row, "o", color=f"C{row}", mfc=None if first else "none", ms=8)
     ax.set_yticks(range(len(groups)), list(groups))
     ax.set_xlabel("steps to the first external reward (hollow: none within the run)")
-    panels = [("first_external_reward", "steps to the first external reward, per run", figure)]
+    panels = [ReportFigure("first_external_reward", "Steps to the first external reward",
+                           "One dot per run: the step at which the cup was first placed (pick-and-place's external "
+                           "reward); hollow, a run that never got it, drawn at its length.", figure)]
     figure, axes = plt.subplots(1, 2, figsize=(10, 3.2))
     for row, (algorithm, runs) in enumerate(groups.items()):
         for n, run in enumerate(runs):
@@ -162,7 +165,8 @@ def report_figures(groups: dict[str, list[dict]]) -> list[tuple[str, str, object
         ax.set_xlabel("step")
         ax.set_ylabel(f"{what} so far")
         ax.legend(fontsize=8)
-    panels.append(("topples_and_grasps", "topples and grasps over steps, each run", figure))
+    panels.append(ReportFigure("topples_and_grasps", "Topples and grasps",
+                               "The cumulative topples and grasps of the cup over steps, one line per run.", figure))
     return panels
 
 

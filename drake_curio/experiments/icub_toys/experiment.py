@@ -34,6 +34,7 @@ from drake_curio.learning.spaces import Box, Discrete
 class IcubToys(Experiment):
     name = "icub-toys"
     description = "seed 000: SGIM-ACTS learns to recognise five toys by pushing, dropping and asking (iCub, RGB-D)"
+    source_figures = {"strategy_over_time": "seed 000 Fig. 7 (bottom: what is manipulated)"}
     config_type = IcubToysConfig
     learner_config_type = IcubToysLearnerConfig
     modes = ("dynamic",)

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_curio.experiments.base import ReportFigure
 from drake_curio.experiments.icub_toys.learner import STRATEGIES
 from drake_curio.experiments.icub_toys.views import TOYS
 from drake_curio.figures import plt, save
@@ -113,13 +114,21 @@ def share_figure(runs: list[dict]):
 
 def report_figures(groups: dict[str, list[dict]]):
     runs = [run for group in groups.values() for run in group]
-    out = [("recognised_over_time", "Views recognised over time (Fig. 6)", recognised_figure(runs)),
-           ("shares", "Trials per toy and per strategy", share_figure(runs))]
+    out = [ReportFigure("recognised_over_time", "Views recognised over time",
+                        "Views of the evaluation database recognised correctly after each evaluation: the mean "
+                        "per algorithm and teacher, thin lines each run.", recognised_figure(runs),
+                        source="seed 000 Fig. 6"),
+           ReportFigure("shares", "Trials per toy and per strategy",
+                        "The share of trials given to each toy and to each strategy (push, take-lift-drop, ask): "
+                        "bars the mean over runs, dots each run.", share_figure(runs))]
     firsts = {}
     for run in runs:
         firsts.setdefault(condition(run), run)
     for name, run in sorted(firsts.items()):
         stem = "f_measure_" + name.replace(", ", "_").replace(" teacher", "")
-        out.append((stem, f"f-measure per toy, {name}",
-                    f_measure_figure(run["episodes"], run["evaluation"], f"{run['dir'].name}: {name} (Fig. 7)")))
+        out.append(ReportFigure(stem, f"f-measure per toy, {name}",
+                                f"One run ({run['dir'].name}): each toy's f-measure on the evaluation database over "
+                                f"trials; below, the toy manipulated at each trial.",
+                                f_measure_figure(run["episodes"], run["evaluation"], f"{run['dir'].name}: {name}"),
+                                source="seed 000 Fig. 7"))
     return out

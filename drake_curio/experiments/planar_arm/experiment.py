@@ -34,7 +34,7 @@ from scipy.spatial import cKDTree
 
 from drake_curio.experiments.base import Experiment
 from drake_curio.experiments.planar_arm.arm import (
-    HAND_LOWER, HAND_UPPER, MAX_ANGLE, MODES, N_JOINTS, PlanarArm, PlanarArmConfig, hand_position, segment_lengths,
+    HAND_LOWER, HAND_UPPER, MAX_ANGLE, MODES, N_JOINTS, SCENE, PlanarArm, PlanarArmConfig, hand_position, segment_lengths,
 )
 from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.learning.spaces import Box
@@ -123,13 +123,17 @@ class PlanarArmExperiment(Experiment):
         return [save(reached_figure(hands, test_goals(config.joints, config.length_ratio), title),
                      Path(out) / "reached.png")]
 
-    def write_replay(self, world, thetas, path: Path) -> bool:
-        from drake_curio.experiments.planar_arm.figures import write_replay
+    def replay_station(self, config):
+        from drake_curio.scenes.station import build_station
 
-        if world.config.joints != N_JOINTS:
-            return False  # the scene's arm has three joints
-        write_replay(thetas, path)
-        return True
+        return build_station(SCENE) if config.joints == N_JOINTS else None  # the scene's arm has three joints
+
+    def replay_frames(self, world, decision):
+        """The execution, and the arm moving from zero to the policy's angles
+        (linear in joint space: the closed form has no movement of its own)."""
+        from drake_curio.experiments.planar_arm.figures import movement_frames
+
+        return self.execute(world, decision), movement_frames(decision.theta)
 
 
 EXPERIMENT = PlanarArmExperiment()

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 
@@ -25,17 +24,11 @@ def reached_figure(hands: np.ndarray, goals: np.ndarray, title: str):
     return figure
 
 
-def write_replay(thetas, html: Path, seconds_each: float = 0.6) -> None:
-    """A self-contained Meshcat page moving the arm from zero to each policy's
-    angles in turn (linear in joint space)."""
-    from drake_curio.scenes.station import build_station
-    from drake_curio.scenes.viewing import write_pose_replay
+def movement_frames(theta, seconds: float = 0.6) -> list:
+    """The arm from zero to ``theta``'s angles, linear in joint space, as
+    (time, {joint: angle}) frames of a replay."""
+    from drake_curio.scenes.scenario import load_scenario
 
-    station = build_station(SCENE)
-    frames, clock = [], 0.0
-    for theta in thetas:
-        for s in np.linspace(0.0, 1.0, 16):
-            angles = s * np.asarray(theta, dtype=float)[:N_JOINTS]
-            frames.append((clock + s * seconds_each, dict(zip(station.controlled_joints, angles))))
-        clock += seconds_each + 0.2
-    write_pose_replay(station, frames, html)
+    angles = np.asarray(theta, dtype=float)[:N_JOINTS]
+    names = load_scenario(SCENE).robot.controlled_joints
+    return [(s * seconds, dict(zip(names, s * angles))) for s in np.linspace(0.0, 1.0, 16)]

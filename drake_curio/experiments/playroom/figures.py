@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_curio.experiments.base import ReportFigure
 from drake_curio.experiments.playroom import toy
 
 SMOOTHING = 25
@@ -141,7 +142,7 @@ def run_figures(records: list[dict], config, out: Path, label: str, living: bool
     return files
 
 
-def report_figures(groups: dict[str, list[dict]], living: bool) -> list[tuple[str, str, object]]:
+def report_figures(groups: dict[str, list[dict]], living: bool) -> list[ReportFigure]:
     """Across runs, per algorithm: (living toy) the share of each band over
     time, every run faint beside the mean; the number of regions over steps,
     every run."""
@@ -163,7 +164,10 @@ def report_figures(groups: dict[str, list[dict]], living: bool) -> list[tuple[st
             ax.set_ylim(0, 1)
         axes[0][0].set_ylabel(f"share of the last {WINDOW} steps")
         axes[0][0].legend(fontsize=8)
-        panels.append(("band_shares", "share of steps per band of the whistle: mean (thick), runs (faint)", figure))
+        panels.append(ReportFigure("band_shares", "The whistle's bands chosen over time",
+                                   f"Per algorithm, the share of the last {WINDOW} steps whose whistle fell in each "
+                                   f"band of the toy's behaviour: thick the mean over runs, faint each run.", figure,
+                                   source="seed 004 Figure 4.3"))
     figure, ax = plt.subplots(figsize=(6, 3.2))
     for row, (algorithm, runs) in enumerate(groups.items()):
         for n, run in enumerate(runs):
@@ -171,5 +175,7 @@ def report_figures(groups: dict[str, list[dict]], living: bool) -> list[tuple[st
     ax.set_xlabel("step")
     ax.set_ylabel("regions")
     ax.legend(fontsize=8)
-    panels.append(("regions", "regions over steps, each run", figure))
+    panels.append(ReportFigure("regions", "Regions of the sensorimotor space",
+                               "The number of regions (leaves of the k-d tree of experts, seed 004 criteria C1 and "
+                               "C2) over steps, one line per run.", figure))
     return panels

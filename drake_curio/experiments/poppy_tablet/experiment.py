@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.base import Experiment, ReportFigure
 from drake_curio.experiments.poppy_tablet import datasets
 from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES, ActiveArea, Outcome, task_values
 from drake_curio.experiments.poppy_tablet.world import MODES, PoppyTabletConfig
@@ -30,6 +30,8 @@ class PoppyTabletExperiment(Experiment):
     config_type = PoppyTabletConfig
     modes = MODES
     presets = ("random", "saggriac", "imitation", "sgim-actscl")
+    source_figures = {"error_overall": "seed 001 Fig. 5", "strategy_over_time": "seed 001 Fig. 7",
+                      "task_space_over_time": "seed 001 Fig. 8", "strategy_x_task_space": "seed 001 Fig. 9"}
 
     def spaces(self, config):
         return Box.unit(POLICY_DIM), {space: Box.unit(dim) for space, dim in TASK_SPACES.items()}
@@ -65,14 +67,23 @@ class PoppyTabletExperiment(Experiment):
         from drake_curio.experiments.poppy_tablet.figures import reached_figure
 
         starts = np.array([d.outcome["omega1"] for d in load_teacher().demonstrations if d.outcome["omega1"] is not None])
-        return [("reached_and_lengths", "Seed 001 Fig. 6: M_start reached and the lengths drawn",
-                 reached_figure(groups, starts))]
+        return [ReportFigure("reached_and_lengths", "Where the stylus touched, and the lengths drawn",
+                             "Per algorithm, the first run's points M_start reached on the tablet (the teacher's "
+                             "24 taps marked) and the histogram of the line lengths l drawn over all its executions.",
+                             reached_figure(groups, starts), source="seed 001 Fig. 6")]
 
-    def write_replay(self, world, thetas, path: Path) -> bool:
-        from drake_curio.experiments.poppy_tablet.world import write_replay
+    def replay_station(self, config):
+        from drake_curio.experiments.poppy_tablet.world import build_learning_station
 
-        write_replay(world, thetas, path)
-        return True
+        return build_learning_station()
+
+    def replay_frames(self, world, decision):
+        """The execution, and the DMP's joint samples of its movement (in
+        either mode the commanded movement)."""
+        outcome = self.execute(world, decision)
+        times, q = world.joint_trajectory(decision.theta)
+        joints = world.world.station.controlled_joints
+        return outcome, [(t, dict(zip(joints, qk))) for t, qk in zip(times, q)]
 
 
 def load_teacher() -> Teacher:

@@ -270,21 +270,6 @@ class PoppyTablet(SeededNoise):
         return diagram.GetOutputPort("outcome").Eval(context)
 
 
-def write_replay(world: PoppyTablet, thetas, html, meshcat=None) -> None:
-    """A self-contained Meshcat page replaying the movements of ``thetas``
-    one after the other (the kinematic mode's joint samples, so a dynamic
-    run's replay shows the commanded movement)."""
-    from drake_curio.scenes.viewing import write_pose_replay
-
-    station = build_learning_station()
-    frames, clock = [], 0.0
-    for theta in thetas:
-        times, q = world.joint_trajectory(theta)
-        frames += [(clock + t, dict(zip(station.controlled_joints, qk))) for t, qk in zip(times, q)]
-        clock += times[-1] + 0.5
-    write_pose_replay(station, frames, html, meshcat)
-
-
 SETTLE = 0.5
 """Seconds the arm is given to return home between two movements in the
 in-simulator learning loop."""

@@ -81,10 +81,17 @@ def test_the_arm_s_motors_are_limited_and_the_line_is_passive(world):
     assert plant.num_actuated_dofs() == 6 and plant.num_velocities() == 6 + 2 * model.LINE_LINKS
 
 
-def test_a_replay_of_casts_is_one_self_contained_page(world, tmp_path):
-    from drake_curio.experiments.fishing_rod.figures import write_replay
+def test_a_replayed_cast_is_the_cast_executed_with_its_frames(world):
+    from drake_curio.experiments.fishing_rod.experiment import EXPERIMENT
+    from drake_curio.learning.sgim import Decision
 
-    lowered = np.array(C_ORG) + [0.0, 0.0, 0.0, 0.0, 0.6, 0.0]
-    write_replay(world, [structured_theta(lowered, 0.6)], tmp_path / "casts.html")
-    page = (tmp_path / "casts.html").read_text()
-    assert page.startswith("<!DOCTYPE html>") and "hook" in page and len(page) > 100_000
+    theta = structured_theta(np.array(C_ORG) + [0.0, 0.0, 0.0, 0.0, 0.6, 0.0], 0.6)
+    noise = world.noise_state
+    cast = world.execute(theta)
+    world.noise_state = noise
+    replayed, frames = EXPERIMENT.replay_frames(world, Decision(theta, "autonomous", None, None, 0, 0))
+    times = np.array([t for t, _ in frames])
+    assert replayed.to_json() == cast.to_json() and np.all(np.diff(times) >= 1 / 30 - 1e-9) and len(times) >= 4
+    assert all(len(q) == world.station.plant.num_positions() for _, q in frames)
+    observed, none = EXPERIMENT.replay_frames(world, Decision(theta, "observation", None, None, 0, 0, demonstration=0))
+    assert none == [] and observed.hook is not None

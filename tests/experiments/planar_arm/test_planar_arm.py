@@ -95,12 +95,12 @@ def test_a_random_run_writes_its_figure_and_a_replay_of_the_arm(tmp_path, capsys
 
     out = tmp_path / "run"
     assert main(["run", "planar-arm", "--policy", "random", "--episodes", "4", "--html", "--out", str(out)]) == 0
-    from drake_curio.experiments.planar_arm.figures import write_replay
+    import json
+    import re
 
-    write_replay(ANGLES[:1], tmp_path / "one.html")
-    write_replay(ANGLES[:8], tmp_path / "eight.html")
-    sizes = [(tmp_path / name).stat().st_size for name in ("one.html", "eight.html")]
-    assert (out / "replay.html").stat().st_size > 100_000 and sizes[1] > sizes[0] + 2000  # the recording grows
+    page = (out / "replay.html").read_text()
+    shown = json.loads(re.search(r"const events=(\[.*?\]);", page).group(1))
+    assert len(page) > 100_000 and [text.split(" ")[1] for _, text in shown] == ["0", "1", "2", "3"]
     assert (out / "reached.png").stat().st_size > 10_000
     assert "4 episodes" in capsys.readouterr().out
 

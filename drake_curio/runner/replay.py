@@ -1,0 +1,150 @@
+"""Meshcat replays of executions: ``drake-curio replay DIR --episodes K..M``
+and the replay of a random run's first episodes.
+
+A replay executes the logged decisions again in a new world of the run's
+configuration, from the run's first execution (the world's noise generator
+is seeded by the configuration and advances with every execution, so the
+K-th execution is only the logged one after the K before it), checks every
+outcome against its log line, and writes one self-contained page
+(:func:`~drake_curio.scenes.viewing.write_pose_replay`) of the chosen
+executions one after the other: framed by the scene's view, each labelled
+with its number and the learner's decision.  Nothing is written when an
+execution differs from its log line.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+
+from drake_curio.learning.sgim import Decision
+from drake_curio.runner.files import EPISODES_FILE, RunFileError, scan_log
+
+GAP = 0.5
+"""Seconds of the page between two executions."""
+MAX_EPISODES = 100
+"""The most executions one page replays (a page holds every frame)."""
+
+
+def decision_of(record: dict) -> Decision:
+    """The decision a learning run's log line records (a random run's line: a random policy)."""
+    goal = record.get("goal")
+    return Decision(theta=np.asarray(record["theta"], dtype=float), strategy=record.get("strategy", "random"),
+                    space=record.get("task_space"), goal=goal if goal is None or isinstance(goal, str) else np.asarray(goal),
+                    goal_episode=record.get("goal_episode", record["episode"]), execution=record.get("execution", 0),
+                    demonstration=record.get("demonstration"))
+
+
+def label_of(record: dict, total: int) -> str:
+    """What the page shows during an execution: its number and the decision behind it."""
+    words = [f"execution {record['episode']} (of 0-{total - 1})", f"strategy {record.get('strategy', 'random policy')}"]
+    if record.get("task_space") is not None:
+        goal = record.get("goal")
+        shown = goal if goal is None or isinstance(goal, str) else "(" + ", ".join(f"{g:.3g}" for g in goal) + ")"
+        words.append(f"task space {record['task_space']}" + ("" if goal is None else f", goal {shown}"))
+    if record.get("demonstration") is not None:
+        words.append(f"demonstration {record['demonstration']}")
+    competence = record.get("competence")
+    words.append("reached a task space" if record.get("reached") else "reached no task space")
+    if competence is not None:
+        words[-1] += f", competence {competence:.3g}"
+    return " · ".join(words)
+
+
+def parse_range(text: str) -> tuple[int, int]:
+    """``K..M`` (or one number K) as the inclusive range (K, M); a ValueError otherwise."""
+    found = re.fullmatch(r"\s*(\d{1,9})\s*(?:\.\.\s*(\d{1,9})\s*)?", text)
+    if not found:
+        raise ValueError(f"--episodes {text!r}: give K..M (execution numbers as in episodes.jsonl, from 0) or K")
+    first = int(found.group(1))
+    last = int(found.group(2)) if found.group(2) is not None else first
+    if last < first:
+        raise ValueError(f"--episodes {text!r}: {last} comes before {first}")
+    if last - first + 1 > MAX_EPISODES:
+        raise ValueError(f"--episodes {text!r}: at most {MAX_EPISODES} executions a page")
+    return first, last
+
+
+def replay_page(experiment, world, records: list[dict], first: int, last: int, total: int, path: Path,
+                log_path: Path) -> Path:
+    """Execute ``records[:last + 1]`` again in ``world`` (new, of the run's
+    configuration), each checked against its line, and write the page of
+    executions ``first`` to ``last`` at ``path``."""
+    from drake_curio.scenes.viewing import write_pose_replay
+
+    for record in records[:first]:
+        _check(experiment, experiment.execute(world, decision_of(record)), record, log_path)
+    frames, labels, clock = [], [], 0.0
+    for record in records[first:last + 1]:
+        outcome, moved = experiment.replay_frames(world, decision_of(record))
+        _check(experiment, outcome, record, log_path)
+        labels.append((clock, label_of(record, total)))
+        frames += [(clock + t, pose) for t, pose in moved]
+        clock += (moved[-1][0] if moved else 0.0) + GAP
+    write_pose_replay(experiment.replay_station(world.config), frames, path, labels=labels)
+    return path
+
+
+TOLERANCE = 1e-5
+"""How far an outcome's number executed again may be from the logged one:
+the log holds policies to 9 decimals and outcomes to about 6, so an
+execution of the logged policy can differ in the outcome's last digit."""
+
+
+def deviation(again, logged, where: str = "outcome") -> tuple[float, str]:
+    """The largest difference between two JSON values' numbers, with where
+    it is; infinity where their shapes, keys, flags or labels differ."""
+    if isinstance(logged, bool) or isinstance(again, bool) or logged is None or again is None or isinstance(logged, str):
+        return (0.0, where) if again == logged else (float("inf"), where)
+    if isinstance(logged, (int, float)) and isinstance(again, (int, float)):
+        return abs(float(again) - float(logged)), where
+    if isinstance(logged, dict) and isinstance(again, dict):
+        if set(logged) != set(again):
+            return float("inf"), where
+        return max((deviation(again[k], logged[k], f"{where}.{k}") for k in logged), default=(0.0, where))
+    if isinstance(logged, list) and isinstance(again, list) and len(logged) == len(again):
+        return max((deviation(a, b, f"{where}[{i}]") for i, (a, b) in enumerate(zip(again, logged))),
+                   default=(0.0, where))
+    return float("inf"), where
+
+
+def _check(experiment, outcome, record: dict, log_path: Path) -> None:
+    again = json.loads(json.dumps(experiment.outcome_json(outcome)))
+    found, where = deviation(again, record["outcome"])
+    if found > TOLERANCE:
+        raise RunFileError(f"{log_path} line {record['episode'] + 1}: executed again, its {where} differs from the "
+                           f"logged one (by {found:.3g}); this code does not replay the run")
+
+
+def replay_run(directory: Path, episodes: str, out: Path | None = None) -> Path:
+    """``drake-curio replay DIR --episodes K..M``: the page of those
+    executions of the run in ``directory`` (a learning or a random run), at
+    ``out`` (default ``DIR/replay-K-M.html``)."""
+    from drake_curio import experiments
+    from drake_curio.runner.config import ConfigError, from_mapping, read_json
+
+    directory = Path(directory)
+    try:
+        first, last = parse_range(episodes)
+    except ValueError as error:
+        raise ConfigError(str(error)) from None
+    config_path = directory / "config.json"
+    if not config_path.exists():
+        raise RunFileError(f"{directory} holds no run (no config.json)")
+    config = read_json(config_path, "run configuration")
+    experiment = experiments.get(config.get("experiment", ""))
+    world_config = from_mapping(experiment.config_type, config.get("world", {}), "world")
+    if experiment.style != "episodic" or experiment.replay_station(world_config) is None:
+        raise ConfigError(f"{experiment.name} has no replay of its executions")
+    log_path = directory / EPISODES_FILE
+    records = scan_log(log_path).records
+    if last >= len(records):
+        raise ConfigError(f"--episodes {episodes}: {directory} logs executions 0..{len(records) - 1}")
+    path = Path(out) if out is not None else directory / f"replay-{first}-{last}.html"
+    if path.exists():
+        raise RunFileError(f"{path} exists already; remove it or give another --out")
+    world = experiment.make_world(world_config)
+    return replay_page(experiment, world, records, first, last, len(records), path, log_path)
