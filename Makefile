@@ -5,14 +5,14 @@ VENV ?= $(if $(filter python3,$(PYTHON)),.venv,.venv-$(notdir $(PYTHON)))
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install demo test lint diagrams mutants clean
+.PHONY: install demo test lint docs diagrams mutants clean
 
 install: $(STAMP)
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[sim,test,cluster]'
+	$(BIN)/pip install --quiet -e '.[sim,test,cluster,docs]'
 	touch $(STAMP)
 
 demo: $(STAMP)
@@ -24,6 +24,12 @@ test: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check .
 
+# The documentation site (docs/_build/html/index.html): the API from the docstrings, the tutorials
+# executed with their outputs, the Markdown pages; warnings and broken references are errors.
+docs: $(STAMP)
+	$(BIN)/sphinx-build -b html -n -W --keep-going -q docs docs/_build/html
+	@echo "docs: docs/_build/html/index.html"
+
 # Mutation testing of drake_curio/learning against tests/learning (mutmut; minutes, not in CI).
 mutants: $(STAMP)
 	$(BIN)/pip install --quiet mutmut
@@ -34,4 +40,4 @@ diagrams: $(STAMP)
 	for script in diagrams/*.py; do $(BIN)/python $$script --out out/diagrams || exit 1; done
 
 clean:
-	rm -rf out .pytest_cache mutants
+	rm -rf out .pytest_cache mutants docs/_build docs/_generated

@@ -11,33 +11,33 @@ registered by name (:mod:`drake_curio.experiments`).  It declares
   its own values and has the fields ``mode`` and ``seed`` (JSON round trip
   through :func:`drake_curio.runner.config.from_mapping`); its other scalar
   fields become ``drake-curio run EXPERIMENT --field`` options;
-* :meth:`spaces`: the policy space and the task (outcome) spaces, with their
+* :meth:`~Experiment.spaces`: the policy space and the task (outcome) spaces, with their
   bounds in the world's units (:mod:`drake_curio.learning.spaces`);
-* :meth:`make_world`: the environment, whose ``execute(theta)`` runs one
+* :meth:`~Experiment.make_world`: the environment, whose ``execute(theta)`` runs one
   episode and returns the world's outcome, and whose ``noise_state`` (JSON
   values) a checkpoint saves;
-* :meth:`task_values` and :meth:`outcome_json`: the outcome as the learner
+* :meth:`~Experiment.task_values` and :meth:`~Experiment.outcome_json`: the outcome as the learner
   reads it (a value or None per task space) and as the log records it;
-* :meth:`teacher`, :meth:`evaluation_sets` (points in each task space) and
-  :meth:`evaluate` (extra evaluation columns, e.g. exploit-mode error);
-* :meth:`run_figures`, :meth:`report_figures`, and for a replay
-  :meth:`replay_station` and :meth:`replay_frames`.
+* :meth:`~Experiment.teacher`, :meth:`~Experiment.evaluation_sets` (points in each task space) and
+  :meth:`~Experiment.evaluate` (extra evaluation columns, e.g. exploit-mode error);
+* :meth:`~Experiment.run_figures`, :meth:`~Experiment.report_figures`, and for a replay
+  :meth:`~Experiment.replay_station` and :meth:`~Experiment.replay_frames`.
 
 Two interaction styles (``style``) share the runner:
 
 ``episodic``  (seeds 000, 001, 003) policy -> outcome: the learner
-              (:meth:`make_learner`, by default the SGIM
+              (:meth:`~Experiment.make_learner`, by default the SGIM
               :class:`~drake_curio.learning.sgim.Learner` over the
               experiment's spaces and teacher) chooses a policy, the world's
-              ``execute(theta)`` (through :meth:`execute`, which may read
+              ``execute(theta)`` (through :meth:`~Experiment.execute`, which may read
               the whole decision) returns the outcome;
-``stepwise``  (seeds 002, 004) an action per step: :meth:`make_learner`
+``stepwise``  (seeds 002, 004) an action per step: :meth:`~Experiment.make_learner`
               returns a stepwise agent (act / observe,
               :mod:`drake_curio.learning.agents`), the world has ``sense()``,
               ``act(m)`` and a ``state`` property (JSON values, settable: its
               physical state and its noise, for checkpoints), and
-              :meth:`evaluate` gives every evaluation column;
-              :meth:`step_record` is the log line of a step.
+              :meth:`~Experiment.evaluate` gives every evaluation column;
+              :meth:`~Experiment.step_record` is the log line of a step.
 """
 
 from __future__ import annotations
@@ -80,7 +80,8 @@ class Experiment:
     policies: tuple[str, ...] = ("random",)
     """The policies ``drake-curio run --policy`` runs without a learner:
     ``random`` (uniform policies, the runner's own, for episodic
-    experiments) or an experiment's own, run by :meth:`run_policy`."""
+    experiments) or an experiment's own, run by
+    :meth:`~drake_curio.experiments.base.Experiment.run_policy`."""
 
     def run_policy(self, policy: str, config, steps: int, out: Path, html: bool = False):
         """Run one of the experiment's own ``policies`` for ``steps`` into
@@ -177,7 +178,7 @@ class Experiment:
         return None
 
     def replay_frames(self, world, decision) -> tuple[Any, list]:
-        """Execute ``decision`` in ``world`` as :meth:`execute` does and return
+        """Execute ``decision`` in ``world`` as :meth:`~Experiment.execute` does and return
         (its outcome, its frames): (time from the execution's start, pose)
         pairs, a pose as :func:`~drake_curio.scenes.viewing.write_pose_replay`
         reads it (joint positions by name, or the plant's position vector)."""

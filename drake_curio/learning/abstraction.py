@@ -5,7 +5,7 @@ Curious Dr. MISFA's curiosity reward and module freezing read.
 
 ``step(x, state, train)`` takes one observation: with ``train`` it updates
 IncSFA and then activates the state's ROC node with the slow features
-(:meth:`RocEstimator.update`); without, it only estimates (the node's error
+(:meth:`~drake_curio.learning.roc.RocEstimator.update`); without, it only estimates (the node's error
 for the output, nothing learnt: how a frozen module judges an observation,
 the gating of Sec. 5.2).  The ROC nodes start once IncSFA has seen
 ``warmup`` samples: its first outputs, before the whitening settles, are

@@ -141,7 +141,7 @@ class IacAgent:
         self.steps = 0
         self.last: dict | None = None
         """Of the last observed step: the path of the region its exemplar
-        went into (:meth:`RegionTree.path`) and the (axis, value) of the
+        went into (:meth:`~drake_curio.learning.interest.RegionTree.path`) and the (axis, value) of the
         split it caused, or None."""
         self._experts: dict[int, tuple] = {}
         """id(region) -> (the entries it was fitted on, the fitted expert)."""

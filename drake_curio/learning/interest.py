@@ -87,7 +87,7 @@ class Region:
     entries: tuple = ()
     """The entries in the order added (module docstring).  A tuple, never
     modified in place (an entry added rebinds it), so copies of a tree share
-    the entries: see :meth:`__deepcopy__`."""
+    the entries: see ``__deepcopy__``."""
     children: tuple | None = None
     split: tuple[int, float] | None = None
     errors: tuple = ()
@@ -236,7 +236,7 @@ class RegionTree:
         kept current by :meth:`add` and dropped when a region splits."""
 
     def __deepcopy__(self, memo) -> "RegionTree":
-        """The regions copied (:meth:`Region.__deepcopy__`), the caches left
+        """The regions copied (``Region.__deepcopy__``), the caches left
         to be rebuilt by the copy."""
         twin = copy.copy(self)
         twin.root = self.root.__deepcopy__(memo)

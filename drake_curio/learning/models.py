@@ -101,7 +101,7 @@ def trust_region_step(model: LocalLinearModel, goal, radius: float = 0.05) -> np
     """argmin ||A s + b - goal|| over steps ||s|| <= radius from
     ``model.centre`` with the policy in [0, 1]^dim (A, b: the model's slope
     and offset).  The trust-region subproblem is solved in closed form
-    (:func:`_trust_region_subproblem`); coordinates the step would take out
+    (``_trust_region_subproblem``); coordinates the step would take out
     of the box are held on their face and the rest solved again (at most
     dim passes), so the policy is feasible without being clipped."""
     slope = model.coefficients[:-1]  # (policy dim, task dim): predicted = s @ slope + offset

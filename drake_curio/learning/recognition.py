@@ -1,6 +1,6 @@
 """Incremental object recognition from RGB-D views (seed 000 Sec. IV-B).
 
-The pipeline of one view (:meth:`Recognizer.view`):
+The pipeline of one view (:meth:`Recognizer.observe`):
 
 1. Segmentation: the proto-object is what stands more than ``height``
    (and less than ``max_height``: not the robot's head) above the table

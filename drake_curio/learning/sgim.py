@@ -1,5 +1,5 @@
 """Strategic learners: Random, SAGG-RIAC, random goal babbling, Imitation and
-SGIM-ACTSCL as configurations of one :class:`Learner` (seed 001 Sec. II-B
+SGIM-ACTSCL as configurations of one :class:`~drake_curio.learning.sgim.Learner` (seed 001 Sec. II-B
 and III-E.2; the strategy layer of seed 000 Alg. IV.1-IV.3).
 
 A learner works in *goal episodes*: it chooses a task space, a strategy and

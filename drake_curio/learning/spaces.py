@@ -119,6 +119,7 @@ class Discrete:
 
 
 Space = Box | Discrete
+"""A policy or task space: a :class:`Box` or a :class:`Discrete` set."""
 
 
 def as_space(space: Space | int) -> Space:

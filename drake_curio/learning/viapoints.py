@@ -3,7 +3,7 @@ u_1..u_4 at t = 0, tau/3, 2 tau/3 and tau, joined by Gaussian distance
 weighting (eq. 2), plus the duration tau: A = [0, 1]^(4 J + 1), 25-D for the
 fishing arm's six joints.
 
-Eq. 2 as printed reads
+Eq. 2 as printed reads::
 
     u(t) = sum_{i=0}^{4} w_i(t) u_i / sum_j w_j(t),  w_i(t) = exp(+sigma |t - i tau / 3|^2),  sigma > 0,
 

@@ -123,8 +123,9 @@ def run_learner(experiment: Experiment, world_config, learner_config: LearnerCon
                 checkpoint_every: int = 100) -> LearningRunSummary:
     """Run (or with ``resume`` continue) one learner of ``experiment`` into ``out`` (module
     docstring).  Refused before anything is written, with
-    :class:`RunDirectoryInUse`, :class:`ConfigError` or
-    :class:`CheckpointError`: a directory holding another experiment, a
+    :class:`~drake_curio.runner.files.RunDirectoryInUse`,
+    :class:`~drake_curio.runner.config.ConfigError` or
+    :class:`~drake_curio.runner.checkpoint.CheckpointError`: a directory holding another experiment, a
     run without ``resume``, a malformed config.json, a checkpoint that is
     unreadable or of another run, a log that does not replay, a directory
     another process is writing."""
@@ -383,7 +384,7 @@ class Episodic:
 class Stepwise:
     """A stepwise experiment's run (seed 004 Fig. 3.7): at every step the agent
     acts on what it senses and observes what follows (one log line per step,
-    :meth:`Experiment.step_record`: by default s, m, the prediction, the
+    :meth:`~drake_curio.experiments.base.Experiment.step_record`: by default s, m, the prediction, the
     observation).  The world's ``state`` (JSON
     values: its physical state and its noise) and the agent's go into the
     checkpoint."""

@@ -31,7 +31,7 @@ The learner is abstract state, so Drake copies it (``copy.deepcopy``, twice:
 into the update's scratch state and back) at every event.  The episodic
 memory's rows and the region trees' goals are append-only and shared between
 copies (:class:`~drake_curio.learning.memory.Rows`,
-:meth:`~drake_curio.learning.interest.Region.__deepcopy__`), so a copy costs
+``Region.__deepcopy__``), so a copy costs
 O(regions) rather than O(executions) (benchmarks/learner.py), and a cloned
 Context is still an independent learner.
 """

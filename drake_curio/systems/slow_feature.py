@@ -18,9 +18,9 @@ Ports
                                learner")
 
 Every ``period`` seconds a periodic unrestricted update reads the inputs;
-with the gate open it trains IncSFA on x(t) (:meth:`IncSFA.partial_fit`,
+with the gate open it trains IncSFA on x(t) (:meth:`~drake_curio.learning.sfa.IncSFA.partial_fit`,
 the derivative taken from the previous update's sample) and then activates
-the ROC node of the abstracted state with y(t) (:meth:`RocEstimator.update`);
+the ROC node of the abstracted state with y(t) (:meth:`~drake_curio.learning.roc.RocEstimator.update`);
 closed, it only estimates: xi_j of the node for y(t), nothing learnt.  The
 module (IncSFA + ROC) lives in abstract state, which Drake copies before
 every unrestricted update: its cost is that of copying IncSFA's K x I

@@ -1,7 +1,9 @@
 """The fishing-rod experiment of seed 003 on the Experiment interface: the
 arm casts with via-point actions a in A = [0, 1]^25 (Sec. IV-A) and learns
-where the hook lands, y in Y = [-1, 1]^2 (:mod:`.world`); five learners
-(:mod:`.learner`), five demonstrators (:mod:`.datasets`, chosen by the world
+where the hook lands, y in Y = [-1, 1]^2
+(:mod:`~drake_curio.experiments.fishing_rod.world`); five learners
+(:mod:`~drake_curio.experiments.fishing_rod.learner`), five demonstrators
+(:mod:`~drake_curio.experiments.fishing_rod.datasets`, chosen by the world
 option ``demonstrator``).
 
 Evaluation (Sec. IV-C.1), every ``eval_every`` actions: the goals, one per

@@ -4,7 +4,7 @@ the outcome is where the hook first reaches the water.
 The Diagram (:func:`build_fishing_rod`): the ``fishing-rod`` station (the
 arm's six joints on the plant's PD actuators, the line's 16 passive
 universal-joint axes) driven by a :class:`~drake_curio.systems.trajectory_source.TrajectorySource`
-whose movement is the via-point primitive (:class:`ViaPointMovement`, eq. 2).
+whose movement is the via-point primitive (:class:`~drake_curio.systems.trajectory_source.ViaPointMovement`, eq. 2).
 
 A cast (:meth:`FishingRodWorld.execute`): from c_org (the scene's home, the
 line hanging at rest from the rod's tip) the movement of theta starts at
@@ -58,6 +58,7 @@ TAU_RANGE = (0.4, 1.2)
 """tau, seconds."""
 VIA_POINTS = ViaPointSpace(lower=tuple(lo for lo, _ in JOINT_RANGES), upper=tuple(hi for _, hi in JOINT_RANGES),
                            tau_min=TAU_RANGE[0], tau_max=TAU_RANGE[1])
+"""The via-point primitive's ranges: the joints' and tau's (seed 003 Sec. IV-A)."""
 POLICY = Box((0.0,) * VIA_POINTS.dim, (1.0,) * VIA_POINTS.dim,
              tuple(f"u{i + 1}_joint{j + 1}" for j in range(6) for i in range(4)) + ("tau",))
 """A = [0, 1]^25 (seed 003 Sec. IV-A); :data:`VIA_POINTS` maps it to joint positions and tau."""
@@ -70,7 +71,7 @@ class FishingRodConfig:
     outcomes' spread changes, benchmarks/fishing_rod.py); ``fall_time``: how
     long after the movement the hook may take to reach the water (s);
     ``demonstrator`` (1-5, seed 003 Sec. IV-C.2): whose demonstrations the
-    social learners see (:mod:`.datasets`)."""
+    social learners see (:mod:`~drake_curio.experiments.fishing_rod.datasets`)."""
 
     mode: str = "dynamic"
     seed: int = 0

@@ -40,6 +40,7 @@ from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
 
 STEPS_FILE = "steps.jsonl"
 REPLAY_STEPS = 300
+"""The steps ``--html`` replays."""
 DELTA = MisfaConfig().delta
 """The threshold drawn in Fig. 8c: Curious Dr. MISFA's delta, against the error per ROC node."""
 

@@ -30,6 +30,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 ACTIONS = ("North", "East", "South", "West", "Hand-close", "Hand-open")
+"""The six actions of seed 002 Sec. 7: moves on the roadmap's grid and the hand's."""
 STEPS = {"North": (0, 1), "East": (-1, 0), "South": (0, -1), "West": (1, 0)}
 
 

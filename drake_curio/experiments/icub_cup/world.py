@@ -1,11 +1,11 @@
 """The iCub-cup world of seed 002 as a Diagram, and its step.
 
 The ``icub-cup`` station (models/scenes/icub-cup.yaml) with the 20 roadmap
-joints controlled and the legs welded at home; a :class:`RoadmapController`
+joints controlled and the legs welded at home; a :class:`~drake_curio.experiments.icub_cup.systems.RoadmapController`
 driving it along the roadmap (:mod:`.roadmap`); the light cup (30 g), which
-topples when the hand hits it (real contact); an :class:`Experimenter`; the
+topples when the hand hits it (real contact); an :class:`~drake_curio.experiments.icub_cup.systems.Experimenter`; the
 two eye cameras rendering colour images at ``block`` times the observation's
-size, turned into one grayscale vector by an :class:`EyeObservation`.
+size, turned into one grayscale vector by an :class:`~drake_curio.experiments.icub_cup.systems.EyeObservation`.
 
 The grasp: icub-models has no fingers, so a grasp is a Drake weld
 constraint between the hand and the cup (MultibodyPlant.AddWeldConstraint,

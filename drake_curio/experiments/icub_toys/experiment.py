@@ -10,7 +10,7 @@ after each episode as Sec. V-C does.
 
 A trial is :meth:`~.world.IcubToysWorld.perform`; its outcome is the
 :class:`~.world.Trial` (the settled view and what happened), which the
-learner's recogniser judges and learns (:mod:`.learner`).  Its log line's
+learner's recogniser judges and learns (:mod:`~drake_curio.experiments.icub_toys.learner`).  Its log line's
 ``outcome``: the toy, the strategy's effect (``moved``, ``held``,
 ``switched``, ``lost``), the toy's settled pose, and the recognition of the
 view before it was learnt (``b_m1``, ``p_m1``, ``b_m2``, ``p_m2``).

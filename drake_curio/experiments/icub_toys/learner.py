@@ -11,7 +11,7 @@ learner as presets of the shared learner (:mod:`drake_curio.learning.sgim`).
   values", not given).  Each trial's policy theta = (x, y, s) is drawn
   uniformly (the state space exploration level "generates different
   samples"; :mod:`.manipulation` says what theta does); ask ignores it (the
-  caregiver chooses the pose, :mod:`.world`).
+  caregiver chooses the pose, :mod:`~drake_curio.experiments.icub_toys.world`).
 * The competence is the recogniser's gamma (Sec. IV-B, c1 = -1) of the view
   after each trial for the object b_g, computed before the view is learnt
   (:class:`RecognitionModel`, the learner's task model of the object space);

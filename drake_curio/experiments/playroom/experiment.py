@@ -14,7 +14,7 @@ choosing at random (``random``), by the highest expected prediction error
 
 A step's log line: s, m, the prediction, the observation, ``error`` (IAC's
 e = ||S(t + 1) - S^(t + 1)||^2, Sec. 2.2.5), ``region`` (the path of the
-region the exemplar went into, :meth:`RegionTree.path`), ``split`` ([axis,
+region the exemplar went into, :meth:`~drake_curio.learning.interest.RegionTree.path`), ``split`` ([axis,
 value] when that region split, else None), ``regions`` (their number after
 the step), the robot's and the toy's positions after it, and with the
 living toy the ``behaviour`` that answered the whistle.
