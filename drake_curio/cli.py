@@ -15,6 +15,7 @@
                                    [world options]
     drake-curio report DIR [DIR ...] [--out DIR]
     drake-curio replay DIR --episodes K..M [--out FILE.html]
+    drake-curio gallery [--out DIR] [--only EXPERIMENT,...]
 
 ``drake-curio run EXPERIMENT --help`` lists that experiment's world options
 (its configuration's scalar parameters).
@@ -191,6 +192,11 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     replay.add_argument("--out", type=_path, default=None, help="the page (default DIR/replay-K-M.html)")
     replay.set_defaults(run=_replay)
 
+    gallery = sub.add_parser("gallery", help="one page over the experiments: scene, replay, headline figure, commands")
+    gallery.add_argument("--out", type=_path, default=Path("out/gallery"))
+    gallery.add_argument("--only", default=None, help="comma-separated experiments (default: every one in the gallery)")
+    gallery.set_defaults(run=_gallery)
+
     report = sub.add_parser("report", help="figures and one HTML page over run directories")
     report.add_argument("dirs", nargs="+", type=_path, help="run directories, or compare directories (their jobs)")
     report.add_argument("--out", type=_path, default=Path("out/report"))
@@ -203,6 +209,14 @@ def _trm_build(args) -> int:
     from drake_curio import experiments
 
     print(experiments.get("icub-cup").build_roadmap(args.out))
+    return 0
+
+
+def _gallery(args) -> int:
+    from drake_curio.runner.gallery import write_gallery
+
+    only = [name.strip() for name in args.only.split(",")] if args.only else None
+    print(write_gallery(args.out, only))
     return 0
 
 

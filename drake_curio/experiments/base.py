@@ -67,6 +67,24 @@ class ReportFigure:
     """The source's figure it corresponds to (e.g. "seed 003 Fig. 7"), or empty."""
 
 
+@dc.dataclass(frozen=True)
+class Showcase:
+    """What the gallery (``drake-curio gallery``) shows of an experiment
+    that reproduces a source."""
+
+    source: str
+    """e.g. "seed 001: SGIM-ACTSCL"."""
+    scene: str
+    """The scene its world is built on (its picture)."""
+    results: str
+    """Its results page, under docs/results (e.g. "poppy-tablet.md")."""
+    figure: str
+    """The headline figure, under docs/results."""
+    caption: str
+    commands: tuple[str, ...]
+    """The commands that reproduce the figure."""
+
+
 class Experiment:
     name: str = ""
     description: str = ""
@@ -145,6 +163,9 @@ class Experiment:
         algorithm (dicts with "config", "episodes", "evaluation", ...:
         :func:`drake_curio.runner.report.load_run`)."""
         return []
+
+    showcase: Showcase | None = None
+    """What the gallery shows (None: the experiment is not in it)."""
 
     source_figures: dict[str, str] = {}
     """The source's figures the report's own figures correspond to, by kind:

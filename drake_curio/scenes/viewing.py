@@ -9,10 +9,13 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
+from pydrake.common.schema import Transform
+from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Rgba, Role
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
+from pydrake.systems.sensors import CameraConfig
 
 from drake_curio.atomic import write_atomic
 from drake_curio.scenes.station import Station, build_station
@@ -131,6 +134,29 @@ def _imwrite(path: Path, image: np.ndarray) -> None:
     if not ok:
         raise OSError(f"could not encode image {path}")
     write_atomic(Path(path), encoded.tobytes())
+
+
+def view_camera(scenario, width: int = 960, height: int = 640) -> CameraConfig:
+    """A camera standing at the scene's ``view`` and looking at its target
+    (the replays' framing), upright: its image y axis points down the world's z."""
+    position, target = np.asarray(scenario.view.position, float), np.asarray(scenario.view.target, float)
+    forward = (target - position) / np.linalg.norm(target - position)  # the camera's +z
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right = right / np.linalg.norm(right) if np.linalg.norm(right) > 1e-9 else np.array([1.0, 0.0, 0.0])
+    down = np.cross(forward, right)
+    pose = RigidTransform(RotationMatrix(np.column_stack([right, down, forward])), position)
+    return CameraConfig(name="view", width=width, height=height, focal=CameraConfig.FovDegrees(y=50.0),
+                        X_PB=Transform(pose), renderer_name="vtk", background=Rgba(0.86, 0.88, 0.91, 1.0))
+
+
+def picture(scene: str, width: int = 960, height: int = 640) -> np.ndarray:
+    """The scene at home, rendered from its view: (H, W, 3) uint8 RGB."""
+    from drake_curio.scenes.scenario import load_scenario
+
+    scenario = load_scenario(scene)
+    scenario = dc.replace(scenario, cameras=[*scenario.cameras, view_camera(scenario, width, height)])
+    held = hold_home(build_station(scenario))
+    return held.images(held.diagram.CreateDefaultContext(), "view")[0]
 
 
 def frame_view(meshcat: Meshcat, station: Station) -> None:

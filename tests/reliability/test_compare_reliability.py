@@ -97,8 +97,10 @@ def test_a_failing_job_is_reported_with_its_log_and_the_others_finish_into_the_r
     printed = capsys.readouterr().out
     assert "saggriac-s0 FAILED (exit 2)" in printed and str(out / "logs" / "saggriac-s0.txt") in printed
     assert "1 of 2 jobs finished" in printed and "failed: saggriac-s0" in printed
-    page = (out / "report" / "report.html").read_text()
-    assert "random-goal" in page and "1 runs" in page
+    from tests.pages import read_page
+
+    page = read_page(out / "report" / "report.html")
+    assert "random-goal: 1 run, seed 0" in page.text and [link.name for link in page.links] == ["random-goal-s0"]
 
 
 def test_a_job_that_crashes_fails_alone(tmp_path):

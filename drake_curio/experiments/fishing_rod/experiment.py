@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments.base import Experiment, ReportFigure
+from drake_curio.experiments.base import Experiment, ReportFigure, Showcase
 from drake_curio.experiments.fishing_rod import datasets
 from drake_curio.experiments.fishing_rod.learner import PRESETS, SCHEDULE, SOCIAL, FishingLearnerConfig
 from drake_curio.experiments.fishing_rod.world import HOOK, MODES, POLICY, SCENE, Cast, FishingRodConfig
@@ -45,7 +45,7 @@ def explored(records) -> np.ndarray:
     learns from; it watches it again until the next, every SCHEDULE
     actions)."""
     hooks = [r["outcome"]["hook"] for r in records if r["outcome"]["hook"] is not None
-             and (r["strategy"] != "observation" or (r["execution"] == 0 and r["episode"] % SCHEDULE == 0))]
+             and (r.get("strategy") != "observation" or (r["execution"] == 0 and r["episode"] % SCHEDULE == 0))]
     return np.array(hooks, dtype=float).reshape(-1, 2)
 
 
@@ -60,6 +60,16 @@ class FishingRodExperiment(Experiment):
     name = "fishing-rod"
     description = "a 6-DOF arm learns to cast a fishing line, with five demonstrators (seed 003: SGIM-D)"
     source_figures = {"error_distance": "seed 003 Figs. 6 and 8"}
+    showcase = Showcase(
+        "seed 003: SGIM-D", "fishing-rod", "fishing-rod.md", "figures/fishing-rod/fig6_sgim_d_per_demonstrator.png",
+        "The distance to the 304 evaluation goals over 3000 actions: SGIM-D with each of the five demonstrators "
+        "beside Random and SAGG-RIAC, 5 seeds each (seed 003 Figs. 6 and 8).",
+        ("drake-curio compare fishing-rod --algorithms random,saggriac --seeds 5 --actions 5000 --eval-every 1000 "
+         "--jobs 2 --out runs/fishing-rod/solo",
+         "for d in 1 2 3 4 5; do drake-curio compare fishing-rod --algorithms sgim-d,observation --demonstrator $d "
+         "--seeds 5 --actions 3000 --eval-every 1000 --jobs 2 --out runs/fishing-rod/e$d; done",
+         "cd runs/fishing-rod && python -m drake_curio.experiments.fishing_rod.analysis solo e1 e2 e3 e4 e5 --at 3000 "
+         "--figures ../../report/fishing-rod"))
     config_type = FishingRodConfig
     learner_config_type = FishingLearnerConfig
     modes = MODES

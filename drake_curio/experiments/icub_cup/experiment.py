@@ -26,7 +26,7 @@ import dataclasses as dc
 
 import numpy as np
 
-from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.base import Experiment, Showcase
 from drake_curio.experiments.icub_cup.world import IcubCupConfig
 
 PRESETS = ("ccsa", "no-curiosity")
@@ -63,6 +63,13 @@ class CcsaLearnerConfig:
 class IcubCup(Experiment):
     name = "icub-cup"
     description = "iCub, table and a light cup the hand topples; slow features from the eye cameras (seed 002)"
+    showcase = Showcase(
+        "seed 002: CCSA (Curious Dr. MISFA)", "icub-cup", "icub-cup.md", "figures/icub-cup/first_external_reward.png",
+        "Steps to the first external reward (the cup placed) in each of three 5000-step runs of CCSA and of the "
+        "same agent without curiosity; hollow: none within the run.",
+        ("for s in 0 1 2; do for a in ccsa no-curiosity; do drake-curio run icub-cup --algorithm $a --steps 5000 "
+         "--seed $s --out runs/icub-cup/icub-cup-$a-s$s; done; done",
+         "drake-curio report runs/icub-cup/icub-cup-*-s* --out report/icub-cup"))
     style = "stepwise"
     config_type = IcubCupConfig
     learner_config_type = CcsaLearnerConfig

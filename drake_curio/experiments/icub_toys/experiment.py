@@ -23,7 +23,7 @@ recogniser classifies the 64 x 5 views of the database (:mod:`.evaluation`;
 
 from __future__ import annotations
 
-from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.base import Experiment, Showcase
 from drake_curio.experiments.icub_toys.learner import IcubToysLearnerConfig, RecognitionModel
 from drake_curio.experiments.icub_toys.views import AREA, TOYS
 from drake_curio.experiments.icub_toys.world import IcubToysConfig
@@ -35,6 +35,14 @@ class IcubToys(Experiment):
     name = "icub-toys"
     description = "seed 000: SGIM-ACTS learns to recognise five toys by pushing, dropping and asking (iCub, RGB-D)"
     source_figures = {"strategy_over_time": "seed 000 Fig. 7 (bottom: what is manipulated)"}
+    showcase = Showcase(
+        "seed 000: SGIM-ACTS", "icub-toys", "icub-toys.md", "figures/icub_toys_recognised.png",
+        "Views of the 320-view evaluation database recognised over 150 trials, SGIM-ACTS against random choices, "
+        "with the unbiased and the biased caregiver (seed 000 Fig. 6).",
+        ("for s in 0 1 2 3 4; do for a in sgim-acts random; do for t in unbiased biased; do "
+         "drake-curio run icub-toys --algorithm $a --teacher $t --episodes 150 --eval-every 2 --seed $s "
+         "--out runs/icub-toys/$a-$t-s$s; done; done; done",
+         "drake-curio report runs/icub-toys/*-s* --out report/icub-toys"))
     config_type = IcubToysConfig
     learner_config_type = IcubToysLearnerConfig
     modes = ("dynamic",)

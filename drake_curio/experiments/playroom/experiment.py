@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from drake_curio.experiments.base import Experiment
+from drake_curio.experiments.base import Experiment, Showcase
 from drake_curio.experiments.playroom.world import MODES, PlayroomConfig
 from drake_curio.learning.iac import ALGORITHMS, IacConfig
 
@@ -37,8 +37,8 @@ class Playroom(Experiment):
     presets = ALGORITHMS
     policies = ()
 
-    def __init__(self, name: str, living: bool, description: str):
-        self.name, self.living, self.description = name, living, description
+    def __init__(self, name: str, living: bool, description: str, showcase: Showcase | None = None):
+        self.name, self.living, self.description, self.showcase = name, living, description, showcase
 
     def make_world(self, config):
         from drake_curio.experiments.playroom.world import make_environment
@@ -119,4 +119,10 @@ def test_errors(agent, config, living: bool) -> dict[str, float]:
 STATIC = Playroom("playroom-static", False,
                   "a mobile robot in a walled room senses x, y and the distance to a toy (seed 004, IAC)")
 TOY = Playroom("playroom-toy", True,
-               "the robot whistles; a living toy moves randomly, stays or jumps to it (seed 004, IAC)")
+               "the robot whistles; a living toy moves randomly, stays or jumps to it (seed 004, IAC)",
+               Showcase("seed 004: IAC", "playroom-toy", "playroom.md", "figures/playroom/toy_band_shares.png",
+                        "The share of steps per band of the whistle (random, still, jumping toy) over 5000 steps, "
+                        "10 runs per algorithm: every run faint, the mean thick.",
+                        ("drake-curio compare playroom-toy --mode kinematic --algorithms all --seeds 10 --episodes 5000 "
+                         "--eval-every 500 --jobs 2 --out runs/playroom-toy",
+                         "drake-curio report runs/playroom-toy --out report/playroom-toy")))

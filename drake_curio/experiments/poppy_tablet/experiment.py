@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments.base import Experiment, ReportFigure
+from drake_curio.experiments.base import Experiment, ReportFigure, Showcase
 from drake_curio.experiments.poppy_tablet import datasets
 from drake_curio.experiments.poppy_tablet.tablet import TASK_SPACES, ActiveArea, Outcome, task_values
 from drake_curio.experiments.poppy_tablet.world import MODES, PoppyTabletConfig
@@ -30,6 +30,13 @@ class PoppyTabletExperiment(Experiment):
     config_type = PoppyTabletConfig
     modes = MODES
     presets = ("random", "saggriac", "imitation", "sgim-actscl")
+    showcase = Showcase(
+        "seed 001: SGIM-ACTSCL", "poppy-tablet", "poppy-tablet.md", "figures/poppy-tablet-dynamic-error_overall.png",
+        "The mean distance to the evaluation sets of the three task spaces over 3000 executions, Random, "
+        "SAGG-RIAC, Imitation and SGIM-ACTSCL, 5 seeds each, dynamic mode (seed 001 Fig. 5).",
+        ("drake-curio compare poppy-tablet --mode dynamic --algorithms all --seeds 5 --episodes 3000 --jobs 2 "
+         "--out runs/poppy-tablet",
+         "drake-curio report runs/poppy-tablet --out report/poppy-tablet"))
     source_figures = {"error_overall": "seed 001 Fig. 5", "strategy_over_time": "seed 001 Fig. 7",
                       "task_space_over_time": "seed 001 Fig. 8", "strategy_x_task_space": "seed 001 Fig. 9"}
 
