@@ -264,10 +264,11 @@ def _compare(args) -> int:
     with compare.comparing(out):
         plan = compare.write_jobs(out, jobs)
         print(f"{len(jobs)} jobs in {plan}")
-        return 0 if args.plan else _run_grid(args, jobs, out, stepwise=experiment.style == "stepwise")
+        return 0 if args.plan else _run_grid(args, jobs, out, stepwise=experiment.style == "stepwise",
+                                             ranked_by=experiment.ranked_by)
 
 
-def _run_grid(args, jobs, out: Path, stepwise: bool = False) -> int:
+def _run_grid(args, jobs, out: Path, stepwise: bool = False, ranked_by=None) -> int:
     """Run a compare's jobs, print each as it ends, then report the finished ones."""
     from drake_curio.runner import compare
 
@@ -290,7 +291,7 @@ def _run_grid(args, jobs, out: Path, stepwise: bool = False) -> int:
 
         runs = [load_run(d) for d in finished]
         page = write_report(runs, out / "report")
-        print(_table(summary_table(runs, stepwise)))
+        print(_table(summary_table(runs, stepwise, ranked_by)))
         print(f"report: {page}" + (f" (over the {len(finished)} finished jobs)" if failed else ""))
     return 0 if not failed else 1
 

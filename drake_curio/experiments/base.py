@@ -164,6 +164,11 @@ class Experiment:
         :func:`drake_curio.runner.report.load_run`)."""
         return []
 
+    ranked_by: tuple[str, str] | None = None
+    """The evaluation column the report's summary tests the algorithms on,
+    and which way is better ("lower" or "higher"); None: the learner's
+    ``overall`` distance (else the first column), lower better."""
+
     showcase: Showcase | None = None
     """What the gallery shows (None: the experiment is not in it)."""
 

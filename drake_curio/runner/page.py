@@ -31,6 +31,7 @@ dl.facts dd { margin: 0; }
 table { border-collapse: collapse; margin: 8px 0 4px; font-size: 14px; }
 th, td { padding: 4px 10px; border-bottom: 1px solid var(--rule); text-align: left; vertical-align: top; }
 th { background: var(--band); font-weight: 600; }
+div.wide { overflow-x: auto; }
 td.number { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 p.note { color: var(--faint); font-size: 13px; margin: 4px 0 0; }
 figure { margin: 18px 0 28px; }
@@ -68,7 +69,8 @@ def table(rows: list[dict], note: str = "") -> str:
         return ""
     head = "".join(f"<th>{esc(k)}</th>" for k in rows[0])
     body = "".join("<tr>" + "".join(_cell(v) for v in row.values()) + "</tr>" for row in rows)
-    return f"<table><tr>{head}</tr>{body}</table>" + (f"<p class='note'>{note}</p>" if note else "")
+    return (f"<div class='wide'><table><tr>{head}</tr>{body}</table></div>"
+            + (f"<p class='note'>{note}</p>" if note else ""))
 
 
 class Html(str):

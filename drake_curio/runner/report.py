@@ -166,15 +166,16 @@ def synergy_figure(runs, algorithm):
     return figure
 
 
-def summary_table(runs, stepwise: bool = False) -> list[dict]:
+def summary_table(runs, stepwise: bool = False, ranked_by: tuple[str, str] | None = None) -> list[dict]:
     """Per algorithm: the final evaluation columns and the share of
     executions reaching a task space, mean ± standard deviation over runs
     (ddof 1; a single run's value alone), and where two algorithms or more
-    have two runs or more, Welch's t-test p-value of the final overall
-    distance (the first column where there is no overall one) against the
-    lowest of them ("n < 2" for an algorithm of one run).  For stepwise runs
-    (counts, not distances): each column's mean ± standard deviation and
-    every run's value, seed by seed."""
+    have two runs or more, Welch's t-test p-value of the final value of the
+    ranking column (``ranked_by``: the column and "lower" or "higher"
+    better; by default the overall distance, else the first column, lower
+    better) against the best of them ("n < 2" for an algorithm of one run).
+    For stepwise runs (counts, not distances): each column's mean ±
+    standard deviation and every run's value, seed by seed."""
     from scipy.stats import ttest_ind
 
     groups = by_algorithm(runs)
@@ -186,9 +187,10 @@ def summary_table(runs, stepwise: bool = False) -> list[dict]:
                  **{k: spread(v, "g") + (f" ({' / '.join(f'{x:g}' for x in v)})" if len(v) > 1 else "")
                     for k, v in finals[algorithm].items()}}
                 for algorithm, group in groups.items()]
-    main = "overall" if "overall" in columns else columns[0]  # the column the learners are ranked by
+    main, better = ranked_by or ("overall" if "overall" in columns else columns[0], "lower")
+    sign = 1.0 if better == "lower" else -1.0
     tested = [a for a in finals if len(finals[a][main]) > 1]
-    reference = min(tested, key=lambda a: finals[a][main].mean()) if len(tested) > 1 else None
+    reference = min(tested, key=lambda a: sign * finals[a][main].mean()) if len(tested) > 1 else None
     rows = []
     for algorithm, group in groups.items():
         final = finals[algorithm]
@@ -197,7 +199,7 @@ def summary_table(runs, stepwise: bool = False) -> list[dict]:
                "reached (%)": spread(reached, ".1f")}
         if reference is not None:
             if algorithm == reference:
-                p = "reference (lowest)"
+                p = f"reference ({'lowest' if better == 'lower' else 'highest'})"
             elif algorithm not in tested:
                 p = "n < 2"
             else:
@@ -291,7 +293,7 @@ def report_figures(runs: list[dict], experiment) -> list[ReportFigure]:
                 sources.get(f"error_{column}", sources.get("error", ""))))
         else:
             panels.append(ReportFigure(
-                f"evaluation_{column}", column.replace("_", " ").capitalize(),
+                f"evaluation_{column}", f"{column} over time",
                 f"The evaluation column {column} every {every} {unit}; {drawn}.",
                 error_figure(runs, column, stepwise, False),
                 sources.get(f"error_{column}", sources.get("error", ""))))
@@ -373,7 +375,8 @@ def write_report(runs: list[dict], out: Path) -> Path:
     body = [f"<h1>{page.esc(experiment.name)}</h1><p class='lead'>{page.esc(experiment.description)}</p>",
             page.facts(_header(experiment, groups, unit)),
             "<h2>Summary</h2>",
-            page.table(summary_table(runs, stepwise), _summary_note(groups, unit))]
+            page.table(summary_table(runs, stepwise, experiment.ranked_by),
+                       _summary_note(groups, unit, experiment.ranked_by, stepwise))]
     chooser = choosing_algorithm(runs, getattr(experiment.learner_config_type, "presets", PRESETS))
     for field in ("strategy", "task_space") if chooser else ():
         rows = share_table(runs, field, chooser)
@@ -424,13 +427,15 @@ def _run_rows(groups: dict[str, list[dict]], target: Path) -> list[dict]:
     return rows
 
 
-def _summary_note(groups: dict[str, list[dict]], unit: str) -> str:
+def _summary_note(groups: dict[str, list[dict]], unit: str, ranked_by, stepwise: bool) -> str:
     """What the summary table's cells are."""
     lengths = ", ".join(dict.fromkeys(str(group[0]["config"]["episodes"]) for group in groups.values()))
     note = f"At the last evaluation ({unit} {lengths})"
     if any(len(group) > 1 for group in groups.values()):
         note += ": mean ± standard deviation over an algorithm's runs (ddof 1), a single run's value alone"
     tested = sum(len(group) > 1 for group in groups.values())
-    if tested > 1 and unit != "steps":  # a stepwise summary gives every run's value, no test
-        note += "; Welch's t-test of the final distance against the lowest algorithm of two runs or more"
+    if tested > 1 and not stepwise:  # a stepwise summary gives every run's value, no test
+        column, better = ranked_by or ("the overall distance", "lower")
+        best = "lowest" if better == "lower" else "highest"
+        note += f"; Welch's t-test of the final {column} against the {best} algorithm of two runs or more"
     return note + "."

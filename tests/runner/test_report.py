@@ -68,6 +68,9 @@ def test_the_reference_of_the_test_is_the_lowest_algorithm_of_two_runs_or_more()
     table = {row["algorithm"]: row["overall: Welch p vs saggriac"] for row in summary_table(runs)}
     assert table["random"] == "n < 2" and table["saggriac"] == "reference (lowest)"
     assert float(table["imitation"]) < 0.05
+    by_highest = {row["algorithm"]: row["overall: Welch p vs imitation"]
+                  for row in summary_table(runs, ranked_by=("overall", "higher"))}  # a count: more is better
+    assert by_highest["imitation"] == "reference (highest)" and float(by_highest["saggriac"]) < 0.05
 
 
 def test_a_stepwise_summary_gives_every_runs_value_beside_mean_and_spread():

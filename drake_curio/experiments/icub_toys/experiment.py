@@ -35,6 +35,7 @@ class IcubToys(Experiment):
     name = "icub-toys"
     description = "seed 000: SGIM-ACTS learns to recognise five toys by pushing, dropping and asking (iCub, RGB-D)"
     source_figures = {"strategy_over_time": "seed 000 Fig. 7 (bottom: what is manipulated)"}
+    ranked_by = ("correct", "higher")
     showcase = Showcase(
         "seed 000: SGIM-ACTS", "icub-toys", "icub-toys.md", "figures/icub_toys_recognised.png",
         "Views of the 320-view evaluation database recognised over 150 trials, SGIM-ACTS against random choices, "
