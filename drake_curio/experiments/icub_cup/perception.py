@@ -97,7 +97,7 @@ def _run(config: IcubCupConfig, steps: int, out: Path, html: bool) -> Perception
                                                   "world": dc.asdict(config), "steps": steps}, indent=1) + "\n")
     rng = np.random.default_rng((config.seed, 7))
     diagram, context = world.diagram, world.simulator.get_mutable_context()
-    records, images, positions = [], [], []
+    records, images, positions, labels = [], [], [], []
     began = time.perf_counter()
     with EpisodeLog(out / STEPS_FILE) as log:
         for k in range(steps + 1):  # step 0 moves from home to the start node
@@ -116,6 +116,9 @@ def _run(config: IcubCupConfig, steps: int, out: Path, html: bool) -> Perception
             log.append(record)
             records.append(record)
             if k <= REPLAY_STEPS:
+                labels.append((positions[-1][0] if positions else 0.0,
+                               f"step {k} of the random walk: {ACTIONS[action]} to node {tuple(record['node'])}, "
+                               f"cup tilt {record['tilt']:.2f} rad" + (", grasped" if record["grasped"] else "")))
                 images.append(perception.module(perception.GetMyContextFromRoot(context)).last_observation)
                 positions.append((context.get_time(), world.plant.GetPositions(world.plant_context()).copy()))
     seconds = time.perf_counter() - began
@@ -123,7 +126,7 @@ def _run(config: IcubCupConfig, steps: int, out: Path, html: bool) -> Perception
     summary = _summarise(records, world, seconds)
     files = _figures(records, images, module, config, spec, out)
     if html:
-        files.append(_replay(config, positions, out / "replay.html"))
+        files.append(_replay(config, positions, labels, out / "replay.html"))
     summary.files = [out / STEPS_FILE, out / "summary.json", *files]
     write_atomic(out / "summary.json", json.dumps({k: v for k, v in dc.asdict(summary).items() if k != "files"},
                                                   indent=1) + "\n")
@@ -200,12 +203,13 @@ def _figures(records, images, module, config, spec, out: Path) -> list[Path]:
     return files
 
 
-def _replay(config: IcubCupConfig, positions, html: Path) -> Path:
+def _replay(config: IcubCupConfig, positions, labels, html: Path) -> Path:
+    """The walk's first steps on one page, each step's action shown as it plays."""
     from drake_curio.experiments.icub_cup.world import _scenario
     from drake_curio.scenes.station import build_station
     from drake_curio.scenes.viewing import write_pose_replay
 
     scenario = dc.replace(_scenario(config), cameras=[])
     station = build_station(scenario, weld_uncontrolled=True)
-    write_pose_replay(station, positions, html)
+    write_pose_replay(station, positions, html, labels=labels)
     return html

@@ -10,11 +10,17 @@ from drake_curio.experiments.icub_cup.perception import STEPS_FILE
 
 def test_a_short_random_walk_writes_its_steps_summary_and_figures(tmp_path, capsys):
     out = tmp_path / "walk"
-    code = main(["run", "icub-cup", "--policy", "random-walk", "--steps", "8", "--block", "1", "--out", str(out)])
+    code = main(["run", "icub-cup", "--policy", "random-walk", "--steps", "8", "--block", "1", "--out", str(out),
+                 "--html"])
     assert code == 0
     lines = (out / STEPS_FILE).read_text().splitlines()
     records = [json.loads(line) for line in lines]
     assert [r["step"] for r in records] == list(range(1, 9))
+    import re
+
+    shown = json.loads(re.search(r"const events=(\[.*?\]);", (out / "replay.html").read_text()).group(1))
+    assert [text.split(":")[0] for _, text in shown] == [f"step {k} of the random walk" for k in range(1, 9)]
+    assert all(r["action"] in text for (_, text), r in zip(shown, records))
     assert {"action", "node", "tilt", "y", "xi", "abstraction"} <= set(records[0])
     summary = json.loads((out / "summary.json").read_text())
     assert summary["steps"] == 8 and summary["topples"] >= 0
