@@ -4,7 +4,8 @@ executed cell by cell and written as Markdown pages with their outputs.
 Each tutorial runs in a process of its own (``python tutorials.py run
 TUTORIAL OUT``), its code cells one after the other in one namespace, with
 ``DRAKE_CURIO_OUT`` set to a folder of its own: what a cell prints is shown
-under it, and the PNG pictures a cell writes there are shown after it.  A
+under it, the PNG pictures a cell writes there are shown after it, and the
+pages it writes (Meshcat replays, reports) are linked.  A
 page is made again only when its tutorial is newer than it.  A tutorial
 that fails fails the build."""
 
@@ -66,9 +67,12 @@ def run(tutorial: Path, out: Path) -> None:
             except Exception:
                 traceback.print_exc(file=sys.stderr)
                 sys.exit(1)
-        new = sorted(p for p in pictures.rglob("*.png") if p not in seen and not p.name.endswith("_depth.png"))
-        seen.update(pictures.rglob("*.png"))
-        results.append({"printed": printed.getvalue(), "pictures": [str(p.relative_to(out)) for p in new]})
+        made = [p for p in pictures.rglob("*") if p.suffix in (".png", ".html") and p not in seen]
+        seen.update(made)
+        new = sorted(p for p in made if p.suffix == ".png" and not p.name.endswith("_depth.png"))
+        pages = sorted(p for p in made if p.suffix == ".html")
+        results.append({"printed": printed.getvalue(), "pictures": [str(p.relative_to(out)) for p in new],
+                        "pages": [str(p.relative_to(out)) for p in pages]})
     (out / "cells.json").write_text(json.dumps(results))
 
 
@@ -85,6 +89,8 @@ def page(tutorial: Path, out: Path) -> str:
         if result["printed"].strip():
             parts.append(f"```text\n{result['printed'].rstrip()}\n```")
         parts += [f"![{Path(p).stem}]({tutorial.stem}/{p})" for p in result["pictures"]]
+        if result["pages"]:  # Meshcat replays and reports: downloads of the built site
+            parts.append("Written: " + ", ".join(f"[{Path(p).name}]({tutorial.stem}/{p})" for p in result["pages"]))
     source = os.path.relpath(tutorial, PAGES)
     parts.append(f"*The script: [`tutorials/{tutorial.name}`]({source}); run it with `python tutorials/{tutorial.name}`.*")
     return "\n\n".join(parts) + "\n"
