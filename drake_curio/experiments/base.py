@@ -21,7 +21,8 @@ registered by name (:mod:`drake_curio.experiments`).  It declares
 * :meth:`~Experiment.teacher`, :meth:`~Experiment.evaluation_sets` (points in each task space) and
   :meth:`~Experiment.evaluate` (extra evaluation columns, e.g. exploit-mode error);
 * :meth:`~Experiment.run_figures`, :meth:`~Experiment.report_figures`, and for a replay
-  :meth:`~Experiment.replay_station` and :meth:`~Experiment.replay_frames`.
+  :meth:`~Experiment.replay_station` and :meth:`~Experiment.replay_frames`
+  (:meth:`~Experiment.replay_step` for a stepwise one).
 
 Two interaction styles (``style``) share the runner:
 
@@ -83,6 +84,9 @@ class Showcase:
     caption: str
     commands: tuple[str, ...]
     """The commands that reproduce the figure."""
+    replay: tuple[str, int] | None = None
+    """(algorithm, executions) of the short run the gallery replays; None:
+    the experiment has no replay (the gallery shows its scene at rest)."""
 
 
 class Experiment:
@@ -208,6 +212,13 @@ class Experiment:
         (its outcome, its frames): (time from the execution's start, pose)
         pairs, a pose as :func:`~drake_curio.scenes.viewing.write_pose_replay`
         reads it (joint positions by name, or the plant's position vector)."""
+        raise NotImplementedError(f"{self.name} has no replay")
+
+    def replay_step(self, world, record: dict) -> tuple[dict, list]:
+        """A stepwise experiment's replay: act the command of ``record`` (a
+        log line of :meth:`step_record`) in ``world`` again and return (the
+        fields of its log line this execution gives again, the step's
+        frames: (time from the step's start, pose) pairs)."""
         raise NotImplementedError(f"{self.name} has no replay")
 
     # -- derived -------------------------------------------------------------------

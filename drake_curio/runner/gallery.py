@@ -3,14 +3,15 @@ reproduce the sources (those with a
 :class:`~drake_curio.experiments.base.Showcase`), in the sources' order.
 
 For each: a picture of its scene at home, rendered from the scene's view;
-one Meshcat replay (three random policies of a fresh random run, executed
-and checked against its log, for an experiment with a replay of its
-executions; otherwise the scene held at home for a second); its headline
+one Meshcat replay (the first executions of a short run of the source's
+learner, executed again from its log and checked against it:
+``drake-curio replay``; for an experiment without a replay, the scene held
+at home for a second); its headline
 figure from docs/results with its caption; and the commands that reproduce
 that figure.
 
 DIR/index.html          the page (self-contained but for the replays and results pages it links)
-DIR/<experiment>/       the scene's picture, the replay, the random run behind it
+DIR/<experiment>/       the scene's picture, the short run and its replay
 """
 
 from __future__ import annotations
@@ -25,7 +26,6 @@ from drake_curio.runner.files import RunFileError
 
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
 """docs/results of the source tree this package runs from (absent from an installed wheel)."""
-REPLAY_POLICIES = 3
 
 
 @dc.dataclass
@@ -52,21 +52,27 @@ def build_entry(experiment, out: Path) -> Entry:
     """The scene's picture and one replay of ``experiment`` in ``out``."""
     import cv2
 
-    from drake_curio.runner.random_run import run_random
+    from drake_curio.runner.config import from_mapping
+    from drake_curio.runner.learning_run import run_learner
+    from drake_curio.runner.replay import replay_run
     from drake_curio.scenes.viewing import hold_home, picture, record
 
     out.mkdir(parents=True, exist_ok=True)
-    config, scene = experiment.config_type(), experiment.showcase.scene
-    _, encoded = cv2.imencode(".png", cv2.cvtColor(picture(scene), cv2.COLOR_RGB2BGR))
+    show = experiment.showcase
+    _, encoded = cv2.imencode(".png", cv2.cvtColor(picture(show.scene), cv2.COLOR_RGB2BGR))
     write_atomic(out / "scene.png", encoded.tobytes())
-    if experiment.replay_station(config) is not None:
-        run = out / "random-run"
+    if show.replay is not None:
+        algorithm, executions = show.replay
+        run = out / f"{algorithm}-run"
         shutil.rmtree(run, ignore_errors=True)  # the gallery's own run of an earlier build: made again
-        run_random(experiment, config, REPLAY_POLICIES, run, html=True)
-        return Entry(experiment.name, out / "scene.png", run / "replay.html",
-                     f"{REPLAY_POLICIES} random policies, executed again from the run's log and labelled")
+        learner = from_mapping(experiment.learner_config_type, {"algorithm": algorithm}, "learner")
+        run_learner(experiment, experiment.config_type(), learner, executions, run, eval_every=executions)
+        unit = "steps" if experiment.style == "stepwise" else "executions"
+        return Entry(experiment.name, out / "scene.png", replay_run(run, f"0..{executions - 1}"),
+                     f"the first {executions} {unit} of a {algorithm} run, executed again from its log, each "
+                     f"labelled with the learner's decision")
     replay = out / "scene.html"
-    record(hold_home(scene, _meshcat()), 1.0, replay)
+    record(hold_home(show.scene, _meshcat()), 1.0, replay)
     return Entry(experiment.name, out / "scene.png", replay, "the scene held at home for a second "
                  "(this experiment has no replay of its executions)")
 

@@ -5,7 +5,8 @@ DIR/config.json     the run's parameters (experiment, episodes, eval_every,
                     world, learner) and its provenance (package version, git
                     commit)
 DIR/episodes.jsonl  one line per execution, appended and flushed as it ends:
-                    goal episode, strategy, task space, goal, theta, outcome,
+                    goal episode, strategy, task space, goal, theta (exact,
+                    so the execution can be replayed), outcome,
                     whether any task space was reached, competence, wall
                     seconds
 DIR/evaluation.csv  every ``eval_every`` executions the frozen learner's mean
@@ -360,7 +361,7 @@ class Episodic:
             "task_space": decision.space,
             "goal": _json_value(decision.goal, 6),
             "demonstration": decision.demonstration,
-            "theta": np.round(decision.theta, 9).tolist(),
+            "theta": np.asarray(decision.theta, dtype=float).tolist(),  # exact: a cast changes at 1e-10 (replay.py)
             "outcome": self.experiment.outcome_json(outcome),
             "reached": any(v is not None for v in values.values()),
             "competence": None if value is None else round(value, 6),

@@ -56,7 +56,7 @@ def _run_random(experiment: Experiment, config, episodes: int, out: Path, html: 
             values = experiment.task_values(outcome)
             record = {
                 "episode": episode,
-                "theta": np.round(theta, 9).tolist(),
+                "theta": theta.tolist(),  # exact, as a learning run's (replay.py)
                 "outcome": experiment.outcome_json(outcome),
                 "reached": any(v is not None for v in values.values()),
                 "wall_seconds": round(time.perf_counter() - began, 6),
@@ -68,6 +68,5 @@ def _run_random(experiment: Experiment, config, episodes: int, out: Path, html: 
     files = [log_path, *experiment.run_figures(records, config, out, "random policies")]
     if html and experiment.replay_station(config) is not None:  # the first episodes, executed again and checked
         last = min(REPLAY_EPISODES, episodes) - 1
-        files.append(replay_page(experiment, experiment.make_world(config), records, 0, last, episodes,
-                                 out / "replay.html", log_path))
+        files.append(replay_page(experiment, config, records, 0, last, episodes, out / "replay.html", log_path))
     return RandomRunSummary(episodes, reached, seconds, files)

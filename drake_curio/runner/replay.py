@@ -4,8 +4,10 @@ and the replay of a random run's first episodes.
 A replay executes the logged decisions again in a new world of the run's
 configuration, from the run's first execution (the world's noise generator
 is seeded by the configuration and advances with every execution, so the
-K-th execution is only the logged one after the K before it), checks every
-outcome against its log line, and writes one self-contained page
+K-th execution is only the logged one after the K before it; a stepwise
+world's state goes on from step to step), checks every outcome (a step's
+fields, :meth:`~drake_curio.experiments.base.Experiment.replay_step`)
+against its log line, and writes one self-contained page
 (:func:`~drake_curio.scenes.viewing.write_pose_replay`) of the chosen
 executions one after the other: framed by the scene's view, each labelled
 with its number and the learner's decision.  Nothing is written when an
@@ -68,33 +70,55 @@ def parse_range(text: str) -> tuple[int, int]:
     return first, last
 
 
-def replay_page(experiment, world, records: list[dict], first: int, last: int, total: int, path: Path,
+def replay_page(experiment, config, records: list[dict], first: int, last: int, total: int, path: Path,
                 log_path: Path) -> Path:
-    """Execute ``records[:last + 1]`` again in ``world`` (new, of the run's
-    configuration), each checked against its line, and write the page of
-    executions ``first`` to ``last`` at ``path``."""
+    """Execute ``records[:last + 1]`` again in a new world of the run's
+    configuration ``config``, each checked against its line, and write the
+    page of executions ``first`` to ``last`` at ``path``."""
     from drake_curio.scenes.viewing import write_pose_replay
 
-    for record in records[:first]:
-        _check(experiment, experiment.execute(world, decision_of(record)), record, log_path)
+    stepwise = experiment.style == "stepwise"
+    world = experiment.make_world(config)
     frames, labels, clock = [], [], 0.0
-    for record in records[first:last + 1]:
-        outcome, moved = experiment.replay_frames(world, decision_of(record))
-        _check(experiment, outcome, record, log_path)
-        labels.append((clock, label_of(record, total)))
-        frames += [(clock + t, pose) for t, pose in moved]
-        clock += (moved[-1][0] if moved else 0.0) + GAP
-    write_pose_replay(experiment.replay_station(world.config), frames, path, labels=labels)
+    for k, record in enumerate(records[:last + 1]):
+        if stepwise:  # a step acts on the world as it is: every step is shown to the world, and checked
+            again, moved = experiment.replay_step(world, record)
+            _check(again, {key: record.get(key) for key in again}, record, log_path)
+            label = step_label(record, again, total)
+        else:
+            decision = decision_of(record)
+            outcome, moved = (experiment.replay_frames(world, decision) if k >= first
+                              else (experiment.execute(world, decision), []))
+            _check({"outcome": experiment.outcome_json(outcome)}, {"outcome": record["outcome"]}, record, log_path)
+            label = label_of(record, total)
+        if k >= first:
+            labels.append((clock, label))
+            frames += [(clock + t, pose) for t, pose in moved]
+            clock += (moved[-1][0] if moved else 0.0) + (0.0 if stepwise else GAP)
+    write_pose_replay(experiment.replay_station(config), frames, path, labels=labels)
     return path
 
 
+def step_label(record: dict, again: dict, total: int) -> str:
+    """What the page shows during a step: its number and what it did."""
+    def shown(value):
+        if isinstance(value, list):
+            return "(" + ", ".join(shown(v) for v in value) + ")"
+        return f"{value:.3g}" if isinstance(value, float) else str(value)
+
+    return " · ".join([f"step {record['episode']} (of 0-{total - 1})",
+                       *(f"{key} {shown(value)}" for key, value in again.items())])
+
+
 TOLERANCE = 1e-5
-"""How far an outcome's number executed again may be from the logged one:
-the log holds policies to 9 decimals and outcomes to about 6, so an
-execution of the logged policy can differ in the outcome's last digit."""
+"""How far an outcome's number executed again may be from the logged one.
+The log holds policies exactly (a fishing cast's landing point can move by
+0.16 m, or the hook miss the water, when theta moves by 1e-10) and outcomes
+to about 6 decimals; a run logged before policies were exact (to 9
+decimals) replays within this where its world is not that sensitive."""
 
 
-def deviation(again, logged, where: str = "outcome") -> tuple[float, str]:
+def deviation(again, logged, where: str = "") -> tuple[float, str]:
     """The largest difference between two JSON values' numbers, with where
     it is; infinity where their shapes, keys, flags or labels differ."""
     if isinstance(logged, bool) or isinstance(again, bool) or logged is None or again is None or isinstance(logged, str):
@@ -104,16 +128,17 @@ def deviation(again, logged, where: str = "outcome") -> tuple[float, str]:
     if isinstance(logged, dict) and isinstance(again, dict):
         if set(logged) != set(again):
             return float("inf"), where
-        return max((deviation(again[k], logged[k], f"{where}.{k}") for k in logged), default=(0.0, where))
+        return max((deviation(again[k], logged[k], f"{where}.{k}" if where else k) for k in logged),
+                   default=(0.0, where))
     if isinstance(logged, list) and isinstance(again, list) and len(logged) == len(again):
         return max((deviation(a, b, f"{where}[{i}]") for i, (a, b) in enumerate(zip(again, logged))),
                    default=(0.0, where))
     return float("inf"), where
 
 
-def _check(experiment, outcome, record: dict, log_path: Path) -> None:
-    again = json.loads(json.dumps(experiment.outcome_json(outcome)))
-    found, where = deviation(again, record["outcome"])
+def _check(again: dict, logged: dict, record: dict, log_path: Path) -> None:
+    """Refuse an execution whose fields differ from its log line's."""
+    found, where = deviation(json.loads(json.dumps(again)), logged)
     if found > TOLERANCE:
         raise RunFileError(f"{log_path} line {record['episode'] + 1}: executed again, its {where} differs from the "
                            f"logged one (by {found:.3g}); this code does not replay the run")
@@ -137,7 +162,7 @@ def replay_run(directory: Path, episodes: str, out: Path | None = None) -> Path:
     config = read_json(config_path, "run configuration")
     experiment = experiments.get(config.get("experiment", ""))
     world_config = from_mapping(experiment.config_type, config.get("world", {}), "world")
-    if experiment.style != "episodic" or experiment.replay_station(world_config) is None:
+    if experiment.replay_station(world_config) is None:
         raise ConfigError(f"{experiment.name} has no replay of its executions")
     log_path = directory / EPISODES_FILE
     records = scan_log(log_path).records
@@ -146,5 +171,4 @@ def replay_run(directory: Path, episodes: str, out: Path | None = None) -> Path:
     path = Path(out) if out is not None else directory / f"replay-{first}-{last}.html"
     if path.exists():
         raise RunFileError(f"{path} exists already; remove it or give another --out")
-    world = experiment.make_world(world_config)
-    return replay_page(experiment, world, records, first, last, len(records), path, log_path)
+    return replay_page(experiment, world_config, records, first, last, len(records), path, log_path)

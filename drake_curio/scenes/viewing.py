@@ -187,8 +187,9 @@ def with_labels(page: str, labels) -> str:
 
 def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | None = None, labels=()) -> None:
     """A self-contained Meshcat page (StaticHtml) of ``station`` shown in the
-    poses ``frames``: (time, {joint name: position}) pairs, the other joints
-    at their default positions, or (time, the plant's whole position vector)
+    poses ``frames``: (time, {joint name: position}) pairs (the robot's
+    joints, or ``model::joint``), the other joints at their default
+    positions, or (time, the plant's whole position vector)
     pairs (free bodies too), framed by the scene's view, with ``labels``
     ((start time, text) pairs) shown over it as it plays.  Kinematic
     playback: nothing is simulated."""
@@ -215,8 +216,10 @@ def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | N
             positions[:] = pose
             pose = {}
         for name, value in pose.items():
-            if name not in starts:
-                starts[name] = plant.GetJointByName(name, station.robot).position_start()
+            if name not in starts:  # "model::joint" names another model instance's joint
+                instance, _, joint = name.rpartition("::")
+                model = plant.GetModelInstanceByName(instance) if instance else station.robot
+                starts[name] = plant.GetJointByName(joint, model).position_start()
             positions[starts[name]] = value
         plant.SetPositions(plant_context, positions)
         context.SetTime(moment)

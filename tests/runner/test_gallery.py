@@ -17,11 +17,11 @@ def test_the_gallery_shows_each_experiments_scene_replay_headline_and_commands(t
     assert "drake-curio compare playroom-toy" in page.text
     assert len(page.images) == 4 and len(page.captions) == 2  # two scenes, two headline figures
     assert all(len(image) > 5_000 for image in page.images)  # rendered, not blank
-    replays = {link.name for link in page.links if link.suffix == ".html"}
-    assert replays == {"replay.html", "scene.html"}
-    shown = json.loads(re.search(r"const events=(\[.*?\]);", (out / "poppy-tablet" / "random-run" / "replay.html")
-                                 .read_text()).group(1))
-    assert len(shown) == 3 and all("random policy" in text for _, text in shown)
+    replays = {link.relative_to(out).as_posix() for link in page.links if link.suffix == ".html"}
+    assert replays == {"poppy-tablet/sgim-actscl-run/replay-0-3.html", "playroom-toy/iac-run/replay-0-29.html"}
+    shown = json.loads(re.search(r"const events=(\[.*?\]);", (out / "poppy-tablet" / "sgim-actscl-run" /
+                                                               "replay-0-3.html").read_text()).group(1))
+    assert len(shown) == 4 and all("strategy" in text and "task space omega" in text for _, text in shown)
     assert {link.name for link in page.links if link.suffix == ".md"} == {"poppy-tablet.md", "playroom.md"}
     assert main(["gallery", "--out", str(out), "--only", "poppy-tablet"]) == 0  # built again over the old one
 

@@ -76,7 +76,29 @@ def test_a_replay_is_not_written_over_nor_asked_of_an_experiment_without_one(run
     assert len(labels((tmp_path / "two.html").read_text())) == 1
     assert main(["replay", str(run), "--episodes", "2", "--out", str(tmp_path / "two.html")]) == 2
     assert "exists already" in capsys.readouterr().err
-    stepwise = tmp_path / "room"
-    assert main(["run", "playroom-toy", "--steps", "3", "--mode", "kinematic", "--out", str(stepwise)]) == 0
-    assert main(["replay", str(stepwise), "--episodes", "0..1"]) == 2
-    assert "playroom-toy has no replay of its executions" in capsys.readouterr().err
+    long_arm = tmp_path / "arm"  # the planar-arm scene's arm has three joints
+    assert main(["run", "planar-arm", "--algorithm", "random", "--episodes", "3", "--joints", "7",
+                 "--out", str(long_arm)]) == 0
+    capsys.readouterr()
+    assert main(["replay", str(long_arm), "--episodes", "0..1"]) == 2
+    assert "planar-arm has no replay of its executions" in capsys.readouterr().err
+
+
+def test_a_stepwise_runs_steps_act_again_on_the_world_as_it_went_on(tmp_path, capsys):
+    room = tmp_path / "room"
+    assert main(["run", "playroom-toy", "--steps", "12", "--mode", "kinematic", "--out", str(room)]) == 0
+    assert main(["replay", str(room), "--episodes", "8..11"]) == 0
+    page = (room / "replay-8-11.html").read_text()
+    records = [json.loads(line) for line in (room / "episodes.jsonl").read_text().splitlines()]
+    shown = labels(page)
+    assert [text.split(" ")[1] for _, text in shown] == ["8", "9", "10", "11"]
+    assert [t for t, _ in shown] == [0.0, 1.0, 2.0, 3.0]  # one period a step, no pause between steps
+    assert all(f"behaviour {r['behaviour']}" in text for (_, text), r in zip(shown, records[8:]))
+    lines = (room / "episodes.jsonl").read_text().splitlines()
+    tampered = json.loads(lines[5])
+    tampered["robot"][0] += 0.01  # a step before the page's: the world went elsewhere
+    lines[5] = json.dumps(tampered)
+    (room / "episodes.jsonl").write_text("\n".join(lines) + "\n")
+    assert main(["replay", str(room), "--episodes", "8..11", "--out", str(tmp_path / "again.html")]) == 2
+    assert "line 6: executed again, its robot[0] differs" in capsys.readouterr().err
+    assert not (tmp_path / "again.html").exists()

@@ -69,7 +69,8 @@ class FishingRodExperiment(Experiment):
          "for d in 1 2 3 4 5; do drake-curio compare fishing-rod --algorithms sgim-d,observation --demonstrator $d "
          "--seeds 5 --actions 3000 --eval-every 1000 --jobs 2 --out runs/fishing-rod/e$d; done",
          "cd runs/fishing-rod && python -m drake_curio.experiments.fishing_rod.analysis solo e1 e2 e3 e4 e5 --at 3000 "
-         "--figures ../../report/fishing-rod"))
+         "--figures ../../report/fishing-rod"),
+        replay=("sgim-d", 4))
     config_type = FishingRodConfig
     learner_config_type = FishingLearnerConfig
     modes = MODES

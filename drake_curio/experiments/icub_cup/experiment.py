@@ -69,7 +69,8 @@ class IcubCup(Experiment):
         "same agent without curiosity; hollow: none within the run.",
         ("for s in 0 1 2; do for a in ccsa no-curiosity; do drake-curio run icub-cup --algorithm $a --steps 5000 "
          "--seed $s --out runs/icub-cup/icub-cup-$a-s$s; done; done",
-         "drake-curio report runs/icub-cup/icub-cup-*-s* --out report/icub-cup"))
+         "drake-curio report runs/icub-cup/icub-cup-*-s* --out report/icub-cup"),
+        replay=("ccsa", 12))
     style = "stepwise"
     config_type = IcubCupConfig
     learner_config_type = CcsaLearnerConfig
@@ -115,6 +116,27 @@ class IcubCup(Experiment):
                                 mca_rate=learner_config.mca_rate, dtype="float32", seed=seed)
         ccsa = CcsaConfig(misfa=learner_config.misfa(), curiosity=learner_config.algorithm == "ccsa")
         return CcsaStepwise(CcsaAgent(n, len(ACTIONS), factory, ccsa, seed=seed))
+
+    def replay_station(self, config):
+        from drake_curio.experiments.icub_cup.world import _scenario
+        from drake_curio.scenes.station import build_station
+
+        return build_station(dc.replace(_scenario(config), cameras=[]), weld_uncontrolled=True)  # the world's plant
+
+    def replay_step(self, world, record):
+        """The logged action acted again: the abstracted state after it, the
+        node, the cup's tilt, the grasp and the external reward, and the step
+        as two frames (the plant's positions before and after)."""
+        from drake_curio.experiments.icub_cup.systems import ACTIONS
+
+        plant, began = world.world.plant, world.context.get_time()
+        before = plant.GetPositions(world.world.plant_context()).copy()
+        world.act([ACTIONS.index(record["action"])])
+        sensed = world.sense()
+        again = {"action": record["action"], "s_next": int(sensed[0]), "node": list(world.node()),
+                 "tilt": round(world.world.cup_tilt(), 6), "grasped": world.world.grasped(), "reward": float(sensed[1])}
+        after = plant.GetPositions(world.world.plant_context()).copy()
+        return again, [(0.0, before), (world.context.get_time() - began, after)]
 
     def step_record(self, agent, world, s, m, predicted, observed) -> dict:
         from drake_curio.experiments.icub_cup.systems import ACTIONS

@@ -61,6 +61,24 @@ class Playroom(Experiment):
             record["behaviour"] = world.behaviour
         return record
 
+    def replay_station(self, config):
+        from drake_curio.experiments.playroom.world import SCENES
+        from drake_curio.scenes.station import build_station
+
+        return build_station(SCENES[self.living])
+
+    def replay_step(self, world, record):
+        """The logged command acted again: the robot's and the toy's
+        positions, the sensation after it and the toy's answer, and the step
+        as two frames (before and after, one period apart)."""
+        before = _pose(world)
+        world.act(record["m"])
+        again = {"m": record["m"], "robot": np.round(world.robot(), 9).tolist(),
+                 "toy": np.round(world.toy(), 9).tolist(), "observed": np.round(world.sense(), 9).tolist()}
+        if self.living:
+            again["behaviour"] = world.behaviour
+        return again, [(0.0, before), (world.config.period, _pose(world))]
+
     def evaluate(self, agent, config, seed) -> dict[str, float]:
         """The regions, the largest learning progress among them, and the
         agent's mean prediction error e on a fixed test set
@@ -79,6 +97,12 @@ class Playroom(Experiment):
         from drake_curio.experiments.playroom.figures import report_figures
 
         return report_figures(groups, self.living)
+
+
+def _pose(world) -> dict:
+    """The robot's and the toy's joints of the playroom scene at the world's positions."""
+    (x, y), (toy_x, toy_y) = world.robot(), world.toy()
+    return {"x": x, "y": y, "toy::toy_x": toy_x, "toy::toy_y": toy_y}
 
 
 TEST_SITUATIONS = 300
@@ -125,4 +149,5 @@ TOY = Playroom("playroom-toy", True,
                         "10 runs per algorithm: every run faint, the mean thick.",
                         ("drake-curio compare playroom-toy --mode kinematic --algorithms all --seeds 10 --episodes 5000 "
                          "--eval-every 500 --jobs 2 --out runs/playroom-toy",
-                         "drake-curio report runs/playroom-toy --out report/playroom-toy")))
+                         "drake-curio report runs/playroom-toy --out report/playroom-toy"),
+                        replay=("iac", 30)))

@@ -36,7 +36,8 @@ class PoppyTabletExperiment(Experiment):
         "SAGG-RIAC, Imitation and SGIM-ACTSCL, 5 seeds each, dynamic mode (seed 001 Fig. 5).",
         ("drake-curio compare poppy-tablet --mode dynamic --algorithms all --seeds 5 --episodes 3000 --jobs 2 "
          "--out runs/poppy-tablet",
-         "drake-curio report runs/poppy-tablet --out report/poppy-tablet"))
+         "drake-curio report runs/poppy-tablet --out report/poppy-tablet"),
+        replay=("sgim-actscl", 4))
     source_figures = {"error_overall": "seed 001 Fig. 5", "strategy_over_time": "seed 001 Fig. 7",
                       "task_space_over_time": "seed 001 Fig. 8", "strategy_x_task_space": "seed 001 Fig. 9"}
 
