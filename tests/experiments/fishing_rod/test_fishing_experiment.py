@@ -36,6 +36,19 @@ def test_sgim_d_imitates_each_demonstration_briefly_then_explores(tmp_path):
     units = [float(row.split(",")[1]) for row in rows]
     np.testing.assert_allclose(errors, 2 * np.array(units), atol=2e-6)  # Y is twice its unit square (6 decimals logged)
     assert errors[-1] < errors[0] and (out / "explored.png").exists()
+    assert main(["replay", str(out), "--episodes", "28..33"]) == 0
+    page = (out / "replay-28-33.html").read_text()
+    assert page.count("strategy imitation") == 4 and page.count("strategy autonomous") == 2
+
+
+def test_a_cast_is_replayed_from_its_exact_policy(tmp_path):
+    """The second cast of this run lands 1 cm elsewhere when its theta is
+    rounded to 9 decimals (and the first misses the water at 1e-10): the
+    log holds policies exactly, so the replay executes the same casts."""
+    out = tmp_path / "run"
+    assert main(["run", "fishing-rod", "--algorithm", "sgim-d", "--episodes", "3", "--eval-every", "3",
+                 "--out", str(out)]) == 0
+    assert main(["replay", str(out), "--episodes", "0..2"]) == 0
 
 
 def test_only_the_social_learners_see_the_teacher():

@@ -171,6 +171,16 @@ def test_a_killed_ccsa_run_continues_with_identical_files(tmp_path):
     assert (tmp_path / "cut" / EVALUATION_FILE).read_text() == (tmp_path / "whole" / EVALUATION_FILE).read_text()
     record = next(r for r in _lines(tmp_path / "whole" / EPISODES_FILE) if r["misfa"])
     assert len(record["misfa"]["y"]) == 10 and "pixels" not in record and set(record) >= {"action", "node", "tilt"}
+    # The replay acts the logged actions again on a new world, each step checked against its line.
+    import re
+
+    from drake_curio.runner.replay import replay_run
+
+    page = replay_run(tmp_path / "whole", "30..39").read_text()
+    shown = [text for _, text in json.loads(re.search(r"const events=(\[.*?\]);", page).group(1))]
+    logged = _lines(tmp_path / "whole" / EPISODES_FILE)[30:40]
+    assert [text.split(" · ")[:2] for text in shown] == [[f"step {k} (of 0-39)", f"action {r['action']}"]
+                                                         for k, r in zip(range(30, 40), logged)]
 
 
 def _moved(s, a, columns=10, rows=5):
