@@ -84,9 +84,9 @@ class Showcase:
     caption: str
     commands: tuple[str, ...]
     """The commands that reproduce the figure."""
-    replay: tuple[str, int] | None = None
-    """(algorithm, executions) of the short run the gallery replays; None:
-    the experiment has no replay (the gallery shows its scene at rest)."""
+    replay: tuple[str, int]
+    """(algorithm, executions) of the short run the gallery replays (the
+    experiment's replay, :meth:`Experiment.replay_station`)."""
 
 
 class Experiment:

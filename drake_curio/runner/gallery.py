@@ -5,8 +5,7 @@ reproduce the sources (those with a
 For each: a picture of its scene at home, rendered from the scene's view;
 one Meshcat replay (the first executions of a short run of the source's
 learner, executed again from its log and checked against it:
-``drake-curio replay``; for an experiment without a replay, the scene held
-at home for a second); its headline
+``drake-curio replay``); its headline
 figure from docs/results with its caption; and the commands that reproduce
 that figure.
 
@@ -55,39 +54,21 @@ def build_entry(experiment, out: Path) -> Entry:
     from drake_curio.runner.config import from_mapping
     from drake_curio.runner.learning_run import run_learner
     from drake_curio.runner.replay import replay_run
-    from drake_curio.scenes.viewing import hold_home, picture, record
+    from drake_curio.scenes.viewing import picture
 
     out.mkdir(parents=True, exist_ok=True)
     show = experiment.showcase
     _, encoded = cv2.imencode(".png", cv2.cvtColor(picture(show.scene), cv2.COLOR_RGB2BGR))
     write_atomic(out / "scene.png", encoded.tobytes())
-    if show.replay is not None:
-        algorithm, executions = show.replay
-        run = out / f"{algorithm}-run"
-        shutil.rmtree(run, ignore_errors=True)  # the gallery's own run of an earlier build: made again
-        learner = from_mapping(experiment.learner_config_type, {"algorithm": algorithm}, "learner")
-        run_learner(experiment, experiment.config_type(), learner, executions, run, eval_every=executions)
-        unit = "steps" if experiment.style == "stepwise" else "executions"
-        return Entry(experiment.name, out / "scene.png", replay_run(run, f"0..{executions - 1}"),
-                     f"the first {executions} {unit} of a {algorithm} run, executed again from its log, each "
-                     f"labelled with the learner's decision")
-    replay = out / "scene.html"
-    record(hold_home(show.scene, _meshcat()), 1.0, replay)
-    return Entry(experiment.name, out / "scene.png", replay, "the scene held at home for a second "
-                 "(this experiment has no replay of its executions)")
-
-
-_MESHCAT = []
-
-
-def _meshcat():
-    """One Meshcat server for the whole gallery, cleared for each scene."""
-    from pydrake.geometry import Meshcat
-
-    if not _MESHCAT:
-        _MESHCAT.append(Meshcat())
-    _MESHCAT[0].Delete()
-    return _MESHCAT[0]
+    algorithm, executions = show.replay
+    run = out / f"{algorithm}-run"
+    shutil.rmtree(run, ignore_errors=True)  # the gallery's own run of an earlier build: made again
+    learner = from_mapping(experiment.learner_config_type, {"algorithm": algorithm}, "learner")
+    run_learner(experiment, experiment.config_type(), learner, executions, run, eval_every=executions)
+    unit = "steps" if experiment.style == "stepwise" else "executions"
+    return Entry(experiment.name, out / "scene.png", replay_run(run, f"0..{executions - 1}"),
+                 f"the first {executions} {unit} of a {algorithm} run, executed again from its log, each "
+                 f"labelled with the learner's decision")
 
 
 def write_gallery(out: Path, only=None, progress=print) -> Path:

@@ -23,7 +23,7 @@ p.lead { color: var(--faint); margin: 0 0 16px; }
 a { color: var(--accent); }
 code, pre { font: 13px/1.45 ui-monospace, "DejaVu Sans Mono", monospace; background: var(--band); }
 code { padding: 1px 4px; border-radius: 3px; }
-pre { padding: 10px 12px; border-radius: 4px; overflow-x: auto; }
+pre { padding: 10px 12px; border-radius: 4px; overflow-x: auto; white-space: pre-wrap; }
 dl.facts { display: grid; grid-template-columns: max-content 1fr; gap: 4px 18px; margin: 12px 0;
            padding: 12px 16px; background: var(--band); border-radius: 6px; }
 dl.facts dt { font-weight: 600; color: var(--faint); }

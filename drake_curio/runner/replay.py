@@ -89,7 +89,8 @@ def replay_page(experiment, config, records: list[dict], first: int, last: int, 
             decision = decision_of(record)
             outcome, moved = (experiment.replay_frames(world, decision) if k >= first
                               else (experiment.execute(world, decision), []))
-            _check({"outcome": experiment.outcome_json(outcome)}, {"outcome": record["outcome"]}, record, log_path)
+            again = experiment.outcome_json(outcome)  # what the world gives: a learner's judgement beside it is not made
+            _check({"outcome": again}, {"outcome": {key: record["outcome"].get(key) for key in again}}, record, log_path)
             label = label_of(record, total)
         if k >= first:
             labels.append((clock, label))

@@ -43,7 +43,8 @@ class IcubToys(Experiment):
         ("for s in 0 1 2 3 4; do for a in sgim-acts random; do for t in unbiased biased; do "
          "drake-curio run icub-toys --algorithm $a --teacher $t --episodes 150 --eval-every 2 --seed $s "
          "--out runs/icub-toys/$a-$t-s$s; done; done; done",
-         "drake-curio report runs/icub-toys/*-s* --out report/icub-toys"))
+         "drake-curio report runs/icub-toys/*-s* --out report/icub-toys"),
+        replay=("sgim-acts", 3))
     config_type = IcubToysConfig
     learner_config_type = IcubToysLearnerConfig
     modes = ("dynamic",)
@@ -69,6 +70,33 @@ class IcubToys(Experiment):
 
     def execute(self, world, decision):
         return world.perform(decision.strategy, decision.goal, decision.theta)
+
+    def replay_station(self, config):
+        from drake_curio.experiments.icub_toys.world import toys_station
+
+        return toys_station(config)
+
+    def replay_frames(self, world, decision, frame_every: float = 1 / 30):
+        """The trial simulated again (the caregiver's switch, the strategy,
+        the settling), the plant's positions at 30 frames a simulated second."""
+        from pydrake.systems.framework import EventStatus
+
+        plant = world.station.plant
+        plant_context = plant.GetMyContextFromRoot(world.simulator.get_context())
+        frames: list = []
+
+        def record(root):
+            if not frames or root.get_time() - frames[-1][0] >= frame_every - 1e-9:
+                frames.append((root.get_time(), plant.GetPositions(plant_context).copy()))
+            return EventStatus.Succeeded()
+
+        world.simulator.set_monitor(record)
+        try:
+            trial = self.execute(world, decision)
+        finally:
+            world.simulator.clear_monitor()
+        start = frames[0][0] if frames else 0.0
+        return trial, [(t - start, q) for t, q in frames]
 
     def task_values(self, outcome):
         return {"object": outcome}

@@ -140,6 +140,22 @@ def _grasp_constraints(radii: dict[str, float], added: dict):
     return hook
 
 
+def toys_station(config: IcubToysConfig, radii=None, grasps=None):
+    """The world's station: the arm's joints controlled from the looking
+    pose, the others welded, the overhead camera, the grasp constraints
+    (into ``grasps``)."""
+    from drake_curio.scenes.scenario import load_scenario
+    from drake_curio.scenes.station import build_station
+
+    scenario = load_scenario(SCENE)
+    robot = dc.replace(scenario.robot, home={**scenario.robot.home, **LOOKING}, controlled_joints=list(CONTROLLED))
+    cameras = [camera for camera in scenario.cameras if camera.name == CAMERA]
+    return build_station(dc.replace(scenario, time_step=config.plant_step, robot=robot, cameras=cameras),
+                         weld_uncontrolled=True,
+                         before_finalize=_grasp_constraints(toy_radii() if radii is None else radii,
+                                                            {} if grasps is None else grasps))
+
+
 class IcubToysWorld:
     """``learner``: a learner closing the loop inside the Diagram
     (:func:`run_curious_toys`): a :class:`~drake_curio.systems.curiosity_controller.CuriosityController`
@@ -151,16 +167,11 @@ class IcubToysWorld:
         from pydrake.systems.framework import DiagramBuilder
 
         from drake_curio.scenes.scenario import load_scenario
-        from drake_curio.scenes.station import build_station
 
         self.config = config
-        scenario = load_scenario(SCENE)
-        home = {**scenario.robot.home, **LOOKING}
-        robot = dc.replace(scenario.robot, home=home, controlled_joints=list(CONTROLLED))
-        cameras = [camera for camera in scenario.cameras if camera.name == CAMERA]
+        home = {**load_scenario(SCENE).robot.home, **LOOKING}
         self.radii, self.grasps = toy_radii(), {}
-        self.station = build_station(dc.replace(scenario, time_step=config.plant_step, robot=robot, cameras=cameras),
-                                     weld_uncontrolled=True, before_finalize=_grasp_constraints(self.radii, self.grasps))
+        self.station = toys_station(config, self.radii, self.grasps)
         builder = DiagramBuilder()
         station = builder.AddNamedSystem("station", self.station.diagram)
         home_q = self.station.home_controlled_state()[: len(CONTROLLED)]

@@ -47,6 +47,10 @@ def test_a_short_run_logs_episodes_of_one_toy_and_strategy_and_evaluates_the_rec
     figures = {p.name for p in (tmp_path / "report").glob("*.png")}
     assert {"recognised_over_time.png", "shares.png", "evaluation_correct.png"} <= figures
     assert any(name.startswith("f_measure_sgim-acts_unbiased") for name in figures)
+    # The replay simulates the trials again (the world's part of each outcome checked) and shows trials 4 and 5.
+    assert main(["replay", str(out), "--episodes", "4..5"]) == 0
+    page = (out / "replay-4-5.html").read_text()
+    assert page.count(f"goal {records[4]['goal']}") == 2 and f"strategy {records[4]['strategy']}" in page
 
 
 def test_a_run_killed_after_a_checkpoint_continues_to_the_same_log(tmp_path):
