@@ -41,3 +41,31 @@ def test_snapshot_writes_rgb_and_16_bit_depth(tmp_path):
     assert rgb.shape == (480, 640, 3) and depth.dtype == np.uint16
     finite = np.isfinite(shot.depth)
     np.testing.assert_allclose(depth[finite], np.round(shot.depth[finite] * 1000), atol=1)
+
+
+@pytest.mark.parametrize("scene", ["poppy-tablet", "fishing-rod", "playroom-toy"])
+def test_a_scene_pictured_from_its_view_has_its_robot_in_the_middle(scene):
+    """The replays' view, rendered: the robot (and its table or room) fills
+    the middle of the picture, the background its border."""
+    from drake_curio.scenes.viewing import picture
+
+    rgb = picture(scene, 240, 160).astype(int)
+    background = rgb[0, 0]
+    differs = np.abs(rgb - background).max(axis=2) > 30
+    assert differs[50:110, 80:160].mean() > 0.03 and differs[:8].mean() < 0.2
+
+
+def test_a_view_must_be_two_points_and_the_labels_go_before_the_last_body_end():
+    import dataclasses as dc
+
+    from drake_curio.scenes.scenario import ViewConfig, load_scenario
+    from drake_curio.scenes.viewing import with_labels
+
+    scenario = load_scenario("planar-arm")
+    with pytest.raises(ValueError, match="view.position=.*need two different points"):
+        dc.replace(scenario, view=ViewConfig(position=[1.0, 0.0, 0.0], target=[1.0, 0.0, 0.0])).validate()
+    page = "<html><script>'</body>'</script></body></html>"
+    assert with_labels(page, []) == page
+    labelled = with_labels(page, [(0.0, "first"), (1.5, "second")])
+    assert labelled.index("replay-label") > labelled.index("'</body>'") and labelled.endswith("</body></html>")
+    assert '[[0.0, "first"], [1.5, "second"]]' in labelled
