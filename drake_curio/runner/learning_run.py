@@ -361,7 +361,7 @@ class Episodic:
             "task_space": decision.space,
             "goal": _json_value(decision.goal, 6),
             "demonstration": decision.demonstration,
-            "theta": np.asarray(decision.theta, dtype=float).tolist(),  # exact: a cast changes at 1e-10 (replay.py)
+            "theta": np.asarray(decision.theta, dtype=float).tolist(),  # exact: a replay needs it (fishing-rod.md: sensitivity)
             "outcome": self.experiment.outcome_json(outcome),
             "reached": any(v is not None for v in values.values()),
             "competence": None if value is None else round(value, 6),

@@ -113,9 +113,9 @@ def step_label(record: dict, again: dict, total: int) -> str:
 
 TOLERANCE = 1e-5
 """How far an outcome's number executed again may be from the logged one.
-The log holds policies exactly (a fishing cast's landing point can move by
-0.16 m, or the hook miss the water, when theta moves by 1e-10) and outcomes
-to about 6 decimals; a run logged before policies were exact (to 9
+The log holds policies exactly (a third of an SGIM-D run's casts land more
+than 1 mm elsewhere, or miss the water, when theta moves by 1e-10:
+docs/results/fishing-rod.md) and outcomes to about 6 decimals; a run logged before policies were exact (to 9
 decimals) replays within this where its world is not that sensitive."""
 
 
