@@ -41,8 +41,8 @@ def moved(world, theta, eps, rng) -> float:
 def line(name: str, moves) -> str:
     d = np.array(moves)
     finite = d[np.isfinite(d)]
-    return (f"{name:28s} {len(d):4d} casts  moved > 1 mm or landed <-> missed: {int((d > 1e-3).sum()):3d}, of which landed <-> missed: "
-            f"{int(np.isinf(d).sum()):2d}  median move {np.median(finite):.1e} m")
+    return (f"{name:28s} {len(d):4d} casts  moved > 1 mm or landed <-> missed: {int((d > 1e-3).sum()):3d}, "
+            f"of which landed <-> missed: {int(np.isinf(d).sum()):2d}  median move {np.median(finite):.1e} m")
 
 
 def main() -> None:
