@@ -428,6 +428,8 @@ def _json_value(value, digits: int):
 def _check_replay(logged: dict, record: dict, log_path: Path, episode: int, origin: str) -> None:
     replayed = json.loads(json.dumps(record))
     for field, value in replayed.items():
+        if field == "theta" and logged.get(field) == np.round(value, 9).tolist():
+            continue  # a line logged before policies were logged exactly (to 9 decimals): the same execution
         if field != "wall_seconds" and logged.get(field) != value:
             raise CheckpointError(f"{log_path} line {episode + 1} ({field}) differs from its execution again "
                                   f"from {origin}; the run does not replay here, so it is not continued")

@@ -147,6 +147,28 @@ def test_a_log_that_does_not_replay_or_is_damaged_is_refused(case, whole, tmp_pa
         run(case, out, resume=True)
 
 
+def test_a_run_logged_with_policies_to_9_decimals_continues(case, whole, tmp_path):
+    """Runs logged before policies were logged exactly continue: the lines
+    they hold stay as they are, the new ones hold exact policies."""
+    out = copy_run(whole, tmp_path / "run")
+    lines = (out / "episodes.jsonl").read_text().splitlines()
+    if "theta" not in json.loads(lines[0]):
+        pytest.skip("a stepwise run logs actions, not policies")
+    older = [json.dumps({**json.loads(line), "theta": np.round(json.loads(line)["theta"], 9).tolist()})
+             for line in lines[:EPISODES // 2]]
+    assert older != lines[:EPISODES // 2]  # the exact policies have more than 9 decimals
+    (out / "checkpoint.npz").unlink()
+    (out / "episodes.jsonl").write_text("\n".join(older) + "\n")
+    run(case, out, resume=True)
+    again = (out / "episodes.jsonl").read_text().splitlines()
+    assert again[:EPISODES // 2] == older and _without_seconds(again[EPISODES // 2:]) == _without_seconds(
+        lines[EPISODES // 2:])
+
+
+def _without_seconds(lines):
+    return [{k: v for k, v in json.loads(line).items() if k != "wall_seconds"} for line in lines]
+
+
 def test_a_malformed_config_json_is_refused(case, whole, tmp_path):
     out = copy_run(whole, tmp_path / "run")
     (out / "config.json").write_text("{\"experiment\": ")
