@@ -10,3 +10,12 @@ directives:
     child: fishing_rod::base
     X_PC:
       translation: [0.0, 0.0, 0.5]
+# The water, drawn (no collision geometry): Y = [-1, 1]^2, centred where y = (0, 0) lands.
+- add_model:
+    name: water
+    file: package://drake_curio/props/water.sdf
+- add_weld:
+    parent: world
+    child: water::surface
+    X_PC:
+      translation: [0.59, 0.0, 0.0]

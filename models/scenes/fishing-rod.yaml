@@ -1,4 +1,4 @@
-description: "A 6-DOF arm holding a rigid fishing rod with a flexible line of 8 links on passive universal joints, a hook at its end; the water is the plane z = 0 (seed 003)."
+description: "A 6-DOF arm holding a rigid fishing rod with a flexible line of 8 links on passive universal joints, a hook at its end; the water is the plane z = 0, drawn as the square Y (seed 003)."
 directives: package://drake_curio/directives/fishing_rod.dmd.yaml
 # The faithful step; a learning run may take a coarser one (FishingRodConfig.time_step,
 # validated against this one in docs/results/fishing-rod.md).
@@ -17,5 +17,5 @@ robot:
 cameras: []
 # The Meshcat camera of this scene's replays (world frame, metres).
 view:
-  position: [-0.9, -2.1, 1.4]
-  target: [0.6, 0.0, 0.35]
+  position: [-1.6, -3.8, 2.8]
+  target: [0.6, 0.0, 0.1]
