@@ -147,8 +147,8 @@ def _check(again: dict, logged: dict, record: dict, log_path: Path) -> None:
 
 def replay_run(directory: Path, episodes: str, out: Path | None = None) -> Path:
     """``drake-curio replay DIR --episodes K..M``: the page of those
-    executions of the run in ``directory`` (a learning or a random run), at
-    ``out`` (default ``DIR/replay-K-M.html``)."""
+    executions of the learning run in ``directory`` (``drake-curio run
+    --algorithm``), at ``out`` (default ``DIR/replay-K-M.html``)."""
     from drake_curio import experiments
     from drake_curio.runner.config import ConfigError, from_mapping, read_json
 
@@ -159,6 +159,9 @@ def replay_run(directory: Path, episodes: str, out: Path | None = None) -> Path:
         raise ConfigError(str(error)) from None
     config_path = directory / "config.json"
     if not config_path.exists():
+        if (directory / EPISODES_FILE).exists():
+            raise RunFileError(f"{directory} is a run of --policy (no config.json); `drake-curio run ... --html` "
+                               f"writes its replay")
         raise RunFileError(f"{directory} holds no run (no config.json)")
     config = read_json(config_path, "run configuration")
     experiment = experiments.get(config.get("experiment", ""))

@@ -76,6 +76,13 @@ def test_a_replay_is_not_written_over_nor_asked_of_an_experiment_without_one(run
     assert len(labels((tmp_path / "two.html").read_text())) == 1
     assert main(["replay", str(run), "--episodes", "2", "--out", str(tmp_path / "two.html")]) == 2
     assert "exists already" in capsys.readouterr().err
+    assert main(["replay", str(tmp_path), "--episodes", "0"]) == 2
+    assert "holds no run (no config.json)" in capsys.readouterr().err
+    random = tmp_path / "random"
+    assert main(["run", "planar-arm", "--policy", "random", "--episodes", "2", "--out", str(random)]) == 0
+    capsys.readouterr()
+    assert main(["replay", str(random), "--episodes", "0"]) == 2
+    assert "is a run of --policy (no config.json)" in capsys.readouterr().err
     long_arm = tmp_path / "arm"  # the planar-arm scene's arm has three joints
     assert main(["run", "planar-arm", "--algorithm", "random", "--episodes", "3", "--joints", "7",
                  "--out", str(long_arm)]) == 0
