@@ -123,20 +123,32 @@ class IcubCup(Experiment):
 
         return build_station(dc.replace(_scenario(config), cameras=[]), weld_uncontrolled=True)  # the world's plant
 
-    def replay_step(self, world, record):
+    def replay_step(self, world, record, frame_every: float = 1 / 30):
         """The logged action acted again: the abstracted state after it, the
-        node, the cup's tilt, the grasp and the external reward, and the step
-        as two frames (the plant's positions before and after)."""
+        node, the cup's tilt, the grasp and the external reward, and the
+        step's motion (the plant's positions at 30 frames a simulated second:
+        a topple shows as the cup falls)."""
+        from pydrake.systems.framework import EventStatus
+
         from drake_curio.experiments.icub_cup.systems import ACTIONS
 
-        plant, began = world.world.plant, world.context.get_time()
-        before = plant.GetPositions(world.world.plant_context()).copy()
-        world.act([ACTIONS.index(record["action"])])
+        plant, simulator, began = world.world.plant, world.world.simulator, world.context.get_time()
+        frames = [(0.0, plant.GetPositions(world.world.plant_context()).copy())]
+
+        def record_frame(root):
+            if root.get_time() - began - frames[-1][0] >= frame_every - 1e-9:
+                frames.append((root.get_time() - began, plant.GetPositions(world.world.plant_context()).copy()))
+            return EventStatus.Succeeded()
+
+        simulator.set_monitor(record_frame)
+        try:
+            world.act([ACTIONS.index(record["action"])])
+        finally:
+            simulator.clear_monitor()
         sensed = world.sense()
         again = {"action": record["action"], "s_next": int(sensed[0]), "node": list(world.node()),
                  "tilt": round(world.world.cup_tilt(), 6), "grasped": world.world.grasped(), "reward": float(sensed[1])}
-        after = plant.GetPositions(world.world.plant_context()).copy()
-        return again, [(0.0, before), (world.context.get_time() - began, after)]
+        return again, frames + [(world.context.get_time() - began, plant.GetPositions(world.world.plant_context()).copy())]
 
     def step_record(self, agent, world, s, m, predicted, observed) -> dict:
         from drake_curio.experiments.icub_cup.systems import ACTIONS
