@@ -29,7 +29,6 @@ RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
 
 @dc.dataclass
 class Entry:
-    name: str
     picture: Path
     replay: Path
     replay_words: str
@@ -54,19 +53,18 @@ def build_entry(experiment, out: Path) -> Entry:
     from drake_curio.runner.config import from_mapping
     from drake_curio.runner.learning_run import run_learner
     from drake_curio.runner.replay import replay_run
-    from drake_curio.scenes.viewing import picture
+    from drake_curio.scenes.viewing import picture, write_png
 
     out.mkdir(parents=True, exist_ok=True)
     show = experiment.showcase
-    _, encoded = cv2.imencode(".png", cv2.cvtColor(picture(show.scene), cv2.COLOR_RGB2BGR))
-    write_atomic(out / "scene.png", encoded.tobytes())
+    write_png(out / "scene.png", cv2.cvtColor(picture(show.scene), cv2.COLOR_RGB2BGR))
     algorithm, executions = show.replay
     run = out / f"{algorithm}-run"
     shutil.rmtree(run, ignore_errors=True)  # the gallery's own run of an earlier build: made again
     learner = from_mapping(experiment.learner_config_type, {"algorithm": algorithm}, "learner")
     run_learner(experiment, experiment.config_type(), learner, executions, run, eval_every=executions)
     unit = "steps" if experiment.style == "stepwise" else "executions"
-    return Entry(experiment.name, out / "scene.png", replay_run(run, f"0..{executions - 1}"),
+    return Entry(out / "scene.png", replay_run(run, f"0..{executions - 1}"),
                  f"the first {executions} {unit} of a {algorithm} run, executed again from its log, each "
                  f"labelled with the learner's decision")
 

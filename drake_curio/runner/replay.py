@@ -115,8 +115,9 @@ TOLERANCE = 1e-5
 """How far an outcome's number executed again may be from the logged one.
 The log holds policies exactly (a third of an SGIM-D run's casts land more
 than 1 mm elsewhere, or miss the water, when theta moves by 1e-10:
-docs/results/fishing-rod.md) and outcomes to about 6 decimals; a run logged before policies were exact (to 9
-decimals) replays within this where its world is not that sensitive."""
+docs/results/fishing-rod.md) and outcomes to about 6 decimals; a run
+logged before policies were exact (to 9 decimals) replays within this where
+its world is not that sensitive."""
 
 
 def deviation(again, logged, where: str = "") -> tuple[float, str]:

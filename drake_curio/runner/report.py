@@ -283,20 +283,19 @@ def report_figures(runs: list[dict], experiment) -> list[ReportFigure]:
              if any(len(group) > 1 for group in groups.values()) else "one line per run")
     panels = []
     for column in (k for k in runs[0]["evaluation"] if k != "episode"):
+        source = sources.get(f"error_{column}", sources.get("error", ""))
         if column in distances and not stepwise:
             where = "every task space's evaluation set, averaged" if column == "overall" else f"the {column} evaluation set"
             panels.append(ReportFigure(
                 f"error_{column}", f"Distance to {'the evaluation sets' if column == 'overall' else column}",
                 f"Every {every} {unit}, the frozen learner's mean distance (in the task space's unit cube, log "
                 f"scale, lower is better) from each point of {where} to the closest outcome reached so far; "
-                f"{drawn}.", error_figure(runs, column, stepwise, True),
-                sources.get(f"error_{column}", sources.get("error", ""))))
+                f"{drawn}.", error_figure(runs, column, stepwise, True), source))
         else:
             panels.append(ReportFigure(
                 f"evaluation_{column}", f"{column} over time",
                 f"The evaluation column {column} every {every} {unit}; {drawn}.",
-                error_figure(runs, column, stepwise, False),
-                sources.get(f"error_{column}", sources.get("error", ""))))
+                error_figure(runs, column, stepwise, False), source))
     presets = getattr(experiment.learner_config_type, "presets", PRESETS)  # a stepwise agent's configuration has none
     chooser = choosing_algorithm(runs, presets)
     if chooser is not None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses as dc
 import json
 import time
@@ -13,7 +14,7 @@ from pydrake.common.schema import Transform
 from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Rgba, Role
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.framework import Diagram, DiagramBuilder, EventStatus
 from pydrake.systems.primitives import ConstantVectorSource
 from pydrake.systems.sensors import CameraConfig
 
@@ -122,12 +123,12 @@ def write_snapshot(shot: Snapshot, out: Path) -> tuple[Path, Path]:
     out.parent.mkdir(parents=True, exist_ok=True)
     depth_path = out.with_name(out.stem + "_depth.png")
     depth_mm = np.where(np.isfinite(shot.depth), shot.depth * DEPTH_PNG_SCALE, 0.0)
-    _imwrite(out, cv2.cvtColor(shot.rgb, cv2.COLOR_RGB2BGR))
-    _imwrite(depth_path, np.clip(depth_mm, 0, np.iinfo(np.uint16).max).astype(np.uint16))
+    write_png(out, cv2.cvtColor(shot.rgb, cv2.COLOR_RGB2BGR))
+    write_png(depth_path, np.clip(depth_mm, 0, np.iinfo(np.uint16).max).astype(np.uint16))
     return out, depth_path
 
 
-def _imwrite(path: Path, image: np.ndarray) -> None:
+def write_png(path: Path, image: np.ndarray) -> None:
     """PNG-encode in memory, then write through the one atomic writer: no
     temporary is left when the path cannot be written."""
     ok, encoded = cv2.imencode(".png", image)
@@ -183,6 +184,33 @@ def with_labels(page: str, labels) -> str:
         "box.textContent=text;}show();setInterval(show,100);})();</script>\n")
     end = page.rfind("</body>")  # the last one: the embedded viewer's code may hold the string too
     return page[:end] + overlay + page[end:] if end >= 0 else page + overlay
+
+
+class FrameRecorder:
+    """A replay's frames of a simulation: (time, the plant's positions)
+    pairs, one every ``every`` seconds of simulated time at the most."""
+
+    def __init__(self, every: float = 1 / 30):
+        self.every, self.frames = every, []
+
+    def add(self, t: float, q) -> None:
+        if not self.frames or t - self.frames[-1][0] >= self.every - 1e-9:
+            self.frames.append((t, np.array(q, dtype=float)))
+
+    @contextlib.contextmanager
+    def monitoring(self, simulator: Simulator, plant):
+        """Record ``plant``'s positions at every step ``simulator`` takes in the block (its monitor)."""
+        plant_context = plant.GetMyContextFromRoot(simulator.get_context())
+
+        def monitor(root):
+            self.add(root.get_time(), plant.GetPositions(plant_context))
+            return EventStatus.Succeeded()
+
+        simulator.set_monitor(monitor)
+        try:
+            yield self.frames
+        finally:
+            simulator.clear_monitor()
 
 
 def write_pose_replay(station: Station, frames, html: Path, meshcat: Meshcat | None = None, labels=()) -> None:

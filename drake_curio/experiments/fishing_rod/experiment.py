@@ -152,15 +152,12 @@ class FishingRodExperiment(Experiment):
     def replay_frames(self, world, decision, frame_every: float = 1 / 30):
         """The cast simulated, at 30 frames a second of simulated time (an
         observer's decision moves nothing: no frames)."""
+        from drake_curio.scenes.viewing import FrameRecorder
+
         if decision.strategy == "observation":
             return self.execute(world, decision), []
-        frames: list = []
-
-        def record(t, q):
-            if not frames or t - frames[-1][0] >= frame_every - 1e-9:
-                frames.append((t, q.copy()))
-
-        return world.execute(decision.theta, record=record), frames
+        recorder = FrameRecorder(frame_every)
+        return world.execute(decision.theta, record=recorder.add), recorder.frames
 
 
 EXPERIMENT = FishingRodExperiment()

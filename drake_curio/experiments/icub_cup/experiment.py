@@ -118,46 +118,33 @@ class IcubCup(Experiment):
         return CcsaStepwise(CcsaAgent(n, len(ACTIONS), factory, ccsa, seed=seed))
 
     def replay_station(self, config):
-        from drake_curio.experiments.icub_cup.world import _scenario
-        from drake_curio.scenes.station import build_station
+        from drake_curio.experiments.icub_cup.world import drawn_station
 
-        return build_station(dc.replace(_scenario(config), cameras=[]), weld_uncontrolled=True)  # the world's plant
+        return drawn_station(config)
 
     def replay_step(self, world, record, frame_every: float = 1 / 30):
         """The logged action acted again: the abstracted state after it, the
         node, the cup's tilt, the grasp and the external reward, and the
         step's motion (the plant's positions at 30 frames a simulated second:
         a topple shows as the cup falls)."""
-        from pydrake.systems.framework import EventStatus
-
         from drake_curio.experiments.icub_cup.systems import ACTIONS
+        from drake_curio.scenes.viewing import FrameRecorder
 
-        plant, simulator, began = world.world.plant, world.world.simulator, world.context.get_time()
-        frames = [(0.0, plant.GetPositions(world.world.plant_context()).copy())]
-
-        def record_frame(root):
-            if root.get_time() - began - frames[-1][0] >= frame_every - 1e-9:
-                frames.append((root.get_time() - began, plant.GetPositions(world.world.plant_context()).copy()))
-            return EventStatus.Succeeded()
-
-        simulator.set_monitor(record_frame)
-        try:
+        plant, began = world.world.plant, world.context.get_time()
+        recorder = FrameRecorder(frame_every)
+        recorder.add(began, plant.GetPositions(world.world.plant_context()))
+        with recorder.monitoring(world.world.simulator, plant) as frames:
             world.act([ACTIONS.index(record["action"])])
-        finally:
-            simulator.clear_monitor()
-        sensed = world.sense()
-        again = {"action": record["action"], "s_next": int(sensed[0]), "node": list(world.node()),
-                 "tilt": round(world.world.cup_tilt(), 6), "grasped": world.world.grasped(), "reward": float(sensed[1])}
-        return again, frames + [(world.context.get_time() - began, plant.GetPositions(world.world.plant_context()).copy())]
+        frames.append((world.context.get_time(), plant.GetPositions(world.world.plant_context()).copy()))
+        again = {"action": record["action"], **_world_fields(world, world.sense())}
+        return again, [(t - began, q) for t, q in frames]
 
     def step_record(self, agent, world, s, m, predicted, observed) -> dict:
         from drake_curio.experiments.icub_cup.systems import ACTIONS
 
         ccsa = agent.agent
-        record = {"s": int(s[0]), "action": ACTIONS[int(m[0])], "s_next": int(observed[0]),
-                  "predicted": int(predicted[0]), "node": list(world.node()),
-                  "tilt": round(world.world.cup_tilt(), 6), "grasped": world.world.grasped(),
-                  "reward": float(observed[1]), "option": agent.option, "misfa": None}
+        record = {"s": int(s[0]), "action": ACTIONS[int(m[0])], "predicted": int(predicted[0]),
+                  **_world_fields(world, observed), "option": agent.option, "misfa": None}
         last = agent.last
         if last is not None and ccsa.config.curiosity:
             misfa = ccsa.misfa
@@ -191,6 +178,14 @@ class IcubCup(Experiment):
         from drake_curio.experiments.icub_cup.figures import report_figures
 
         return report_figures(groups)
+
+
+def _world_fields(world, observed) -> dict:
+    """What a step's log line says of the world after it (the step's record
+    and its replay's check): the abstracted state, the node, the cup's tilt,
+    the grasp and the external reward."""
+    return {"s_next": int(observed[0]), "node": list(world.node()), "tilt": round(world.world.cup_tilt(), 6),
+            "grasped": world.world.grasped(), "reward": float(observed[1])}
 
 
 EXPERIMENT = IcubCup()

@@ -205,11 +205,8 @@ def _figures(records, images, module, config, spec, out: Path) -> list[Path]:
 
 def _replay(config: IcubCupConfig, positions, labels, html: Path) -> Path:
     """The walk's first steps on one page, each step's action shown as it plays."""
-    from drake_curio.experiments.icub_cup.world import _scenario
-    from drake_curio.scenes.station import build_station
+    from drake_curio.experiments.icub_cup.world import drawn_station
     from drake_curio.scenes.viewing import write_pose_replay
 
-    scenario = dc.replace(_scenario(config), cameras=[])
-    station = build_station(scenario, weld_uncontrolled=True)
-    write_pose_replay(station, positions, html, labels=labels)
+    write_pose_replay(drawn_station(config), positions, html, labels=labels)
     return html

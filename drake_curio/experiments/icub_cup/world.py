@@ -133,6 +133,11 @@ class IcubCupWorld:
         return bool(self.plant.GetConstraintActiveStatus(self.plant_context(context), self.grasp))
 
 
+def drawn_station(config: IcubCupConfig):
+    """The world's plant as a station without its cameras: what a replay draws."""
+    return build_station(dc.replace(_scenario(config), cameras=[]), weld_uncontrolled=True)
+
+
 def _scenario(config: IcubCupConfig):
     scenario = load_scenario("icub-cup")
     rows, columns = config.eye_size

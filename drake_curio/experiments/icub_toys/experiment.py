@@ -79,22 +79,10 @@ class IcubToys(Experiment):
     def replay_frames(self, world, decision, frame_every: float = 1 / 30):
         """The trial simulated again (the caregiver's switch, the strategy,
         the settling), the plant's positions at 30 frames a simulated second."""
-        from pydrake.systems.framework import EventStatus
+        from drake_curio.scenes.viewing import FrameRecorder
 
-        plant = world.station.plant
-        plant_context = plant.GetMyContextFromRoot(world.simulator.get_context())
-        frames: list = []
-
-        def record(root):
-            if not frames or root.get_time() - frames[-1][0] >= frame_every - 1e-9:
-                frames.append((root.get_time(), plant.GetPositions(plant_context).copy()))
-            return EventStatus.Succeeded()
-
-        world.simulator.set_monitor(record)
-        try:
+        with FrameRecorder(frame_every).monitoring(world.simulator, world.station.plant) as frames:
             trial = self.execute(world, decision)
-        finally:
-            world.simulator.clear_monitor()
         start = frames[0][0] if frames else 0.0
         return trial, [(t - start, q) for t, q in frames]
 

@@ -55,11 +55,17 @@ class Playroom(Experiment):
         record = super().step_record(agent, world, s, m, predicted, observed)
         last = agent.last
         record.update(error=round(last["error"], 12), region=last["region"], split=last["split"],
-                      regions=len(agent.tree.leaves()), robot=np.round(world.robot(), 9).tolist(),
-                      toy=np.round(world.toy(), 9).tolist())
-        if self.living:
-            record["behaviour"] = world.behaviour
+                      regions=len(agent.tree.leaves()), **self._world_fields(world))
         return record
+
+    def _world_fields(self, world) -> dict:
+        """What a step's log line says of the world after it (the step's
+        record and its replay's check): the robot's and the toy's positions,
+        and with the living toy its answer."""
+        fields = {"robot": np.round(world.robot(), 9).tolist(), "toy": np.round(world.toy(), 9).tolist()}
+        if self.living:
+            fields["behaviour"] = world.behaviour
+        return fields
 
     def replay_station(self, config):
         from drake_curio.experiments.playroom.world import SCENES
@@ -73,10 +79,7 @@ class Playroom(Experiment):
         as two frames (before and after, one period apart)."""
         before = _pose(world)
         world.act(record["m"])
-        again = {"m": record["m"], "robot": np.round(world.robot(), 9).tolist(),
-                 "toy": np.round(world.toy(), 9).tolist(), "observed": np.round(world.sense(), 9).tolist()}
-        if self.living:
-            again["behaviour"] = world.behaviour
+        again = {"m": record["m"], **self._world_fields(world), "observed": np.round(world.sense(), 9).tolist()}
         return again, [(0.0, before), (world.config.period, _pose(world))]
 
     def evaluate(self, agent, config, seed) -> dict[str, float]:
