@@ -76,7 +76,7 @@ from drake_curio.learning.spaces import Discrete, Space, as_space, tile_index
 from drake_curio.learning.strategies import PRESETS, STRATEGIES, Imitation, Preset
 
 
-OPTIMISERS = ("nelder-mead", "trust-region")
+OPTIMISERS = ("gaussian", "trust-region", "nelder-mead")
 IMITATION_GOALS = ("demonstrated", "requested")
 MIN_TRIES = 2
 """Goals an option must have been tried with before its interest is judged."""
@@ -101,13 +101,24 @@ class LearnerConfig:
     costs: tuple[tuple[str, float], ...] = (("autonomous", 1.0), ("imitation", 1.0), ("random", 1.0))
     trust_radius: float = 0.05
     nelder_mead_evaluations: int = 150
-    optimiser: str = "trust-region"
-    """How the autonomous strategy steps towards a goal on the local linear
-    model: ``nelder-mead`` (seed 003 Sec. III-B.2) or ``trust-region`` (the
-    model's least-squares step, in closed form: :mod:`.models`).  The default
-    is chosen by learning curves measured side by side on the planar arm
-    (3 and 7 joints, noise 0 and 0.02, 3 seeds; docs/results/planar-arm-peers.md):
-    equal errors within their spread, at a fifth of the cost per step."""
+    optimiser: str = "gaussian"
+    """How the autonomous strategy explores from the stored policy whose
+    outcome is nearest the goal (:class:`.strategies.AutonomousExploration`):
+    ``gaussian``, that policy perturbed by N(0, exploration_std^2) in every
+    coordinate of the unit cube, reflected into it (the reference library's
+    goal babbling, explauto's ``sigma_explo_ratio``); ``trust-region``, the
+    local linear model's least-squares step within ``trust_radius``, in
+    closed form (:mod:`.models`); ``nelder-mead``, Nelder-Mead on the local
+    linear model within the trust region (seed 003 Sec. III-B.2).  The
+    default is chosen by learning curves on held-out seeds and goals of the
+    planar arm (3, 7 and 15 joints, noise 0 and 0.02;
+    docs/results/planar-arm-peers.md): the Gaussian step's errors at 5000
+    executions are 10-25 % below the trust-region step's without noise,
+    equal within their spread at noise 0.02, at half the cost."""
+    exploration_std: float = 0.1
+    """The ``gaussian`` optimiser's standard deviation, a share of each
+    policy coordinate's range (explauto's default 0.1; 0.15 and 0.2 are
+    within the spread of 0.1 on the held-out planar-arm runs)."""
     imitation_goal: str = "requested"
     """What an imitation episode's competence is measured against:
     ``demonstrated``, the demonstrated outcome omega_d in the requested space
@@ -143,6 +154,9 @@ class LearnerConfig:
             raise ValueError(f"LearnerConfig.imitation_goal={self.imitation_goal!r}; allowed: {', '.join(IMITATION_GOALS)}")
         if not 0 <= self.min_region_width < 0.5:
             raise ValueError(f"LearnerConfig.min_region_width={self.min_region_width}; must be in [0, 0.5)")
+        if not 0 < self.exploration_std <= 1:
+            raise ValueError(f"LearnerConfig.exploration_std={self.exploration_std}; must be in (0, 1] (a share of each "
+                             f"policy coordinate's range)")
         if not self.imitation_std >= 0 or not self.trust_radius > 0 or self.nelder_mead_evaluations < 1:
             raise ValueError(f"LearnerConfig: need imitation_std >= 0 (got {self.imitation_std}), trust_radius > 0 "
                              f"(got {self.trust_radius}), nelder_mead_evaluations >= 1 (got {self.nelder_mead_evaluations})")

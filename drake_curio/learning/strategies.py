@@ -12,14 +12,15 @@ Strategies here
   ``autonomous``  SAGG-RIAC goal-directed exploration (seed 003 Sec.
                   III-B.2): at every execution of a goal, with probability
                   ``p_global`` a uniform random policy, otherwise a step from
-                  the policy whose stored outcome is nearest the goal, on a
-                  locally weighted forward model around it, inside the trust
-                  region (Nelder-Mead, or the model's closed-form step:
-                  ``LearnerConfig.optimiser``), or a random direction at the
-                  trust radius where the model sees no better policy.  A
-                  stored policy is never executed again as it is: a learner
-                  that re-executes the nearest policy on a goal's first
-                  execution never explores with one execution per goal;
+                  the policy whose stored outcome is nearest the goal:
+                  Gaussian noise on it (the reference library's), or a step
+                  on a locally weighted forward model around it, inside the
+                  trust region (Nelder-Mead, or the model's closed-form
+                  step): ``LearnerConfig.optimiser``.  A stored policy is
+                  never executed again as it is (a random direction at the
+                  trust radius instead): a learner that re-executes the
+                  nearest policy on a goal's first execution never explores
+                  with one execution per goal;
   ``imitation``   ask the teacher for the demonstration closest to the goal
                   (seed 001 Sec. III-D) and repeat it with small variations
                   theta_d + epsilon (seed 003 Sec. IV-B); the goal becomes the
@@ -80,24 +81,40 @@ class AutonomousExploration(Strategy):
     name = "autonomous"
 
     def propose(self, learner, episode, rng):
-        config, dim = learner.config, learner.policy_dim
+        config, dim, space = learner.config, learner.policy_dim, episode["space"]
         if rng.random() < config.p_global:
             return rng.uniform(size=dim)
-        guess = inverse_nearest(learner.memory, episode["space"], episode["goal"])
+        guess = inverse_nearest(learner.memory, space, episode["goal"])
         if guess is None:
             return rng.uniform(size=dim)
-        model = LocalLinearModel(learner.memory, episode["space"], guess[0])
-        if config.optimiser == "trust-region":
-            theta = trust_region_step(model, episode["goal"], config.trust_radius)
+        if config.optimiser == "gaussian":
+            theta = into_box(guess[0] + rng.normal(0.0, config.exploration_std, size=dim))
         else:
-            theta = optimise_towards(model, episode["goal"], config.trust_radius, config.nelder_mead_evaluations)
-        if np.linalg.norm(theta - guess[0]) < 1e-9 * config.trust_radius:
-            # The model sees no better policy (too few neighbours, a flat
-            # slope, the goal already reached): a random direction at the
-            # trust radius, so that the stored policy is not executed again.
-            direction = rng.normal(size=dim)
-            theta = into_box(guess[0] + config.trust_radius * direction / np.linalg.norm(direction))
+            model = LocalLinearModel(learner.memory, space, guess[0])
+            if config.optimiser == "trust-region":
+                theta = trust_region_step(model, episode["goal"], config.trust_radius)
+            else:
+                theta = optimise_towards(model, episode["goal"], config.trust_radius, config.nelder_mead_evaluations)
+        return self._unexecuted(learner.memory.policies[space], theta, config.trust_radius, rng)
+
+    @staticmethod
+    def _unexecuted(policies, theta: np.ndarray, radius: float, rng) -> np.ndarray:
+        """``theta``, or, while it is a stored policy (the model sees no
+        better one, or a step held on the box's faces lands on one executed
+        before: steps of one trust radius along a face form a lattice), a
+        random direction at ``radius`` from it, reflected into the box."""
+        for _ in range(MAX_REDRAWS):
+            distances, _ = policies.nearest(theta, k=1)
+            if len(distances) == 0 or distances[0] > STORED:
+                break
+            direction = rng.normal(size=theta.size)
+            theta = into_box(theta + radius * direction / np.linalg.norm(direction))
         return theta
+
+
+STORED = 1e-12
+"""A proposed policy this close to a stored one (unit cube) is that policy."""
+MAX_REDRAWS = 8
 
 
 class Imitation(Strategy):

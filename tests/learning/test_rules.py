@@ -8,6 +8,7 @@ import pytest
 from drake_curio.learning.memory import EpisodicMemory
 from drake_curio.learning.models import trust_region_step, LocalLinearModel, optimise_towards
 from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
+from drake_curio.learning.spaces import Box
 
 
 def _one_space_learner(**config):
@@ -98,7 +99,8 @@ def test_evaluation_counts_an_unreached_space_as_the_unit_cube_diagonal():
 def _steps_from_memory(p_global):
     """For SAGG-RIAC's executions after the first of each goal episode: the
     distance from the policy to the nearest policy stored before it."""
-    learner = Learner(LearnerConfig(algorithm="saggriac", p_global=p_global, p_random=0.0), 2, {"y": 2}, seed=5)
+    learner = Learner(LearnerConfig(algorithm="saggriac", p_global=p_global, p_random=0.0, optimiser="trust-region"),
+                      2, {"y": 2}, seed=5)
     for theta in np.random.default_rng(0).uniform(0.4, 0.6, size=(100, 2)):
         learner.memory.add(theta, {"y": theta.copy()})
     steps = []
@@ -117,6 +119,28 @@ def test_p_global_draws_uniform_policies_instead_of_optimising_locally():
     local, uniform = _steps_from_memory(0.0), _steps_from_memory(1.0)
     assert local.max() < 0.1
     assert np.mean(uniform > 0.1) > 0.3
+
+
+@pytest.mark.parametrize("centre", [0.5, 0.02])
+def test_the_gaussian_step_perturbs_the_nearest_policy_by_its_std_and_reflects_at_the_faces(centre):
+    """optimiser gaussian: from the policy whose outcome is nearest the goal,
+    N(0, exploration_std^2) in each coordinate (the reference library's
+    goal babbling), reflected into the box: inside, the displacement's
+    standard deviation is exploration_std per coordinate; near a face no
+    policy piles onto it, and every one stays in [0, 1]."""
+    from drake_curio.learning.strategies import AutonomousExploration
+
+    learner = Learner(LearnerConfig(algorithm="saggriac", p_global=0.0, exploration_std=0.08), 4, {"y": 2}, seed=3)
+    learner.memory.add(np.full(4, centre), {"y": np.array([0.5, 0.5])})
+    learner.memory.add(np.full(4, 0.9), {"y": np.array([0.9, 0.9])})
+    episode = {"space": "y", "goal": np.array([0.45, 0.5])}
+    proposed = np.array([AutonomousExploration().propose(learner, episode, learner.rng) for _ in range(3000)])
+    assert proposed.min() > 0.0 and proposed.max() < 1.0
+    if centre == 0.5:
+        np.testing.assert_allclose(proposed.std(axis=0), 0.08, rtol=0.06)
+        np.testing.assert_allclose(proposed.mean(axis=0), 0.5, atol=0.006)
+    else:  # reflected at 0: |N(0.02, 0.08^2)| has mean 0.066 (clipped: 0.044, a fifth on the face)
+        assert np.all(np.abs(proposed.mean(axis=0) - 0.066) < 0.005)
 
 
 def test_an_imitation_goal_is_the_demonstrated_outcome_not_the_requested_goal():
@@ -416,7 +440,7 @@ def test_no_region_is_cut_narrower_than_the_minimum_width():
     assert widths[0.0] < 0.01 and widths[0.02] >= 0.02 - 1e-12
 
 
-@pytest.mark.parametrize("optimiser", ["nelder-mead", "trust-region"])
+@pytest.mark.parametrize("optimiser", ["gaussian", "nelder-mead", "trust-region"])
 def test_saggriac_never_re_executes_a_stored_policy_and_explores_with_one_execution_per_goal(optimiser):
     """With executions_per_goal 1 and no global exploration, every execution
     is a step from the nearest stored policy, never that policy itself, and
@@ -454,3 +478,31 @@ def test_imitation_competence_against_the_requested_goal_keeps_the_goal():
         if decision.strategy == "imitation":
             assert value == pytest.approx(-np.linalg.norm(decision.goal - decision.theta) / np.sqrt(2))
     assert seen > 20
+
+
+def _three_joint_hand(theta):
+    """The reference library's 3-joint arm (+-60 deg, lengths 9:3:1) on the unit cube of its joints."""
+    absolute = np.cumsum((np.asarray(theta) - 0.5) * 2 * np.pi / 3)
+    lengths = np.array([9.0, 3.0, 1.0]) / 13
+    return np.array([np.cos(absolute) @ lengths, np.sin(absolute) @ lengths])
+
+
+@pytest.mark.parametrize("optimiser", ["gaussian", "trust-region", "nelder-mead"])
+def test_no_step_held_on_the_box_faces_re_executes_a_stored_policy(optimiser):
+    """On the 3-joint arm, goals beyond the reach push steps onto the faces of
+    the policy box; a step held on a face at one trust radius from the
+    nearest policy lands on policies executed before (about one execution
+    in seven did, clipped onto +-60 deg).  No proposed policy may be a
+    stored one."""
+    learner = Learner(LearnerConfig(algorithm="saggriac", executions_per_goal=1, optimiser=optimiser), 3,
+                      {"hand": Box((-0.5, -1.0), (1.0, 1.0))}, seed=0)
+    seen, on_faces = set(), 0
+    for _ in range(400):
+        decision = learner.choose()
+        key = tuple(decision.theta)
+        assert key not in seen, f"execution {len(seen)} re-executes a stored policy"
+        seen.add(key)
+        on_faces += bool(np.any((decision.theta == 0.0) | (decision.theta == 1.0)))
+        learner.absorb(decision, {"hand": _three_joint_hand(decision.theta)})
+    if optimiser == "trust-region":
+        assert on_faces > 20  # the case the rule is for: many steps end on a face
