@@ -115,10 +115,12 @@ class LearnerConfig:
     docs/results/planar-arm-peers.md): the Gaussian step's errors at 5000
     executions are 10-25 % below the trust-region step's without noise,
     equal within their spread at noise 0.02, at half the cost."""
-    exploration_std: float = 0.1
+    exploration_std: float = 0.15
     """The ``gaussian`` optimiser's standard deviation, a share of each
-    policy coordinate's range (explauto's default 0.1; 0.15 and 0.2 are
-    within the spread of 0.1 on the held-out planar-arm runs)."""
+    policy coordinate's range.  The reference library's default is 0.1;
+    0.15 is chosen on the held-out planar-arm runs (seeds 100-104, another
+    draw of the goals; docs/results/planar-arm-peers.md), where it is at or
+    below 0.05, 0.1 and 0.2 on 5 of the 6 arms and noise levels."""
     imitation_goal: str = "requested"
     """What an imitation episode's competence is measured against:
     ``demonstrated``, the demonstrated outcome omega_d in the requested space

@@ -69,11 +69,18 @@ def test_goals(joints: int = N_JOINTS, length_ratio: float = 3.0) -> np.ndarray:
 class ArmLearnerConfig(LearnerConfig):
     """The learners on the reference library's arm, as that library runs
     them: one execution per goal (its SAGG-RIAC sets a goal, executes one
-    policy towards it and moves on).  With one execution per goal
-    SAGG-RIAC's error at 5000 executions is 8-15 % lower here than with five
-    without noise, 2 % lower at noise 0.02 (docs/results/planar-arm-peers.md)."""
+    policy towards it and moves on).  On the held-out planar-arm runs (seeds
+    100-104, another draw of the goals) five executions per goal are within
+    the spread of one on every arm and noise level
+    (docs/results/planar-arm-peers.md), so the peer's protocol stays.
+
+    ``p_random`` 0.2: a fifth of the goals drawn uniformly in the box instead
+    of by interest; on the same held-out runs it is at or below 0.1 on 5 of
+    the 6 arms and noise levels (and 0.3 and 0.5 no better), with which
+    SAGG-RIAC is at or below the peer's on all 6."""
 
     executions_per_goal: int = 1
+    p_random: float = 0.2
 
 
 class PlanarArmExperiment(Experiment):
