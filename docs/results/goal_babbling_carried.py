@@ -48,6 +48,7 @@ def main(column: str, figure: Path, groups: dict[str, Path]) -> None:
         seeds = sorted(set(first) & set(second))
         below = sum(second[s][-1] < first[s][-1] for s in seeds)
         print(f"{labels[1]} below {labels[0]} at the end on {below} of {len(seeds)} seeds")
+    ax.set_title(f"{runs[0]['experiment']}, {runs[0]['algorithm']}: {column} by optimiser")
     ax.set_yscale("log")
     ax.set_xlabel("executions")
     ax.set_ylabel(column)

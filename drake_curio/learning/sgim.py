@@ -110,11 +110,13 @@ class LearnerConfig:
     local linear model's least-squares step within ``trust_radius``, in
     closed form (:mod:`.models`); ``nelder-mead``, Nelder-Mead on the local
     linear model within the trust region (seed 003 Sec. III-B.2).  The
-    default is chosen by learning curves on held-out seeds and goals of the
-    planar arm (3, 7 and 15 joints, noise 0 and 0.02;
-    docs/results/planar-arm-peers.md): the Gaussian step's errors at 5000
-    executions are 10-25 % below the trust-region step's without noise,
-    equal within their spread at noise 0.02, at half the cost."""
+    default is chosen on held-out runs of the planar arm (3, 7 and 15
+    joints, noise 0 and 0.02, seeds 100-104, another draw of the goals;
+    docs/results/planar-arm-peers.md): at 5000 executions its error on goals
+    spread over the reachable area is 12-24 % below the trust-region step's
+    without noise and 3-15 % below at noise 0.02, at half its cost.  Seed
+    003's experiment keeps Nelder-Mead (the two are equal there within the
+    spread of 3 seeds)."""
     exploration_std: float = 0.15
     """The ``gaussian`` optimiser's standard deviation, a share of each
     policy coordinate's range.  The reference library's default is 0.1;
