@@ -16,7 +16,8 @@ import time
 
 import numpy as np
 
-from drake_curio.experiments.icub_cup.roadmap import TOLERANCE, RoadmapSpec, roadmap_world, solve_node, violations
+from drake_curio.experiments.icub_cup.roadmap import TOLERANCE, RoadmapSpec, solve_node, violations
+from drake_curio.scenes.icub_body import upper_body_world
 
 
 def snes(f, x0, sigma0, evaluations, rng, population=20):
@@ -51,7 +52,7 @@ def main() -> None:
     parser.add_argument("--nodes", type=int, default=5)
     parser.add_argument("--evaluations", type=int, default=4000)
     args = parser.parse_args()
-    world, spec = roadmap_world(), RoadmapSpec()
+    world, spec = upper_body_world(), RoadmapSpec()
     positions = spec.nodes()
     rng = np.random.default_rng(0)
     nodes = [tuple(int(v) for v in rng.integers((spec.columns, spec.rows))) for _ in range(args.nodes)]

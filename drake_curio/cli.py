@@ -279,7 +279,7 @@ def _run_grid(args, jobs, out: Path, stepwise: bool = False, ranked_by=None) -> 
 
     workers = min(args.jobs or 1, len(jobs))
     if args.executor == "dask":
-        results = compare.run_jobs_dask(jobs, workers, out / "logs", done, scheduler=args.scheduler)
+        results = compare.run_jobs_dask(jobs, workers, out / "logs", main, done, scheduler=args.scheduler)
     else:
         results = compare.run_jobs(jobs, workers, out / "logs", done)
     finished = [Path(r.job.out) for r in results if r.code == 0]

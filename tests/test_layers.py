@@ -17,6 +17,72 @@ def _imports(path: Path) -> set[str]:
     return names
 
 
+def _module_graph() -> dict[str, set[str]]:
+    """Module -> the package's modules it imports, at any depth of its code
+    (a function-level import is an import): ``from a import b`` counts as
+    importing ``a`` and, where it is a module, ``a.b``."""
+    modules = {".".join(path.relative_to(PACKAGE.parent).with_suffix("").parts).removesuffix(".__init__"): path
+               for path in PACKAGE.rglob("*.py")}
+    graph = {}
+    for name, path in modules.items():
+        found = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                found |= {alias.name for alias in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                found |= {node.module} | {f"{node.module}.{alias.name}" for alias in node.names}
+        graph[name] = {other for other in found if other in modules and other != name}
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index, low, stack, on_stack, found = {}, {}, [], set(), []
+
+    def visit(node):
+        index[node] = low[node] = len(index)
+        stack.append(node)
+        on_stack.add(node)
+        for other in sorted(graph[node]):
+            if other not in index:
+                visit(other)
+                low[node] = min(low[node], low[other])
+            elif other in on_stack:
+                low[node] = min(low[node], index[other])
+        if low[node] == index[node]:
+            component = []
+            while not component or component[-1] != node:
+                component.append(stack.pop())
+                on_stack.discard(component[-1])
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for node in sorted(graph):
+        if node not in index:
+            visit(node)
+    return found
+
+
+def test_no_two_modules_import_each_other_through_any_chain():
+    """No import circle, function-level imports included: a circle hides an
+    upward dependency (the runner running the CLI's commands is given the
+    entry point; an experiment's figures are given its data)."""
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]  # the check itself
+    assert _cycles(_module_graph()) == []
+
+
+def test_no_experiment_imports_another():
+    """Each experiment is an addition: what two share (the iCub's upper body
+    for InverseKinematics) lives below them, in scenes or systems."""
+    def package(module):
+        parts = module.split(".")
+        return parts[2] if len(parts) > 2 and parts[1] == "experiments" and parts[2] != "base" else None
+
+    offenders = sorted((module, other) for module, imported in _module_graph().items() for other in imported
+                       if package(module) and package(other) and package(module) != package(other))
+    assert offenders == []
+
+
 def test_learning_never_imports_pydrake():
     files = list((PACKAGE / "learning").rglob("*.py"))
     assert files

@@ -29,6 +29,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from drake_curio.runner.files import RunFileError, locked, parse_json, write_atomic
@@ -125,12 +126,12 @@ class JobResult:
 _SIGNALS = {s.value for s in signal.Signals}
 
 
-def run_job(job: Job, log_dir: Path) -> JobResult:
-    """Run one job's command in this process (a Dask worker's), its output
-    appended to ``log_dir/<name>.txt``; any exception or exit of the job,
-    SystemExit included, is its result, not the worker's."""
-    from drake_curio.cli import main
-
+def run_job(job: Job, log_dir: Path, main: Callable[[list[str]], int]) -> JobResult:
+    """Run one job's command in this process (a Dask worker's) through
+    ``main``, the command line's entry point (``drake_curio.cli.main``, given
+    by the caller: the runner stands below the CLI), its output appended to
+    ``log_dir/<name>.txt``; any exception or exit of the job, SystemExit
+    included, is its result, not the worker's."""
     log_dir.mkdir(parents=True, exist_ok=True)
     log = log_dir / f"{job.name}.txt"
     began = time.perf_counter()
@@ -221,9 +222,9 @@ class ExecutorUnavailable(RunFileError):
     """The executor asked for is not installed or not reachable."""
 
 
-def run_jobs_dask(jobs: list[Job], workers: int, log_dir: Path, done=None, scheduler: str | None = None,
-                  retries: int = 3, preload=()) -> list[JobResult]:
-    """Every job on a Dask cluster: the scheduler at ``scheduler``, or a
+def run_jobs_dask(jobs: list[Job], workers: int, log_dir: Path, main: Callable[[list[str]], int], done=None,
+                  scheduler: str | None = None, retries: int = 3, preload=()) -> list[JobResult]:
+    """Every job on a Dask cluster through ``main`` (:func:`run_job`): the scheduler at ``scheduler``, or a
     LocalCluster of ``workers`` single-threaded worker processes.  A job
     whose worker is lost is resubmitted (up to ``retries`` times) and, being
     ``drake-curio run ... --resume``, continues from its checkpoint; the
@@ -244,6 +245,6 @@ def run_jobs_dask(jobs: list[Job], workers: int, log_dir: Path, done=None, sched
                 client = stack.enter_context(Client(scheduler, timeout="20s"))
             except (OSError, TimeoutError) as error:
                 raise ExecutorUnavailable(f"no Dask scheduler at {scheduler} ({type(error).__name__}: {error})") from None
-        submitted = {client.submit(run_job, job, Path(log_dir).resolve(), key=f"drake-curio-{job.name}-{id(jobs)}",
+        submitted = {client.submit(run_job, job, Path(log_dir).resolve(), main, key=f"drake-curio-{job.name}-{id(jobs)}",
                                    pure=False, retries=retries): job for job in jobs}
         return _gather(as_completed(submitted), submitted, jobs, done, log_dir)

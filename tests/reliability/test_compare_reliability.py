@@ -118,5 +118,5 @@ def test_a_job_that_crashes_fails_alone(tmp_path):
 def test_a_job_exiting_inside_a_worker_is_its_result_not_the_workers(tmp_path):
     """run_job (a Dask worker's): argparse's SystemExit is the job's exit status."""
     job = Job("bad", ("drake-curio", "run", "planar-arm", "--episodes", "many"), str(tmp_path / "bad"))
-    result = run_job(job, tmp_path / "logs")
+    result = run_job(job, tmp_path / "logs", main)
     assert result.code == 2 and "not an integer: 'many'" in result.last_line

@@ -22,9 +22,9 @@ def test_the_job_list_is_commands_with_resume_and_round_trips(tmp_path):
 
 def test_a_job_run_twice_continues_rather_than_repeats(tmp_path):
     job = job_list("poppy-tablet", ["imitation"], [0], 20, tmp_path, "kinematic", eval_every=10)[0]
-    assert run_job(job, tmp_path / "logs").code == 0
+    assert run_job(job, tmp_path / "logs", main).code == 0
     first = (tmp_path / job.name / "episodes.jsonl").read_text()
-    again = run_job(job, tmp_path / "logs")
+    again = run_job(job, tmp_path / "logs", main)
     assert again.code == 0 and "continued from execution 20" in (tmp_path / "logs" / f"{job.name}.txt").read_text()
     assert (tmp_path / job.name / "episodes.jsonl").read_text() == first
 
@@ -90,10 +90,10 @@ def test_a_dask_job_whose_worker_is_lost_is_resubmitted_and_continues_from_its_c
         "    if meta['episodes_done'] == 30 and not flag.exists():\n"
         "        flag.write_text('x'); os._exit(9)\n"
         "run.write_checkpoint = dying\n")
-    results = run_jobs_dask([job], 1, tmp_path / "logs", preload=[str(killer)])  # a preload file of the workers
+    results = run_jobs_dask([job], 1, tmp_path / "logs", main, preload=[str(killer)])  # a preload file of the workers
     assert (tmp_path / "killed").exists() and results[0].code == 0
     assert "continued from execution 30" in (tmp_path / "logs" / f"{job.name}.txt").read_text()
     (reference,) = job_list("planar-arm", ["saggriac"], [0], 60, tmp_path / "ref", "kinematic", eval_every=10)
     reference = Job(reference.name, reference.argv[:-1] + ("--checkpoint-every", "10", "--resume"), reference.out)
-    assert run_job(reference, tmp_path / "ref-logs").code == 0
+    assert run_job(reference, tmp_path / "ref-logs", main).code == 0
     assert _contents(tmp_path / "grid" / job.name) == _contents(tmp_path / "ref" / job.name)

@@ -24,7 +24,7 @@ import numpy as np
 from drake_curio.experiments.base import Experiment, ReportFigure, Showcase
 from drake_curio.experiments.fishing_rod import datasets
 from drake_curio.experiments.fishing_rod.learner import PRESETS, SCHEDULE, SOCIAL, FishingLearnerConfig
-from drake_curio.experiments.fishing_rod.world import HOOK, MODES, POLICY, SCENE, Cast, FishingRodConfig
+from drake_curio.experiments.fishing_rod.world import DEMONSTRATORS, HOOK, MODES, POLICY, SCENE, Cast, FishingRodConfig
 from drake_curio.learning.sgim import Demonstration, Learner, Teacher
 
 
@@ -138,11 +138,13 @@ class FishingRodExperiment(Experiment):
                              "(log colour scale).", explored_figure(examples), source="seed 003 Fig. 7"),
                 ReportFigure("demonstrations_joint1", "The demonstrators' movements",
                              "Joint 1's trajectories in the casts of each demonstrator (1 and 2: exemplars of a "
-                             "SAGG-RIAC learner; 3: monotone structured casts).", demonstrations_figure(),
+                             "SAGG-RIAC learner; 3: monotone structured casts).",
+                             demonstrations_figure({n: load_teacher(n) for n in (1, 2, 3)}),
                              source="seed 003 Fig. 9"),
                 ReportFigure("goals_and_demonstrations", "The evaluation goals and the demonstrations",
                              "The 304 evaluation goals in Y and where each demonstrator's casts land.",
-                             demonstration_sets_figure(evaluation_goals()), source="seed 003 Fig. 5")]
+                             demonstration_sets_figure(evaluation_goals(), {n: load_teacher(n) for n in DEMONSTRATORS}),
+                             source="seed 003 Fig. 5")]
 
     def replay_station(self, config):
         from drake_curio.scenes.station import build_station

@@ -57,14 +57,14 @@ def errors_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], title: str):
     return figure
 
 
-def demonstrations_figure(demonstrators=(1, 2, 3)):
-    """Joint 1's demonstrated trajectories, one panel per demonstrator (Fig. 9)."""
-    from drake_curio.experiments.fishing_rod.experiment import load_teacher
+def demonstrations_figure(teachers: dict):
+    """Joint 1's demonstrated trajectories, one panel per demonstrator (Fig. 9);
+    ``teachers``: demonstrator number -> its Teacher."""
     from drake_curio.experiments.fishing_rod.world import VIA_POINTS
 
-    figure, axes = plt.subplots(1, len(demonstrators), figsize=(4 * len(demonstrators), 3), sharey=True, squeeze=False)
-    for ax, n in zip(axes[0], demonstrators):
-        demos = load_teacher(n).demonstrations
+    figure, axes = plt.subplots(1, len(teachers), figsize=(4 * len(teachers), 3), sharey=True, squeeze=False)
+    for ax, (n, teacher) in zip(axes[0], teachers.items()):
+        demos = teacher.demonstrations
         for demo in demos:
             tau = VIA_POINTS.to_parameters(demo.theta).tau
             t = np.linspace(0.0, tau, 60)
@@ -76,15 +76,13 @@ def demonstrations_figure(demonstrators=(1, 2, 3)):
     return figure
 
 
-def demonstration_sets_figure(goals: np.ndarray):
-    """The evaluation goals and each demonstrator's outcomes in Y (Fig. 5)."""
-    from drake_curio.experiments.fishing_rod.experiment import load_teacher
-    from drake_curio.experiments.fishing_rod.world import DEMONSTRATORS
-
-    figure, axes = plt.subplots(1, 1 + len(DEMONSTRATORS), figsize=(3 * (1 + len(DEMONSTRATORS)), 3.1))
+def demonstration_sets_figure(goals: np.ndarray, teachers: dict):
+    """The evaluation goals and each demonstrator's outcomes in Y (Fig. 5);
+    ``teachers``: demonstrator number -> its Teacher."""
+    figure, axes = plt.subplots(1, 1 + len(teachers), figsize=(3 * (1 + len(teachers)), 3.1))
     panels = [(f"{len(goals)} evaluation goals", goals)]
-    for n in DEMONSTRATORS:
-        hooks = np.array([d.outcome["hook"] for d in load_teacher(n).demonstrations])
+    for n, teacher in teachers.items():
+        hooks = np.array([d.outcome["hook"] for d in teacher.demonstrations])
         panels.append((f"demonstrator {n}: {len(hooks)}", hooks))
     for ax, (title, points) in zip(axes, panels):
         ax.plot(points[:, 0], points[:, 1], ".", ms=2.5)

@@ -20,11 +20,10 @@ home pose, each warm-started from the solved neighbours' mean and with the
 cost w ||q - q_neighbours||^2, so a move between adjacent nodes is a short
 joint-space move.
 
-The iCub asset keeps collision geometry on the forearms and hands only (the
-links that touch objects, drake_curio.scenes.icub_assets).  For the roadmap,
-spheres and capsules approximating the chest, the torso, the head and the
-upper arms are added, so MinimumDistanceLowerBoundConstraint keeps the arms
-off the body and off the table.
+The plant is the iCub's upper body at the table with collision shapes added
+on its trunk and upper arms (:mod:`drake_curio.scenes.icub_body`), so
+MinimumDistanceLowerBoundConstraint keeps the arms off the body and off the
+table.
 
 Grid indices: ``(i, j)`` with i = 0..9 across the table from the robot's
 right to its left (S^Phi_x) and j = 0..4 away from the robot (S^Phi_y).
@@ -39,20 +38,10 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.atomic import write_atomic
+from drake_curio.scenes.icub_body import (PALM, PALM_NORMAL, UPPER_BODY_JOINTS, UpperBodyWorld, palm_in_world,
+                                          upper_body_world)
 
 DATA = Path(__file__).with_name("data") / "roadmap.json"
-LEARNING_JOINTS = (
-    "torso_pitch", "torso_roll", "torso_yaw", "neck_pitch", "neck_roll", "neck_yaw",
-    "r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow", "r_wrist_prosup", "r_wrist_pitch",
-    "r_wrist_yaw", "l_shoulder_pitch", "l_shoulder_roll", "l_shoulder_yaw", "l_elbow", "l_wrist_prosup",
-    "l_wrist_pitch", "l_wrist_yaw")
-"""The 20 joints of the upper body the roadmap moves."""
-PALM = (-0.06, 0.0, 0.02)
-"""The palm centre in the r_hand frame (m): the middle of the hand's hull."""
-PALM_NORMAL = (0.0, 1.0, 0.0)
-"""The hand's thin axis in the r_hand frame: the palm faces along it."""
-
-
 @dc.dataclass(frozen=True)
 class RoadmapSpec:
     """Where the roadmap's nodes lie and how closely their constraints hold.
@@ -93,105 +82,7 @@ class RoadmapSpec:
         return grid
 
 
-BODY_SHAPES = (
-    # (body, kind, radius, world point a, world point b) at the home pose
-    ("chest", "capsule", 0.065, (0.03, 0.0, 0.67), (0.07, 0.0, 0.79)),
-    ("root_link", "sphere", 0.075, (0.0, 0.0, 0.62), None),
-    ("head", "sphere", 0.065, (0.13, 0.0, 0.90), None),
-    ("r_upper_arm", "capsule", 0.03, (0.088, -0.113, 0.749), (0.115, -0.114, 0.613)),
-    ("l_upper_arm", "capsule", 0.03, (0.09, 0.16, 0.75), (0.076, 0.215, 0.648)),
-)
-"""Collision shapes added for the roadmap where the asset has none: the
-chest and the waist, the head, the upper arms (shoulder to elbow), placed
-by their end points in the world at the home pose."""
-EXCLUDED_GROUPS = (
-    ("root_link", "chest", "head", "r_upper_arm", "l_upper_arm"),
-    ("r_upper_arm", "r_forearm", "r_hand"),
-    ("l_upper_arm", "l_forearm", "l_hand"),
-)
-"""Bodies whose geometries are not checked against each other: the trunk
-with the upper arms (they meet at the shoulders), and each arm's links
-(they meet at the elbow and the wrist)."""
-
-
-@dc.dataclass
-class RoadmapWorld:
-    """The plant the roadmap is solved on, with its diagram context."""
-
-    diagram: object
-    plant: object
-    context: object
-    """The plant's context inside the diagram's (collision queries need the SceneGraph)."""
-    indices: np.ndarray
-    """Position indices of :data:`LEARNING_JOINTS`."""
-    home: np.ndarray
-    """The full home position vector."""
-
-
-def roadmap_world() -> RoadmapWorld:
-    """The iCub and the table (no cup: the roadmap is the robot's own) with
-    the collision shapes of :data:`BODY_SHAPES` and filters of
-    :data:`EXCLUDED_GROUPS`, at the icub-cup scene's home pose."""
-    from pydrake.geometry import Capsule, CollisionFilterDeclaration, GeometrySet, ProximityProperties, Sphere
-    from pydrake.math import RigidTransform, RotationMatrix
-    from pydrake.multibody.parsing import LoadModelDirectives, ProcessModelDirectives
-    from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
-    from pydrake.systems.framework import DiagramBuilder
-
-    from drake_curio.scenes.packages import make_parser, models_dir
-    from drake_curio.scenes.scenario import load_scenario
-
-    scenario = load_scenario("icub-cup")
-    directives = LoadModelDirectives(str(models_dir() / scenario.directives.removeprefix("package://drake_curio/")))
-    directives.directives = [d for d in directives.directives
-                             if not (d.add_model and d.add_model.name == "cup")]
-
-    def build(shapes_in_body):
-        builder = DiagramBuilder()
-        plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
-        ProcessModelDirectives(directives, plant, make_parser(plant, scenario.robot.icub_model))
-        robot = plant.GetModelInstanceByName(scenario.robot.model_instance)
-        for index in plant.GetJointIndices(robot):
-            joint = plant.get_joint(index)
-            if joint.num_positions() == 1:
-                joint.set_default_positions([scenario.robot.home.get(joint.name(), 0.0)])
-        for k, (body, kind, radius, _, _) in enumerate(BODY_SHAPES):
-            if shapes_in_body is None:
-                break
-            X_BG, length = shapes_in_body[k]
-            shape = Sphere(radius) if kind == "sphere" else Capsule(radius, length)
-            plant.RegisterCollisionGeometry(plant.GetBodyByName(body, robot), X_BG, shape, f"roadmap_{body}",
-                                            ProximityProperties())
-        plant.Finalize()
-        diagram = builder.Build()
-        return diagram, plant, scene_graph, robot
-
-    diagram, plant, _, robot = build(None)
-    context = plant.CreateDefaultContext()
-    shapes = []
-    for body, kind, _, a, b in BODY_SHAPES:
-        X_WB = plant.GetBodyByName(body, robot).EvalPoseInWorld(context)
-        a_B = X_WB.inverse() @ np.asarray(a)
-        if kind == "sphere":
-            shapes.append((RigidTransform(a_B), 0.0))
-            continue
-        b_B = X_WB.inverse() @ np.asarray(b)
-        axis = b_B - a_B  # a capsule lies along its frame's z
-        shapes.append((RigidTransform(RotationMatrix.MakeFromOneVector(axis, 2), (a_B + b_B) / 2),
-                       float(np.linalg.norm(axis))))
-    diagram, plant, scene_graph, robot = build(shapes)
-    declaration = CollisionFilterDeclaration()
-    for group in EXCLUDED_GROUPS:
-        ids = [g for name in group for g in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(name, robot))]
-        declaration.ExcludeWithin(GeometrySet(ids))
-    scene_graph.collision_filter_manager().Apply(declaration)
-    diagram_context = diagram.CreateDefaultContext()
-    plant_context = plant.GetMyMutableContextFromRoot(diagram_context)
-    indices = np.array([plant.GetJointByName(name, robot).position_start() for name in LEARNING_JOINTS])
-    return RoadmapWorld(diagram, plant, plant_context, indices, plant.GetPositions(plant_context).copy())
-
-
-def _frames(world: RoadmapWorld):
+def _frames(world: UpperBodyWorld):
     plant = world.plant
     return plant.GetFrameByName("r_hand"), plant.GetFrameByName("l_hand"), plant.GetFrameByName("head")
 
@@ -202,7 +93,7 @@ VIEW_AXIS_IN_HEAD = (0.0, 0.0, 1.0)
 """The eye cameras' optical axis in the head frame."""
 
 
-def violations(world: RoadmapWorld, spec: RoadmapSpec, q: np.ndarray, target) -> dict[str, float]:
+def violations(world: UpperBodyWorld, spec: RoadmapSpec, q: np.ndarray, target) -> dict[str, float]:
     """How far the pose q (the 20 learning joints) is from each constraint
     of the node at ``target``, measured by forward kinematics and distance
     queries (0 where it holds; metres or radians)."""
@@ -222,8 +113,8 @@ def violations(world: RoadmapWorld, spec: RoadmapSpec, q: np.ndarray, target) ->
     view = X_WHead.rotation().matrix() @ np.asarray(VIEW_AXIS_IN_HEAD)
     to_target = np.asarray(spec.gaze_target) - eyes
     gaze = float(np.arccos(np.clip(view @ to_target / np.linalg.norm(to_target), -1.0, 1.0)))
-    lo = np.array([plant.get_joint(plant.GetJointByName(n).index()).position_lower_limits()[0] for n in LEARNING_JOINTS])
-    hi = np.array([plant.get_joint(plant.GetJointByName(n).index()).position_upper_limits()[0] for n in LEARNING_JOINTS])
+    lo = np.array([plant.get_joint(plant.GetJointByName(n).index()).position_lower_limits()[0] for n in UPPER_BODY_JOINTS])
+    hi = np.array([plant.get_joint(plant.GetJointByName(n).index()).position_upper_limits()[0] for n in UPPER_BODY_JOINTS])
     query = plant.get_geometry_query_input_port().Eval(context)
     pairs = query.ComputeSignedDistancePairwiseClosestPoints(spec.minimum_distance + 0.05)
     closest = min((pair.distance for pair in pairs), default=np.inf)
@@ -237,7 +128,7 @@ def violations(world: RoadmapWorld, spec: RoadmapSpec, q: np.ndarray, target) ->
     }
 
 
-def solve_node(world: RoadmapWorld, spec: RoadmapSpec, target, guess: np.ndarray, neighbours: np.ndarray | None):
+def solve_node(world: UpperBodyWorld, spec: RoadmapSpec, target, guess: np.ndarray, neighbours: np.ndarray | None):
     """One node's pose: InverseKinematics under (a)-(c), the joint limits
     and the clearance, with the smoothness cost towards ``neighbours`` (the
     mean of the solved neighbours' poses); returns (q, solver name, success)."""
@@ -280,7 +171,7 @@ RESTARTS = 8
 @dc.dataclass
 class Roadmap:
     """The solved roadmap: ``poses`` (columns, rows, 20) over
-    :data:`LEARNING_JOINTS`, the node ``positions`` (columns, rows, 3)."""
+    :data:`UPPER_BODY_JOINTS`, the node ``positions`` (columns, rows, 3)."""
 
     spec: RoadmapSpec
     positions: np.ndarray
@@ -294,19 +185,19 @@ class Roadmap:
         return i, j
 
     def to_json(self) -> dict:
-        return {"schema": "drake-curio-roadmap/1", "spec": dc.asdict(self.spec), "joints": list(LEARNING_JOINTS),
+        return {"schema": "drake-curio-roadmap/1", "spec": dc.asdict(self.spec), "joints": list(UPPER_BODY_JOINTS),
                 "solver": self.solver, "positions": self.positions.tolist(), "poses": self.poses.tolist()}
 
     @staticmethod
     def from_json(data: dict) -> "Roadmap":
         if data.get("schema") != "drake-curio-roadmap/1":
             raise ValueError(f"roadmap: schema {data.get('schema')!r}; expected drake-curio-roadmap/1")
-        if data.get("joints") != list(LEARNING_JOINTS):
-            raise ValueError("roadmap: its joints are not drake_curio's LEARNING_JOINTS")
+        if data.get("joints") != list(UPPER_BODY_JOINTS):
+            raise ValueError("roadmap: its joints are not drake_curio's UPPER_BODY_JOINTS")
         spec = RoadmapSpec(**{k: tuple(tuple(x) if isinstance(x, list) else x for x in v) if isinstance(v, list) else v
                               for k, v in data["spec"].items()})
         poses, positions = np.asarray(data["poses"], dtype=float), np.asarray(data["positions"], dtype=float)
-        if poses.shape != (spec.columns, spec.rows, len(LEARNING_JOINTS)) or positions.shape != (spec.columns, spec.rows, 3):
+        if poses.shape != (spec.columns, spec.rows, len(UPPER_BODY_JOINTS)) or positions.shape != (spec.columns, spec.rows, 3):
             raise ValueError(f"roadmap: poses {poses.shape} and positions {positions.shape} do not fit a "
                              f"{spec.columns} x {spec.rows} grid")
         return Roadmap(spec, positions, poses, data["solver"])
@@ -326,14 +217,14 @@ def solve_order(spec: RoadmapSpec, start: tuple[int, int]) -> list[tuple[int, in
     return order
 
 
-def build_roadmap(spec: RoadmapSpec = RoadmapSpec(), world: RoadmapWorld | None = None, log=None) -> Roadmap:
+def build_roadmap(spec: RoadmapSpec = RoadmapSpec(), world: UpperBodyWorld | None = None, log=None) -> Roadmap:
     """Solve every node (module docstring); a node whose solve fails or
     whose pose violates a constraint (checked by :func:`violations`) raises."""
-    world = world or roadmap_world()
+    world = world or upper_body_world()
     positions = spec.nodes()
     home_palm = _palm_at(world, world.home[world.indices])
     start = min(np.ndindex(spec.columns, spec.rows), key=lambda n: np.linalg.norm(positions[n] - home_palm))
-    poses = np.full((spec.columns, spec.rows, len(LEARNING_JOINTS)), np.nan)
+    poses = np.full((spec.columns, spec.rows, len(UPPER_BODY_JOINTS)), np.nan)
     solver = ""
     for node in solve_order(spec, start):
         solved = [poses[n] for n in _adjacent(spec, node) if not np.isnan(poses[n][0])]
@@ -363,12 +254,7 @@ def _adjacent(spec: RoadmapSpec, node):
     return [(a, b) for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)) if 0 <= a < spec.columns and 0 <= b < spec.rows]
 
 
-def palm_in_world(plant, plant_context) -> np.ndarray:
-    """The palm centre (PALM on the right hand) in the world, at the plant context's pose."""
-    return plant.GetFrameByName("r_hand").CalcPoseInWorld(plant_context) @ np.asarray(PALM)
-
-
-def _palm_at(world: RoadmapWorld, q: np.ndarray) -> np.ndarray:
+def _palm_at(world: UpperBodyWorld, q: np.ndarray) -> np.ndarray:
     full = world.home.copy()
     full[world.indices] = q
     world.plant.SetPositions(world.context, full)

@@ -43,8 +43,8 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_curio.experiments.icub_cup.roadmap import (LEARNING_JOINTS, PALM, PALM_NORMAL, load_roadmap, palm_in_world,
-                                                      solve_order)
+from drake_curio.experiments.icub_cup.roadmap import load_roadmap, solve_order
+from drake_curio.scenes.icub_body import PALM, PALM_NORMAL, UPPER_BODY_JOINTS, palm_in_world
 from drake_curio.experiments.icub_cup.systems import ACTIONS, EyeObservation, Experimenter, RoadmapController, tilt
 from drake_curio.scenes.scenario import load_scenario
 from drake_curio.scenes.station import Station, build_station
@@ -147,7 +147,7 @@ def _scenario(config: IcubCupConfig):
             camera.width, camera.height = columns * config.block, rows * config.block
             camera.depth = camera.label = False
             eyes.append(camera)
-    robot = dc.replace(scenario.robot, controlled_joints=list(LEARNING_JOINTS))
+    robot = dc.replace(scenario.robot, controlled_joints=list(UPPER_BODY_JOINTS))
     return dc.replace(scenario, time_step=config.plant_step, cameras=eyes, robot=robot)
 
 
@@ -185,10 +185,10 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None, age
     station = build_station(_scenario(config), weld_uncontrolled=True, before_finalize=_grasp_weld(added))
     plant = station.plant
     grasp = added[0]
-    order = [station.controlled_joints.index(name) for name in LEARNING_JOINTS]
-    if order != list(range(len(LEARNING_JOINTS))):
+    order = [station.controlled_joints.index(name) for name in UPPER_BODY_JOINTS]
+    if order != list(range(len(UPPER_BODY_JOINTS))):
         raise RuntimeError("icub-cup: the station's controlled joints are not in the roadmap's order")
-    home = station.home_controlled_state()[: len(LEARNING_JOINTS)]
+    home = station.home_controlled_state()[: len(UPPER_BODY_JOINTS)]
     start = solve_order(roadmap.spec, _nearest_node(roadmap, station))[0]
     builder = DiagramBuilder()
     station_system = builder.AddNamedSystem("station", station.diagram)

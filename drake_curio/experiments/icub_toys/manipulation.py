@@ -49,7 +49,7 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from drake_curio.experiments.icub_cup.roadmap import PALM, PALM_NORMAL
+from drake_curio.scenes.icub_body import PALM, PALM_NORMAL
 from drake_curio.systems.maybe import Maybe
 
 ARM_JOINTS = ("torso_pitch", "torso_yaw", "r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow",
@@ -126,7 +126,7 @@ def hold_point(radius: float) -> np.ndarray:
 
 class ArmPlanner:
     """Plans :class:`Motion` s: IK per waypoint (module docstring) on a plant
-    of the robot and the table alone (:func:`~drake_curio.experiments.icub_cup.roadmap.roadmap_world`:
+    of the robot and the table alone (:func:`~drake_curio.scenes.icub_body.upper_body_world`:
     the same iCub at the same place; InverseKinematics would otherwise
     take the world plant's grasp constraints and its toys' quaternions as
     constraints).  ``posture``: every joint's position (the scene's home
@@ -134,9 +134,9 @@ class ArmPlanner:
     from as they are."""
 
     def __init__(self, controlled_joints: list[str], posture: dict[str, float], radii: dict[str, float]):
-        from drake_curio.experiments.icub_cup.roadmap import roadmap_world
+        from drake_curio.scenes.icub_body import upper_body_world
 
-        world = roadmap_world()
+        world = upper_body_world()
         self.plant, self.context, self.radii = world.plant, world.context, radii
         plant = self.plant
         self.rest = world.home.copy()

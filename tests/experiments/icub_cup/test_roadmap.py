@@ -4,13 +4,13 @@ import numpy as np
 import pytest
 
 from drake_curio.experiments.icub_cup.roadmap import (
-    LEARNING_JOINTS, TOLERANCE, Roadmap, RoadmapSpec, build_roadmap, load_roadmap, roadmap_world, solve_order,
-    violations)
+    TOLERANCE, Roadmap, RoadmapSpec, build_roadmap, load_roadmap, solve_order, violations)
+from drake_curio.scenes.icub_body import UPPER_BODY_JOINTS, upper_body_world
 
 
 @pytest.fixture(scope="module")
 def world():
-    return roadmap_world()
+    return upper_body_world()
 
 
 def adjacent_steps(poses: np.ndarray) -> np.ndarray:
@@ -21,7 +21,7 @@ def adjacent_steps(poses: np.ndarray) -> np.ndarray:
 
 def test_every_stored_node_meets_its_constraints_by_forward_kinematics(world):
     roadmap = load_roadmap()
-    assert roadmap.poses.shape == (10, 5, len(LEARNING_JOINTS))
+    assert roadmap.poses.shape == (10, 5, len(UPPER_BODY_JOINTS))
     np.testing.assert_allclose(roadmap.positions, roadmap.spec.nodes())
     for node in np.ndindex(10, 5):
         broken = {k: v for k, v in violations(world, roadmap.spec, roadmap.poses[node], roadmap.positions[node]).items()
@@ -35,7 +35,7 @@ def test_the_checks_see_a_broken_pose(world):
     roadmap = load_roadmap()
     assert violations(world, roadmap.spec, roadmap.poses[3, 2], roadmap.positions[4, 2])["hand position"] > 0.04
     twisted = roadmap.poses[3, 2].copy()
-    twisted[LEARNING_JOINTS.index("r_shoulder_yaw")] += 0.5
+    twisted[UPPER_BODY_JOINTS.index("r_shoulder_yaw")] += 0.5
     broken = violations(world, roadmap.spec, twisted, roadmap.positions[3, 2])
     assert broken["hand position"] > 0.01 and broken["palm tilt"] > 0
 
