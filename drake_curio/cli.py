@@ -14,6 +14,7 @@
                                    [--mode M] [--eval-every K] [--config FILE] [--out DIR] [--plan]
                                    [world options]
     drake-curio report DIR [DIR ...] [--out DIR]
+    drake-curio analyse DIR [DIR ...] [--at N] [--figures DIR]   (an experiment's own tests, e.g. fishing-rod's)
     drake-curio replay DIR --episodes K..M [--out FILE.html]
     drake-curio gallery [--out DIR] [--only EXPERIMENT,...]
 
@@ -49,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     from drake_curio.experiments import UnknownExperiment
     from drake_curio.runner.config import ConfigError
-    from drake_curio.runner.files import RunFileError
+    from drake_curio.files import RunFileError
 
     try:
         return args.run(args)
@@ -201,6 +202,12 @@ def _parser(experiment=None) -> argparse.ArgumentParser:
     report.add_argument("dirs", nargs="+", type=_path, help="run directories, or compare directories (their jobs)")
     report.add_argument("--out", type=_path, default=Path("out/report"))
     report.set_defaults(run=_report)
+    analyse = sub.add_parser("analyse", help="an experiment's own tests of its source's findings over finished runs")
+    analyse.add_argument("dirs", nargs="+", type=_path, help="run directories, or compare directories (their jobs)")
+    analyse.add_argument("--at", type=_positive_int, default=None,
+                         help="compare at the evaluation after this many executions (default the last)")
+    analyse.add_argument("--figures", type=_path, default=None, help="also write the analysis' figures here")
+    analyse.set_defaults(run=_analyse)
     return parser
 
 
@@ -229,13 +236,30 @@ def _replay(args) -> int:
 
 
 def _report(args) -> int:
-    from drake_curio.runner.compare import JOBS_FILE, read_jobs
-    from drake_curio.runner.report import load_run, write_report
+    from drake_curio.runner.report import load_run, run_directories, write_report
 
-    dirs = []  # a compare directory stands for its jobs' run directories
-    for directory in args.dirs:
-        dirs += [Path(job.out) for job in read_jobs(directory / JOBS_FILE)] if (directory / JOBS_FILE).exists() else [directory]
-    print(write_report([load_run(d) for d in dirs], args.out))
+    print(write_report([load_run(d) for d in run_directories(args.dirs)], args.out))
+    return 0
+
+
+def _analyse(args) -> int:
+    """The experiment's own analysis of finished runs (Experiment.analysis)."""
+    from drake_curio import experiments
+    from drake_curio.runner.report import by_algorithm, load_run, run_directories
+
+    runs = [load_run(d) for d in run_directories(args.dirs, finished_only=True)]
+    if not runs:
+        raise UsageError(f"no finished runs in {' '.join(map(str, args.dirs))}")
+    names = sorted({run["experiment"] for run in runs})
+    if len(names) > 1:
+        raise UsageError(f"the runs are of several experiments ({', '.join(names)}); analyse one at a time")
+    found = experiments.get(names[0]).analysis(by_algorithm(runs), args.at, args.figures)
+    if found is None:
+        raise UsageError(f"{names[0]} has no analysis of its own; drake-curio report DIR shows its runs")
+    text, paths = found
+    print(text)
+    for path in paths:
+        print(path)
     return 0
 
 

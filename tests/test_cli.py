@@ -267,3 +267,19 @@ def test_an_experiment_without_algorithms_is_listed_as_having_none_yet(capsys):
     finally:
         experiments.unregister("bare")
     assert "modes: exact; algorithms: none yet; policies: walk" in capsys.readouterr().out
+
+
+def test_analyse_is_for_experiments_that_have_an_analysis(tmp_path, capsys):
+    """drake-curio analyse reaches an experiment's own analysis through the
+    registry; one without one (planar-arm) or no finished run is one line."""
+    out = tmp_path / "arm"
+    assert main(["run", "planar-arm", "--algorithm", "saggriac", "--episodes", "20", "--eval-every", "10",
+                 "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert main(["analyse", str(out)]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "drake-curio: planar-arm has no analysis of its own; drake-curio report DIR shows its runs"]
+    (tmp_path / "empty").mkdir()
+    (tmp_path / "empty" / "jobs.json").write_text('{"schema": "drake-curio-jobs/1", "jobs": []}')
+    assert main(["analyse", str(tmp_path / "empty")]) == 2
+    assert "no finished runs in" in capsys.readouterr().err

@@ -71,6 +71,21 @@ def test_no_two_modules_import_each_other_through_any_chain():
     assert _cycles(_module_graph()) == []
 
 
+LAYERS = {"cli": 5, "runner": 4, "experiments": 3, "systems": 2, "scenes": 2, "learning": 1}
+"""cli -> runner -> experiments -> systems / scenes -> learning; the rest
+(atomic, files, figures) below every layer."""
+
+
+def test_no_module_imports_a_layer_above_its_own():
+    def layer(module):
+        parts = module.split(".")
+        return LAYERS.get(parts[1] if len(parts) > 1 else "", 0)
+
+    offenders = sorted((module, other) for module, imported in _module_graph().items() for other in imported
+                       if layer(other) > layer(module))
+    assert offenders == []
+
+
 def test_no_experiment_imports_another():
     """Each experiment is an addition: what two share (the iCub's upper body
     for InverseKinematics) lives below them, in scenes or systems."""
@@ -98,8 +113,9 @@ def test_scenes_know_nothing_of_learning():
     assert offenders == []
 
 
-def test_the_atomic_writer_stands_below_every_layer():
+def test_the_atomic_writer_and_the_run_files_stand_below_every_layer():
     assert not any(n.startswith("drake_curio") for n in _imports(PACKAGE / "atomic.py"))
+    assert {n for n in _imports(PACKAGE / "files.py") if n.startswith("drake_curio")} <= {"drake_curio.atomic"}
     scenes = [n for f in (PACKAGE / "scenes").rglob("*.py") for n in _imports(f)]
     assert not any(n.startswith("drake_curio.runner") for n in scenes)
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from drake_curio.experiments.icub_toys.learner import STRATEGIES
 from drake_curio.experiments.icub_toys.views import TOYS
-from drake_curio.runner.files import RunFileError
+from drake_curio.files import RunFileError
 from drake_curio.runner.learning_run import read_finished_run
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.runner.files import RunFileError
+from drake_curio.files import RunFileError
 from drake_curio.runner.report import load_run
 
 SPACES = ("omega1", "omega2", "omega3")

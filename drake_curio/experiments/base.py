@@ -168,6 +168,15 @@ class Experiment:
         :func:`drake_curio.runner.report.load_run`)."""
         return []
 
+    def analysis(self, groups: dict[str, list[dict]], at: int | None = None,
+                 figures: Path | None = None) -> tuple[str, list[Path]] | None:
+        """The source's findings tested on finished runs (``drake-curio
+        analyse``): printable tables and, with ``figures``, the figures
+        written there; ``groups`` as for :meth:`report_figures`, ``at``: the
+        evaluation after that many executions instead of the last.  None:
+        this experiment has no analysis beyond the report."""
+        return None
+
     ranked_by: tuple[str, str] | None = None
     """The evaluation column the report's summary tests the algorithms on,
     and which way is better ("lower" or "higher"); None: the learner's

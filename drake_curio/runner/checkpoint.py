@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.runner.files import RunFileError, parse_json, write_atomic
+from drake_curio.files import RunFileError, parse_json, write_atomic
 
 SCHEMA = "drake-curio-checkpoint/2"
 CHECKSUM = b"\nsha256:"

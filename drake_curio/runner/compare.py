@@ -32,7 +32,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from drake_curio.runner.files import RunFileError, locked, parse_json, write_atomic
+from drake_curio.files import RunFileError, locked, parse_json, write_atomic
 
 JOBS_SCHEMA = "drake-curio-jobs/1"
 JOBS_FILE = "jobs.json"

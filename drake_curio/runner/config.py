@@ -12,7 +12,7 @@ import dataclasses as dc
 import math
 from pathlib import Path
 
-from drake_curio.runner.files import parse_json
+from drake_curio.files import parse_json
 
 
 class ConfigError(ValueError):

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from drake_curio.atomic import write_atomic
 from drake_curio.runner import page
-from drake_curio.runner.files import RunFileError
+from drake_curio.files import RunFileError
 
 RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
 """docs/results of the source tree this package runs from (absent from an installed wheel)."""

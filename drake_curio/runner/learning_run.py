@@ -46,7 +46,7 @@ from drake_curio.learning.sgim import LearnerConfig
 from drake_curio.runner import seeds
 from drake_curio.runner.checkpoint import CHECKPOINT_FILE, CheckpointError, fingerprint, read_checkpoint, write_checkpoint
 from drake_curio.runner.config import ConfigError, read_json
-from drake_curio.runner.files import (EPISODES_FILE, EpisodeLog, LogContents, RunDirectoryInUse, RunFileError, locked,
+from drake_curio.files import (EPISODES_FILE, EpisodeLog, LogContents, RunDirectoryInUse, RunFileError, locked,
                                       scan_log, write_atomic)
 
 CONFIG_FILE = "config.json"
@@ -124,7 +124,7 @@ def run_learner(experiment: Experiment, world_config, learner_config: LearnerCon
                 checkpoint_every: int = 100) -> LearningRunSummary:
     """Run (or with ``resume`` continue) one learner of ``experiment`` into ``out`` (module
     docstring).  Refused before anything is written, with
-    :class:`~drake_curio.runner.files.RunDirectoryInUse`,
+    :class:`~drake_curio.files.RunDirectoryInUse`,
     :class:`~drake_curio.runner.config.ConfigError` or
     :class:`~drake_curio.runner.checkpoint.CheckpointError`: a directory holding another experiment, a
     run without ``resume``, a malformed config.json, a checkpoint that is

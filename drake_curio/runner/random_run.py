@@ -12,7 +12,7 @@ import numpy as np
 
 from drake_curio.experiments.base import Experiment
 from drake_curio.runner import seeds
-from drake_curio.runner.files import EPISODES_FILE, EpisodeLog, RunDirectoryInUse, locked
+from drake_curio.files import EPISODES_FILE, EpisodeLog, RunDirectoryInUse, locked
 from drake_curio.runner.replay import replay_page
 
 REPLAY_EPISODES = 5

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.learning.sgim import Decision
-from drake_curio.runner.files import EPISODES_FILE, RunFileError, scan_log
+from drake_curio.files import EPISODES_FILE, RunFileError, scan_log
 
 GAP = 0.5
 """Seconds of the page between two executions."""

@@ -22,7 +22,7 @@ from drake_curio.figures import plt, save
 from drake_curio.learning.interest import RegionTree
 from drake_curio.learning.strategies import PRESETS
 from drake_curio.runner import page
-from drake_curio.runner.files import RunFileError, write_atomic
+from drake_curio.files import RunFileError, write_atomic
 from drake_curio.runner.learning_run import read_finished_run
 
 
@@ -43,6 +43,21 @@ def load_run(directory: Path) -> dict:
     return {"dir": Path(directory), "config": run.config, "evaluation": run.evaluation, "episodes": run.records,
             "experiment": run.config["experiment"], "algorithm": algorithm, "label": label, "trees": trees,
             "window": window, "costs": costs}
+
+
+def run_directories(dirs, finished_only: bool = False) -> list[Path]:
+    """The run directories given, a compare directory standing for its jobs'
+    (``finished_only``: those with a checkpoint, i.e. begun and saved)."""
+    from drake_curio.runner.compare import JOBS_FILE, read_jobs
+
+    found = []
+    for directory in map(Path, dirs):
+        if (directory / JOBS_FILE).exists():
+            found += [Path(job.out) for job in read_jobs(directory / JOBS_FILE)
+                      if not finished_only or (Path(job.out) / "checkpoint.npz").exists()]
+        else:
+            found.append(directory)
+    return found
 
 
 def _experiment(name: str):

@@ -15,7 +15,7 @@ from drake_curio import experiments
 from drake_curio.runner.checkpoint import SCHEMA, CheckpointError, write_checkpoint
 from drake_curio.runner.config import ConfigError
 from drake_curio.runner.learning_run import run_learner
-from drake_curio.runner.files import RunDirectoryInUse, RunFileError, locked
+from drake_curio.files import RunDirectoryInUse, RunFileError, locked
 
 EPISODES = 150
 EXPERIMENTS = ["poppy-tablet", "planar-arm", "drift-line"]

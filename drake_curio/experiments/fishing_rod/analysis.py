@@ -1,9 +1,8 @@
-"""Seed 003's findings as tests at the last evaluation, over finished run
-directories (or compare directories):
-
-    python -m drake_curio.experiments.fishing_rod.analysis DIR [DIR ...]
-
-prints, per group (algorithm, and demonstrator for the social learners),
+"""Seed 003's findings as tests at the last evaluation, over finished runs
+grouped by their label (``drake-curio analyse DIR [DIR ...]``, run or
+compare directories, through :meth:`FishingRodExperiment.analysis
+<drake_curio.experiments.fishing_rod.experiment.FishingRodExperiment.analysis>`):
+per group (algorithm, and demonstrator for the social learners),
 the ``distance`` of every run at the last evaluation (``--at N``: after N
 actions), their mean and standard deviation, and
 Welch's t-tests of the comparisons the source reports (Sec. V-A, VI-A):
@@ -14,38 +13,45 @@ Random and SAGG-RIAC, and Observation with demonstrators 1 and 2 against 3.
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import numpy as np
 from scipy.stats import ttest_ind
 
+from drake_curio.experiments.fishing_rod.learner import SCHEDULE
+
 COLUMN = "distance"
 
 
-def finals(runs, at: int | None = None) -> dict[str, np.ndarray]:
+def explored(records) -> np.ndarray:
+    """The outcomes in Y of a run's log records (n, 2): every cast, and of an
+    observer's watching only each demonstration's first showing (the one it
+    learns from; it watches it again until the next, every SCHEDULE
+    actions)."""
+    hooks = [r["outcome"]["hook"] for r in records if r["outcome"]["hook"] is not None
+             and (r.get("strategy") != "observation" or (r["execution"] == 0 and r["episode"] % SCHEDULE == 0))]
+    return np.array(hooks, dtype=float).reshape(-1, 2)
+
+
+def finals(groups: dict[str, list[dict]], at: int | None = None) -> dict[str, np.ndarray]:
     """Each group's ``distance`` per run (seed order) at the last evaluation,
     or at the evaluation after ``at`` actions (groups that have none left out)."""
-    from drake_curio.runner.report import by_algorithm
-
     def value(run):
         episodes = list(run["evaluation"]["episode"])
         return run["evaluation"][COLUMN][-1 if at is None else episodes.index(at)]
 
     return {label: np.array([value(run) for run in sorted(group, key=lambda r: r["config"]["world"]["seed"])])
-            for label, group in by_algorithm(runs).items() if at is None or at in group[0]["evaluation"]["episode"]}
+            for label, group in groups.items() if at is None or at in group[0]["evaluation"]["episode"]}
 
 
-def exploration(runs, at: int | None = None) -> dict[str, dict[str, np.ndarray]]:
+def exploration(groups: dict[str, list[dict]], at: int | None = None) -> dict[str, dict[str, np.ndarray]]:
     """Per group and run (the first ``at`` actions, or all): the tiles of Y
     (0.1 wide) the outcomes reached, the share of casts landing in Y and the
     casts that diverged (an observer's are the demonstrations it watched)."""
     from drake_curio.experiments.fishing_rod.datasets import tile_of
-    from drake_curio.experiments.fishing_rod.experiment import explored
-    from drake_curio.runner.report import by_algorithm
 
     found = {}
-    for label, group in by_algorithm(runs).items():
+    for label, group in groups.items():
         rows = {"tiles": [], "landed": [], "diverged": []}
         for run in sorted(group, key=lambda r: r["config"]["world"]["seed"]):
             episodes = run["episodes"][:at]
@@ -97,22 +103,20 @@ def table(groups: dict[str, np.ndarray]) -> str:
     return "\n".join(lines)
 
 
-def curves(runs) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+def curves(groups: dict[str, list[dict]]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Each group's evaluation times and ``distance`` per run."""
-    from drake_curio.runner.report import by_algorithm
-
     return {label: (np.asarray(group[0]["evaluation"]["episode"]),
                     np.array([run["evaluation"][COLUMN] for run in group]))
-            for label, group in by_algorithm(runs).items()}
+            for label, group in groups.items()}
 
 
-def write_figures(runs, out: Path) -> list[Path]:
+def write_figures(groups: dict[str, list[dict]], out: Path) -> list[Path]:
     """Fig. 6 (SGIM-D with each demonstrator beside Random and SAGG-RIAC) and
     Fig. 8 (the social learners with demonstrators 1-3) of the runs."""
     from drake_curio.experiments.fishing_rod.figures import errors_figure
     from drake_curio.figures import save
 
-    found = curves(runs)
+    found = curves(groups)
 
     def some(labels):
         return {label: found[label] for label in labels if label in found}
@@ -126,29 +130,8 @@ def write_figures(runs, out: Path) -> list[Path]:
     return [save(figure, Path(out) / name) for name, figure in figures.items()]
 
 
-def main(argv=None) -> int:
-    from drake_curio.runner.compare import JOBS_FILE, read_jobs
-    from drake_curio.runner.report import load_run
-
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("dirs", nargs="+", type=Path)
-    parser.add_argument("--at", type=int, default=None, help="compare at the evaluation after this many actions")
-    parser.add_argument("--figures", type=Path, default=None, help="also write Figs. 6 and 8 into this directory")
-    args = parser.parse_args(argv)
-    dirs = []
-    for directory in args.dirs:
-        jobs = directory / JOBS_FILE
-        dirs += [Path(job.out) for job in read_jobs(jobs) if (Path(job.out) / "checkpoint.npz").exists()] \
-            if jobs.exists() else [directory]
-    runs = [load_run(d) for d in dirs]
-    print(table(finals(runs, args.at)))
-    print()
-    print(exploration_table(exploration(runs, args.at)))
-    if args.figures is not None:
-        for path in write_figures(runs, args.figures):
-            print(path)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+def analysis(groups: dict[str, list[dict]], at: int | None = None, figures: Path | None = None) -> tuple[str, list[Path]]:
+    """The tables (the distances and their tests, then the exploration) and,
+    with ``figures``, Figs. 6 and 8 written there."""
+    text = table(finals(groups, at)) + "\n\n" + exploration_table(exploration(groups, at))
+    return text, [] if figures is None else write_figures(groups, figures)

@@ -23,6 +23,7 @@ import numpy as np
 
 from drake_curio.experiments.base import Experiment, ReportFigure, Showcase
 from drake_curio.experiments.fishing_rod import datasets
+from drake_curio.experiments.fishing_rod.analysis import explored
 from drake_curio.experiments.fishing_rod.learner import PRESETS, SCHEDULE, SOCIAL, FishingLearnerConfig
 from drake_curio.experiments.fishing_rod.world import DEMONSTRATORS, HOOK, MODES, POLICY, SCENE, Cast, FishingRodConfig
 from drake_curio.learning.sgim import Demonstration, Learner, Teacher
@@ -37,16 +38,6 @@ def load_teacher(demonstrator: int) -> Teacher:
     demos = [Demonstration(np.asarray(d["theta"]), {"hook": np.asarray(d["hook"])}) for d in stored["demonstrations"]]
     return Teacher(f"demonstrator {demonstrator}", demos, ("hook",), schedule=SCHEDULE, start=0,
                    choice="least-explored", tiles=stored["tiles"])
-
-
-def explored(records) -> np.ndarray:
-    """The outcomes in Y of a run's log records (n, 2): every cast, and of an
-    observer's watching only each demonstration's first showing (the one it
-    learns from; it watches it again until the next, every SCHEDULE
-    actions)."""
-    hooks = [r["outcome"]["hook"] for r in records if r["outcome"]["hook"] is not None
-             and (r.get("strategy") != "observation" or (r["execution"] == 0 and r["episode"] % SCHEDULE == 0))]
-    return np.array(hooks, dtype=float).reshape(-1, 2)
 
 
 @functools.lru_cache(maxsize=1)
@@ -68,8 +59,8 @@ class FishingRodExperiment(Experiment):
          "--jobs 2 --out runs/fishing-rod/solo",
          "for d in 1 2 3 4 5; do drake-curio compare fishing-rod --algorithms sgim-d,observation --demonstrator $d "
          "--seeds 5 --actions 3000 --eval-every 1000 --jobs 2 --out runs/fishing-rod/e$d; done",
-         "cd runs/fishing-rod && python -m drake_curio.experiments.fishing_rod.analysis solo e1 e2 e3 e4 e5 --at 3000 "
-         "--figures ../../report/fishing-rod"),
+         "drake-curio analyse runs/fishing-rod/solo runs/fishing-rod/e1 runs/fishing-rod/e2 runs/fishing-rod/e3 "
+         "runs/fishing-rod/e4 runs/fishing-rod/e5 --at 3000 --figures report/fishing-rod"),
         replay=("sgim-d", 4))
     config_type = FishingRodConfig
     learner_config_type = FishingLearnerConfig
@@ -145,6 +136,13 @@ class FishingRodExperiment(Experiment):
                              "The 304 evaluation goals in Y and where each demonstrator's casts land.",
                              demonstration_sets_figure(evaluation_goals(), {n: load_teacher(n) for n in DEMONSTRATORS}),
                              source="seed 003 Fig. 5")]
+
+    def analysis(self, groups, at=None, figures=None):
+        """Sec. V-A and VI-A's comparisons as Welch's t-tests, the tiles of Y
+        each run reached, Figs. 6 and 8 (:mod:`.analysis`)."""
+        from drake_curio.experiments.fishing_rod.analysis import analysis
+
+        return analysis(groups, at, figures)
 
     def replay_station(self, config):
         from drake_curio.scenes.station import build_station

@@ -36,7 +36,7 @@ from drake_curio.experiments.icub_cup.world import (
 from drake_curio.learning.misfa import MisfaConfig
 from drake_curio.learning.roc import RocEstimator
 from drake_curio.learning.sfa import IncSFA
-from drake_curio.runner.files import EpisodeLog, RunDirectoryInUse, locked
+from drake_curio.files import EpisodeLog, RunDirectoryInUse, locked
 
 STEPS_FILE = "steps.jsonl"
 REPLAY_STEPS = 300

@@ -171,7 +171,7 @@ RESTARTS = 8
 @dc.dataclass
 class Roadmap:
     """The solved roadmap: ``poses`` (columns, rows, 20) over
-    :data:`UPPER_BODY_JOINTS`, the node ``positions`` (columns, rows, 3)."""
+    :data:`~drake_curio.scenes.icub_body.UPPER_BODY_JOINTS`, the node ``positions`` (columns, rows, 3)."""
 
     spec: RoadmapSpec
     positions: np.ndarray

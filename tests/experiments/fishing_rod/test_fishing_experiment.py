@@ -107,7 +107,7 @@ def test_a_killed_imitation_run_continues_to_the_same_log(tmp_path):
     assert (killed / "evaluation.csv").read_text() == (whole / "evaluation.csv").read_text()
 
 
-def test_the_report_groups_social_runs_by_demonstrator(tmp_path):
+def test_the_report_groups_social_runs_by_demonstrator(tmp_path, capsys):
     for algorithm, demonstrator in (("random", 1), ("sgim-d", 4), ("sgim-d", 5)):
         assert main(["run", "fishing-rod", "--algorithm", algorithm, "--demonstrator", str(demonstrator),
                      "--actions", "6", "--eval-every", "3", "--out", str(tmp_path / f"{algorithm}{demonstrator}")]) == 0
@@ -116,6 +116,12 @@ def test_the_report_groups_social_runs_by_demonstrator(tmp_path):
     page = (tmp_path / "report" / "report.html").read_text()
     assert "sgim-d (demonstrator 4)" in page and "sgim-d (demonstrator 5)" in page and "random (demonstrator" not in page
     assert {"explored.png", "demonstrations_joint1.png"} <= {p.name for p in (tmp_path / "report").glob("*.png")}
+    capsys.readouterr()
+    assert main(["analyse", *(str(tmp_path / n) for n in ("random1", "sgim-d4", "sgim-d5")),
+                 "--figures", str(tmp_path / "analysis")]) == 0  # the experiment's own tests, through the registry
+    printed = capsys.readouterr().out
+    assert "| sgim-d (demonstrator 4) | random |" in printed and "| sgim-d (demonstrator 5) | random |" in printed
+    assert (tmp_path / "analysis" / "fig6_sgim_d_per_demonstrator.png").exists()
 
 
 def test_the_data_files_keep_their_promises():

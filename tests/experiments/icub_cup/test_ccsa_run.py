@@ -15,7 +15,7 @@ from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.learning.abstraction import ModuleFactory
 from drake_curio.learning.ccsa import CcsaAgent, CcsaConfig, CcsaStepwise
 from drake_curio.learning.misfa import MisfaConfig
-from drake_curio.runner.files import EPISODES_FILE
+from drake_curio.files import EPISODES_FILE
 from drake_curio.runner.learning_run import EVALUATION_FILE, run_learner
 from drake_curio.systems.stepwise_controller import StepwiseController
 

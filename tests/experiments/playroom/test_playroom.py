@@ -13,7 +13,7 @@ from drake_curio.experiments.playroom.world import (DynamicPlayroom, KinematicPl
                                                     build_playroom, make_environment, motor_bounds, sensory_bounds)
 from drake_curio.learning import agents
 from drake_curio.learning.iac import IacAgent, IacConfig
-from drake_curio.runner.files import EPISODES_FILE
+from drake_curio.files import EPISODES_FILE
 from drake_curio.runner.learning_run import EVALUATION_FILE, run_learner
 
 KINEMATIC = PlayroomConfig(mode="kinematic")

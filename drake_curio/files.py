@@ -1,4 +1,6 @@
-"""Run-directory files: append-only episode logs and atomic writes."""
+"""Run-directory files: append-only episode logs, the directory lock and
+JSON reading, below every layer (the runner writes run directories with
+them, and so does an experiment's own demo run)."""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ import json
 import os
 from pathlib import Path
 
-from drake_curio.atomic import write_atomic  # noqa: F401  (the runner's writer, re-exported)
+from drake_curio.atomic import write_atomic  # noqa: F401  (the run directory's writer, re-exported)
 
 EPISODES_FILE = "episodes.jsonl"
 
