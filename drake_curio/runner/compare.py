@@ -160,6 +160,22 @@ def command(argv) -> list[str]:
     return [sys.executable, "-m", "drake_curio.cli", *argv[1:]] if argv[0] == "drake-curio" else argv
 
 
+THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+"""The BLAS / OpenMP thread counts a job's process is started with."""
+
+
+def job_environment(workers: int, environ=None) -> dict[str, str]:
+    """The environment of a job among ``workers`` running at once: each gets
+    an equal share of the machine's cores for its BLAS threads (at least
+    one), unless the user set the count.  Without it every job's OpenBLAS
+    starts a thread per core and two jobs on two cores fight over them
+    (benchmarks/compare_speedup.py: ``--jobs 2`` 1.40x faster than
+    ``--jobs 1`` with them, 1.53x with one thread a job)."""
+    environ = dict(os.environ if environ is None else environ)
+    threads = str(max(1, (os.cpu_count() or 1) // max(1, workers)))
+    return {**environ, **{name: threads for name in THREAD_VARIABLES if name not in environ}}
+
+
 def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None, poll: float = 0.05) -> list[JobResult]:
     """Every job as a process of its own, at most ``workers`` at a time,
     its output appended to ``log_dir/<name>.txt``; ``done(result, finished,
@@ -170,6 +186,7 @@ def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None, poll: floa
     log_dir = Path(log_dir)
     log_dir.mkdir(parents=True, exist_ok=True)
     waiting, running, results = list(jobs), {}, []
+    environment = job_environment(workers)
     try:
         while waiting or running:
             while waiting and len(running) < workers:
@@ -178,7 +195,7 @@ def run_jobs(jobs: list[Job], workers: int, log_dir: Path, done=None, poll: floa
                 with open(log, "ab") as output:  # the child holds its own descriptor
                     process = subprocess.Popen([sys.executable, "-m", "drake_curio.runner.child", str(os.getpid()),
                                                 *command(job.argv)], stdout=output, stderr=subprocess.STDOUT,
-                                               stdin=subprocess.DEVNULL)
+                                               stdin=subprocess.DEVNULL, env=environment)
                 running[process] = (job, time.perf_counter(), log)
             ended = [process for process in running if process.poll() is not None]
             if not ended:

@@ -97,3 +97,14 @@ def test_a_dask_job_whose_worker_is_lost_is_resubmitted_and_continues_from_its_c
     reference = Job(reference.name, reference.argv[:-1] + ("--checkpoint-every", "10", "--resume"), reference.out)
     assert run_job(reference, tmp_path / "ref-logs", main).code == 0
     assert _contents(tmp_path / "grid" / job.name) == _contents(tmp_path / "ref" / job.name)
+
+
+def test_each_job_gets_its_share_of_the_cores_for_blas_threads_unless_the_user_set_it(monkeypatch):
+    from drake_curio.runner.compare import THREAD_VARIABLES, job_environment
+
+    monkeypatch.setattr("os.cpu_count", lambda: 8)
+    shared = job_environment(4, {"PATH": "/bin"})
+    assert shared["PATH"] == "/bin" and all(shared[name] == "2" for name in THREAD_VARIABLES)
+    assert all(job_environment(16, {})[name] == "1" for name in THREAD_VARIABLES)  # at least one
+    assert job_environment(1, {})["OPENBLAS_NUM_THREADS"] == "8"
+    assert job_environment(4, {"OMP_NUM_THREADS": "3"})["OMP_NUM_THREADS"] == "3"  # the user's
