@@ -30,6 +30,8 @@ LENGTHS = {"planar-arm": 60, "poppy-tablet": 20, "fishing-rod": 12, "icub-toys":
 """Executions (or steps) per run: enough for every strategy of a preset to act."""
 CLOCK_FIELDS = ("wall_seconds",)
 """Log fields that measure time, not behaviour."""
+CODE_FIELDS = ("version", "commit")
+"""config.json fields that name the code, not the parameters."""
 
 
 def digest(run: Path) -> str:
@@ -41,7 +43,8 @@ def digest(run: Path) -> str:
         record = {key: value for key, value in json.loads(line).items() if key not in CLOCK_FIELDS}
         sha.update(json.dumps(record, sort_keys=True).encode())
     sha.update((run / "evaluation.csv").read_bytes())
-    return f"{sha.hexdigest()} {hashlib.sha256((run / 'config.json').read_bytes()).hexdigest()}"
+    config = {key: value for key, value in json.loads((run / "config.json").read_text()).items() if key not in CODE_FIELDS}
+    return f"{sha.hexdigest()} {hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()}"
 
 
 def runs(every_algorithm: bool, only=None) -> list[tuple[str, str]]:

@@ -8,8 +8,9 @@ executions towards it, then records its competence for the goal in the
 region tree of that task space (Alg. IV.2, Goal Interest Mapping).  Every
 execution goes into the one episodic memory shared by all task spaces.
 
-Strategies are objects (:mod:`.strategies`: random, autonomous, imitation)
-and algorithms are presets of them (:data:`.strategies.PRESETS`).  Policies,
+Strategies are objects (:mod:`.strategies`: random, autonomous, imitation),
+so are the rules that choose a goal episode (:mod:`.choice`), and
+algorithms are presets of them (:data:`.strategies.PRESETS`).  Policies,
 goals and outcomes are given and returned in each space's own units
 (:mod:`.spaces`); the learner works in their unit cubes.
 
@@ -69,6 +70,7 @@ from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
+from drake_curio.learning.choice import CHOICE_RULES, MIN_TRIES
 from drake_curio.learning.interest import WORST_COMPETENCE, RegionTree, competence
 from drake_curio.learning.memory import EpisodicMemory
 from drake_curio.learning.models import inverse_nearest
@@ -78,8 +80,6 @@ from drake_curio.learning.strategies import PRESETS, STRATEGIES, Imitation, Pres
 
 OPTIMISERS = ("gaussian", "trust-region", "nelder-mead")
 IMITATION_GOALS = ("demonstrated", "requested")
-MIN_TRIES = 2
-"""Goals an option must have been tried with before its interest is judged."""
 
 
 @dc.dataclass(frozen=True)
@@ -307,7 +307,7 @@ class Learner:
         scheduled = teacher is not None and teacher.schedule is not None
         social = config.preset.social
         names = config.strategies + ((social,) if scheduled and social not in config.strategies else ())
-        if config.preset.choice == "last-demonstration" and not (scheduled and teacher.start == 0):
+        if CHOICE_RULES[config.preset.choice].needs_schedule and not (scheduled and teacher.start == 0):
             raise ValueError(f"algorithm {config.algorithm!r} needs a teacher that demonstrates on a schedule "
                              f"from the first execution (start=0): it repeats the latest demonstration")
         self.strategies = {name: STRATEGIES[name](config.cost(name)) for name in names}
@@ -377,29 +377,10 @@ class Learner:
         self.goal_episodes += 1
         if self._scheduled is not None and self.executions >= self._scheduled["next"]:
             return self._demonstrated_episode()
-        preset, spaces = self.config.preset, list(self.task_dims)
-        strategies = preset.strategies
-        if preset.choice == "none":
-            return self._episode(strategies[0], None, None)
-        if preset.choice == "least-demonstrated":
-            counts = self.demonstration_counts
-            least = np.flatnonzero(counts == counts.min())
-            return self._imitation_of(int(self.rng.choice(least)))
-        if preset.choice == "last-demonstration":
-            return self._imitation_of(self._scheduled["last"], preset.social, shown=False)
-        if preset.choice == "random-goal" or self.rng.random() < self.config.p_random:
-            space = spaces[self.rng.integers(len(spaces))]
-            strategy = strategies[self.rng.integers(len(strategies))]
-            if isinstance(self.task_spaces[space], Discrete):
-                goal = np.eye(self.task_dims[space])[self.rng.integers(self.task_dims[space])]
-            else:
-                goal = self.rng.uniform(size=self.task_dims[space])
-        else:
-            if preset.choice == "greatest-interest":
-                space, region, strategy = self._greatest_interest(spaces, strategies)
-            else:
-                space, region, strategy = self._draw_by_interest(spaces, strategies)
-            goal = self._goal_in(region, space)
+        return CHOICE_RULES[self.config.preset.choice].episode(self)
+
+    def _begun(self, strategy: str, space: str, goal) -> dict:
+        """A goal episode of ``strategy`` towards ``goal``, begun by the strategy (:meth:`Strategy.begin`)."""
         return self._episode(strategy, space, goal, **self.strategies[strategy].begin(self, space, goal))
 
     def _window_cost(self, strategy: str) -> tuple[int, float]:
@@ -480,27 +461,6 @@ class Learner:
         tree = self.trees[space]
         counted = None if self.config.preset.pooled else strategy
         return tree.leaves(), _above_minimum(tree.leaf_interests(counted, *self._window_cost(strategy)))
-
-    def _draw_by_interest(self, spaces, strategies):
-        options, p = self.choice_probabilities(spaces, strategies)
-        space, strategy = options[self.rng.choice(len(options), p=p)]
-        leaves, q = self.region_probabilities(space, strategy)
-        return space, leaves[self.rng.choice(len(leaves), p=q)], strategy
-
-    def _greatest_interest(self, spaces, strategies):
-        """Seed 000 Alg. IV.3's argmax (module docstring): the (space, region,
-        strategy) triples tried fewer than MIN_TRIES times first, uniformly;
-        then the one of greatest interest / cost, ties uniformly."""
-        triples = [(space, region, strategy) for space in spaces for region in self.trees[space].leaves()
-                   for strategy in strategies]
-        untried = [t for t in triples if len(t[1].competences(t[2])) < MIN_TRIES]
-        if untried:
-            return untried[self.rng.integers(len(untried))]
-        pooled = self.config.preset.pooled
-        interests = np.array([region.interest(None if pooled else strategy, *self._window_cost(strategy))
-                              for _, region, strategy in triples])
-        best = np.flatnonzero(interests == interests.max())
-        return triples[best[self.rng.integers(len(best))]]
 
     def _goal_in(self, region, space: str | None = None) -> np.ndarray:
         """A goal in ``region`` (step 4), never on its upper bounds: a goal on

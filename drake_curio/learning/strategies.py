@@ -43,6 +43,7 @@ from typing import Callable
 
 import numpy as np
 
+from drake_curio.learning.choice import CHOICE_RULES
 from drake_curio.learning.models import LocalLinearModel, into_box, inverse_nearest, optimise_towards, trust_region_step
 
 
@@ -166,9 +167,6 @@ for _factory in (RandomPolicy, AutonomousExploration, Imitation, Observation):
     register_strategy(_factory)
 
 
-CHOICES = ("interest", "greatest-interest", "random-goal", "none", "least-demonstrated", "last-demonstration")
-
-
 @dc.dataclass(frozen=True)
 class Preset:
     """An algorithm: its strategies and how a goal episode is chosen.
@@ -198,8 +196,8 @@ class Preset:
     pooled: bool = False
 
     def __post_init__(self):
-        if self.choice not in CHOICES:
-            raise ValueError(f"Preset {self.name}: choice {self.choice!r}; allowed: {', '.join(CHOICES)}")
+        if self.choice not in CHOICE_RULES:
+            raise ValueError(f"Preset {self.name}: choice {self.choice!r}; allowed: {', '.join(CHOICE_RULES)}")
         unknown = [s for s in (*self.strategies, self.social) if s not in STRATEGIES]
         if not self.strategies or unknown:
             raise ValueError(f"Preset {self.name}: unknown strategies {unknown}; registered: {', '.join(STRATEGIES)}")

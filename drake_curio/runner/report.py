@@ -20,6 +20,7 @@ import numpy as np
 from drake_curio.experiments.base import ReportFigure
 from drake_curio.figures import plt, save
 from drake_curio.learning.interest import RegionTree
+from drake_curio.learning.choice import CHOICE_RULES
 from drake_curio.learning.strategies import PRESETS
 from drake_curio.runner import page
 from drake_curio.files import RunFileError, write_atomic
@@ -110,16 +111,13 @@ def error_figure(runs, column="overall", stepwise: bool = False, distance: bool 
     return figure
 
 
-INTEREST_CHOICES = ("interest", "greatest-interest")
-
-
 def choosing_algorithm(runs, presets=PRESETS) -> str | None:
     """The algorithm whose choices the report shows: of those choosing by
     interest, the one with the most strategies (SGIM-ACTSCL in seed 001,
     SGIM-ACTS in seed 000); ``presets``: the experiment's algorithm names."""
     groups = by_algorithm(runs)
     candidates = [label for label, group in groups.items()
-                  if _preset(group, presets) is not None and _preset(group, presets).choice in INTEREST_CHOICES]
+                  if _preset(group, presets) is not None and CHOICE_RULES[_preset(group, presets).choice].by_interest]
     return max(candidates, key=lambda label: (len(_preset(groups[label], presets).strategies), label), default=None)
 
 

@@ -9,6 +9,7 @@ from typing import ClassVar
 import numpy as np
 import pytest
 
+from drake_curio.learning.choice import CHOICE_RULES
 from drake_curio.learning.interest import RegionTree
 from drake_curio.learning.sgim import Learner, LearnerConfig
 from drake_curio.learning.spaces import Discrete
@@ -83,7 +84,7 @@ def test_untried_label_strategy_pairs_come_first():
     _fill(learner, {(label, strategy): [-0.9, -0.1] for label in LABELS for strategy in ("look", "touch")
                     if (label, strategy) != ("c", "touch")})
     for _ in range(5):
-        space, region, strategy = learner._greatest_interest(["object"], ("look", "touch"))
+        space, region, strategy = CHOICE_RULES["greatest-interest"].triple(learner, ["object"], ("look", "touch"))
         assert strategy == "touch" and learner._goal_in(region, space).tolist() == [0, 0, 1]
 
 
@@ -98,11 +99,11 @@ def test_the_choice_is_the_argmax_of_interest_over_cost():
     learner, _ = _learner()
     _fill(learner, history)
     picks = {(tuple(learner._goal_in(r, s)), strategy) for s, r, strategy in
-             (learner._greatest_interest(["object"], ("look", "touch")) for _ in range(50))}
+             (CHOICE_RULES["greatest-interest"].triple(learner, ["object"], ("look", "touch")) for _ in range(50))}
     assert picks == {((1.0, 0.0, 0.0), "look")}
     costly, _ = _learner(dc.replace(Config(), costs=(("look", 2.0), ("touch", 1.0))))
     _fill(costly, history)
-    space, region, strategy = costly._greatest_interest(["object"], ("look", "touch"))
+    space, region, strategy = CHOICE_RULES["greatest-interest"].triple(costly, ["object"], ("look", "touch"))
     assert (costly._goal_in(region, space).tolist(), strategy) == ([0, 1, 0], "touch")
 
 

@@ -5,6 +5,7 @@ trust radius, a best goal away from the worst one."""
 import numpy as np
 import pytest
 
+from drake_curio.learning.choice import CHOICE_RULES, Interest
 from drake_curio.learning.memory import EpisodicMemory
 from drake_curio.learning.models import trust_region_step, LocalLinearModel, optimise_towards
 from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
@@ -27,7 +28,7 @@ def test_the_interest_draw_subtracts_the_minimum_interest():
     """Seed 000 Alg. IV.3: weights interest - min; with interests 0.2 and 0.1
     the lower option gets weight 0 (without the subtraction: 1/3)."""
     learner = _one_space_learner()
-    draws = [learner._draw_by_interest(["y"], ("autonomous", "imitation"))[2] for _ in range(500)]
+    draws = [CHOICE_RULES["interest"].triple(learner, ["y"], ("autonomous", "imitation"))[2] for _ in range(500)]
     assert set(draws) == {"autonomous"}
 
 
@@ -343,7 +344,7 @@ def test_random_goal_babbling_never_consults_interest_and_saggriac_does(monkeypa
     def consulted(self, *args):
         raise AssertionError("interest consulted")
 
-    monkeypatch.setattr(Learner, "_draw_by_interest", consulted)
+    monkeypatch.setattr(Interest, "triple", consulted)
     learner = Learner(LearnerConfig(algorithm="random-goal", p_random=0.0), 2, {"y": 2}, seed=1)
     goals = []
     for _ in range(300):
@@ -397,7 +398,7 @@ def test_the_number_of_regions_does_not_buy_probability():
     learner.trees["a"].add([0.1, 0.1], "autonomous", -0.5)
     learner.trees["b"].add([0.5, 0.5], "autonomous", -0.5)
     learner.trees["b"].history["autonomous"] = learner.trees["a"].history["autonomous"]  # the same progress
-    draws = [learner._draw_by_interest(["a", "b"], ("autonomous",))[0] for _ in range(2000)]
+    draws = [CHOICE_RULES["interest"].triple(learner, ["a", "b"], ("autonomous",))[0] for _ in range(2000)]
     assert abs(np.mean([d == "a" for d in draws]) - 0.5) < 0.05
 
 
@@ -506,3 +507,27 @@ def test_no_step_held_on_the_box_faces_re_executes_a_stored_policy(optimiser):
         learner.absorb(decision, {"hand": _three_joint_hand(decision.theta)})
     if optimiser == "trust-region":
         assert on_faces > 20  # the case the rule is for: many steps end on a face
+
+
+def test_a_registered_choice_rule_chooses_the_goal_episodes_of_a_preset_that_names_it(monkeypatch):
+    """A choice rule is an addition (learning/choice.py): registered by name,
+    named by a Preset, asked by the learner for every goal episode."""
+    from drake_curio.learning import choice, strategies
+
+    class Centre(choice.ChoiceRule):
+        name = "centre"
+
+        def episode(self, learner):
+            return learner._begun("autonomous", "y", np.full(2, 0.5))
+
+    monkeypatch.setitem(choice.CHOICE_RULES, "centre", Centre())
+    monkeypatch.setitem(strategies.PRESETS, "centred", strategies.Preset("centred", ("autonomous",), "centre"))
+    learner = Learner(LearnerConfig(algorithm="centred", executions_per_goal=1), 2, {"y": 2}, seed=0)
+    goals = []
+    for _ in range(5):
+        decision = learner.choose()
+        goals.append(decision.goal)
+        learner.absorb(decision, {"y": decision.theta.copy()})
+    np.testing.assert_array_equal(goals, np.full((5, 2), 0.5))
+    with pytest.raises(ValueError, match="choice 'middle'; allowed: interest, greatest-interest, random-goal, none"):
+        strategies.Preset("x", ("autonomous",), "middle")

@@ -5,6 +5,7 @@ to hit), nothing otherwise."""
 import numpy as np
 import pytest
 
+from drake_curio.learning.choice import CHOICE_RULES
 from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
 from drake_curio.learning.strategies import PRESETS
 
@@ -139,12 +140,12 @@ def test_task_space_region_and_strategy_are_drawn_in_proportion_to_interest_over
     autonomous interest is |sum older half - sum newer half| / window =
     5 * 0.4 / 10 = 0.2, imitation 0.1, every Omega_2 option 0."""
     learner = _fed()
-    draws = [learner._draw_by_interest(list(SPACES), ("autonomous", "imitation")) for _ in range(3000)]
+    draws = [CHOICE_RULES["interest"].triple(learner, list(SPACES), ("autonomous", "imitation")) for _ in range(3000)]
     assert {space for space, _, _ in draws} == {"omega1"}
     share = np.mean([strategy == "autonomous" for _, _, strategy in draws])
     assert abs(share - 2 / 3) < 0.03
     costly = _fed(costs=(("autonomous", 4.0), ("imitation", 1.0)))  # 0.2 / 4 = 0.05 < 0.1
-    draws = [costly._draw_by_interest(list(SPACES), ("autonomous", "imitation")) for _ in range(3000)]
+    draws = [CHOICE_RULES["interest"].triple(costly, list(SPACES), ("autonomous", "imitation")) for _ in range(3000)]
     assert abs(np.mean([s == "autonomous" for _, _, s in draws]) - 1 / 3) < 0.03
 
 
