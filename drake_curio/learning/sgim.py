@@ -434,7 +434,10 @@ class Learner:
 
     def _episode(self, strategy, space, requested, **begun) -> dict:
         """A goal episode; ``begun`` is what the strategy's ``begin`` said (a
-        demonstration, a goal replacing the requested one)."""
+        demonstration, counted here, and a goal replacing the requested one):
+        a strategy reports what it did, the learner keeps the counts."""
+        if begun.get("demonstration") is not None:
+            self.demonstration_counts[begun["demonstration"]] += 1
         return {"strategy": strategy, "space": space, "goal": begun.get("goal", requested),
                 "demonstration": begun.get("demonstration"), "done": 0, "best_competence": WORST_COMPETENCE}
 

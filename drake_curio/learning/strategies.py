@@ -130,9 +130,9 @@ class Imitation(Strategy):
 
     @staticmethod
     def demonstrate(learner, space: str, demo: int) -> dict:
-        """Count the request; the goal becomes omega_d where the demonstration
-        reached ``space`` (otherwise the requested goal stays)."""
-        learner.demonstration_counts[demo] += 1
+        """What taking demonstration ``demo`` begins: the demonstration (the
+        learner counts it) and, where it reached ``space``, its outcome
+        omega_d as the goal (otherwise the requested goal stays)."""
         outcome = learner.demonstration_outcome(demo, space)
         return {"demonstration": demo, **({} if outcome is None else {"goal": outcome})}
 

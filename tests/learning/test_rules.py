@@ -531,3 +531,14 @@ def test_a_registered_choice_rule_chooses_the_goal_episodes_of_a_preset_that_nam
     np.testing.assert_array_equal(goals, np.full((5, 2), 0.5))
     with pytest.raises(ValueError, match="choice 'middle'; allowed: interest, greatest-interest, random-goal, none"):
         strategies.Preset("x", ("autonomous",), "middle")
+
+
+def test_a_strategy_reports_the_demonstration_it_takes_and_the_learner_counts_it():
+    from drake_curio.learning.strategies import Imitation
+
+    demos = [Demonstration(np.full(2, x), {"y": np.array([x, 1 - x])}) for x in (0.1, 0.9)]
+    learner = Learner(LearnerConfig(algorithm="imitation"), 2, {"y": 2}, Teacher("t", demos, ("y",)), seed=0)
+    begun = Imitation().begin(learner, "y", np.array([0.85, 0.1]))
+    assert begun["demonstration"] == 1 and learner.demonstration_counts.tolist() == [0, 0]  # reported, not written
+    decision = learner.choose()
+    assert learner.demonstration_counts.tolist() == [int(decision.demonstration == 0), int(decision.demonstration == 1)]
