@@ -245,6 +245,38 @@ class Decision:
     demonstration: int | None = None
 
 
+@dc.dataclass
+class GoalEpisode:
+    """A goal episode under way (seed 000 Alg. IV.1's inner loop): its
+    strategy, task space and goal (unit cube; None without a goal), the
+    demonstration it takes, the executions done and the best competence
+    reached so far (what the region tree records at its end)."""
+
+    strategy: str
+    space: str | None
+    goal: np.ndarray | None
+    demonstration: int | None = None
+    done: int = 0
+    best_competence: float = WORST_COMPETENCE
+    shown: bool | None = None
+    """True: the teacher shows its demonstration now (an observer stores it);
+    False: the learner recalls the latest one; None: not a scheduled
+    demonstration (an imitation asked for repeats the demonstration first)."""
+
+    def to_json(self) -> dict:
+        values = {"strategy": self.strategy, "space": self.space,
+                  "goal": None if self.goal is None else self.goal.tolist(), "demonstration": self.demonstration,
+                  "done": self.done, "best_competence": self.best_competence}
+        return values if self.shown is None else {**values, "shown": self.shown}
+
+    @staticmethod
+    def from_json(values: dict) -> "GoalEpisode":
+        goal = values["goal"]
+        return GoalEpisode(values["strategy"], values["space"], None if goal is None else np.asarray(goal, dtype=float),
+                           values["demonstration"], int(values["done"]), float(values["best_competence"]),
+                           values.get("shown"))
+
+
 class TaskModel(Protocol):
     """A learner's model of one task space's outcomes that judges competence
     (module docstring).  ``observe(goal, outcome)``: the competence of the
@@ -321,7 +353,7 @@ class Learner:
         self.demonstration_counts = np.zeros(len(self._demonstrations), dtype=int)
         self.goal_episodes = 0
         self.executions = 0
-        self._current: dict | None = None
+        self._current: GoalEpisode | None = None
         self._scheduled = {"given": 0, "next": teacher.start, "last": -1} if scheduled else None
         """The teacher's own demonstrations: how many given, at which execution
         the next is due, the latest (-1: none yet)."""
@@ -364,29 +396,28 @@ class Learner:
 
     # -- choose ------------------------------------------------------------------
     def choose(self) -> Decision:
-        if self._current is None or self._current["done"] >= self.config.executions_per_goal:
+        if self._current is None or self._current.done >= self.config.executions_per_goal:
             self._current = self._new_goal_episode()
         c = self._current
-        theta = self.strategies[c["strategy"]].propose(self, c, self.rng)
-        space = c["space"]
-        goal = None if c["goal"] is None else self.task_spaces[space].from_unit(c["goal"])
-        return Decision(self.policy_space.from_unit(theta), c["strategy"], space, goal, self.goal_episodes,
-                        c["done"], c["demonstration"])
+        theta = self.strategies[c.strategy].propose(self, c, self.rng)
+        goal = None if c.goal is None else self.task_spaces[c.space].from_unit(c.goal)
+        return Decision(self.policy_space.from_unit(theta), c.strategy, c.space, goal, self.goal_episodes,
+                        c.done, c.demonstration)
 
-    def _new_goal_episode(self) -> dict:
+    def _new_goal_episode(self) -> GoalEpisode:
         self.goal_episodes += 1
         if self._scheduled is not None and self.executions >= self._scheduled["next"]:
             return self._demonstrated_episode()
         return CHOICE_RULES[self.config.preset.choice].episode(self)
 
-    def _begun(self, strategy: str, space: str, goal) -> dict:
+    def _begun(self, strategy: str, space: str, goal) -> GoalEpisode:
         """A goal episode of ``strategy`` towards ``goal``, begun by the strategy (:meth:`Strategy.begin`)."""
         return self._episode(strategy, space, goal, **self.strategies[strategy].begin(self, space, goal))
 
     def _window_cost(self, strategy: str) -> tuple[int, float]:
         return self.config.window, self.config.cost(strategy)
 
-    def _demonstrated_episode(self) -> dict:
+    def _demonstrated_episode(self) -> GoalEpisode:
         """The teacher demonstrates on its schedule (:class:`Teacher`'s choice)."""
         if self.teacher.choice == "least-explored":
             demo = self._least_explored_demonstration()
@@ -420,26 +451,25 @@ class Learner:
         inside = np.flatnonzero(of_demo == tile)
         return int(inside[self.rng.integers(len(inside))])
 
-    def _imitation_of(self, demo: int, strategy: str = "imitation", shown: bool = True) -> dict:
+    def _imitation_of(self, demo: int, strategy: str = "imitation", shown: bool = True) -> GoalEpisode:
         """A goal episode taking demonstration ``demo`` with ``strategy``
         (imitation or observation), measured in the teacher's domain (no goal
         where the demonstration reached nothing there); ``shown``: the teacher
         shows it now (an observer stores it), not the learner recalling it."""
         space = self.teacher.domain[0]
         episode = self._episode(strategy, space, None, **Imitation.demonstrate(self, space, demo))
-        if episode["goal"] is None or not self.strategies[strategy].acts:
-            episode["space"], episode["goal"] = None, None  # an observer has no competence to measure
-        episode["shown"] = shown
+        if episode.goal is None or not self.strategies[strategy].acts:
+            episode.space, episode.goal = None, None  # an observer has no competence to measure
+        episode.shown = shown
         return episode
 
-    def _episode(self, strategy, space, requested, **begun) -> dict:
+    def _episode(self, strategy, space, requested, **begun) -> GoalEpisode:
         """A goal episode; ``begun`` is what the strategy's ``begin`` said (a
         demonstration, counted here, and a goal replacing the requested one):
         a strategy reports what it did, the learner keeps the counts."""
         if begun.get("demonstration") is not None:
             self.demonstration_counts[begun["demonstration"]] += 1
-        return {"strategy": strategy, "space": space, "goal": begun.get("goal", requested),
-                "demonstration": begun.get("demonstration"), "done": 0, "best_competence": WORST_COMPETENCE}
+        return GoalEpisode(strategy, space, begun.get("goal", requested), begun.get("demonstration"))
 
     def choice_probabilities(self, spaces=None, strategies=None) -> tuple[list[tuple[str, str]], np.ndarray]:
         """The (task space, strategy) options of the interest-driven choice
@@ -501,16 +531,16 @@ class Learner:
         self.executions += 1
         if self.strategies[decision.strategy].acts:
             self.memory.add(self.policy_space.to_unit(decision.theta), outcome)
-        elif c.get("shown") and c["done"] == 0:  # an observer stores what the teacher showed, whatever it was told
-            theta_d, shown = self._demonstrations[c["demonstration"]]
+        elif c.shown and c.done == 0:  # an observer stores what the teacher showed, whatever it was told
+            theta_d, shown = self._demonstrations[c.demonstration]
             self.memory.add(theta_d, {space: None if value is None else np.asarray(value) for space, value in shown.items()})
-        c["done"] += 1
+        c.done += 1
         value = None
         if decision.space is not None:
-            value = judged[decision.space] if decision.space in judged else competence(c["goal"], outcome[decision.space])
-            c["best_competence"] = max(c["best_competence"], value)
-            if c["done"] >= self.config.executions_per_goal:
-                self.trees[decision.space].add(c["goal"], decision.strategy, c["best_competence"])
+            value = judged[decision.space] if decision.space in judged else competence(c.goal, outcome[decision.space])
+            c.best_competence = max(c.best_competence, value)
+            if c.done >= self.config.executions_per_goal:
+                self.trees[decision.space].add(c.goal, decision.strategy, c.best_competence)
         return value
 
     # -- state -------------------------------------------------------------------
@@ -519,10 +549,7 @@ class Learner:
         arrays (a checkpoint writes both; no pickle): the random generator,
         the goal episode under way, the demonstration counts, the region
         trees, and the episodic memory's arrays."""
-        current = None
-        if self._current is not None:
-            c = self._current
-            current = {**c, "goal": None if c["goal"] is None else c["goal"].tolist()}
+        current = None if self._current is None else self._current.to_json()
         values = {
             "algorithm": self.config.algorithm,
             "policy_dim": self.policy_dim,
@@ -557,10 +584,7 @@ class Learner:
         self.rng.bit_generator.state = values["rng"]
         self.goal_episodes = int(values["goal_episodes"])
         self.demonstration_counts = np.asarray(values["demonstration_counts"], dtype=int)
-        current = values["current"]
-        if current is not None:
-            current = {**current, "goal": None if current["goal"] is None else np.asarray(current["goal"], dtype=float)}
-        self._current = current
+        self._current = None if values["current"] is None else GoalEpisode.from_json(values["current"])
         if self._scheduled is not None:
             self._scheduled = {key: int(value) for key, value in values["scheduled"].items()}
         self.trees = {space: RegionTree.from_json(values["trees"][space]) for space in self.task_dims}

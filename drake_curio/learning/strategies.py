@@ -67,7 +67,8 @@ class Strategy:
         return {}
 
     def propose(self, learner, episode: dict, rng: np.random.Generator) -> np.ndarray:
-        """The policy (unit cube) of execution ``episode["done"]`` of the goal episode."""
+        """The policy (unit cube) of execution ``episode.done`` of the goal
+        episode (a :class:`~drake_curio.learning.sgim.GoalEpisode`)."""
         raise NotImplementedError
 
 
@@ -82,10 +83,10 @@ class AutonomousExploration(Strategy):
     name = "autonomous"
 
     def propose(self, learner, episode, rng):
-        config, dim, space = learner.config, learner.policy_dim, episode["space"]
+        config, dim, space = learner.config, learner.policy_dim, episode.space
         if rng.random() < config.p_global:
             return rng.uniform(size=dim)
-        guess = inverse_nearest(learner.memory, space, episode["goal"])
+        guess = inverse_nearest(learner.memory, space, episode.goal)
         if guess is None:
             return rng.uniform(size=dim)
         if config.optimiser == "gaussian":
@@ -93,9 +94,9 @@ class AutonomousExploration(Strategy):
         else:
             model = LocalLinearModel(learner.memory, space, guess[0])
             if config.optimiser == "trust-region":
-                theta = trust_region_step(model, episode["goal"], config.trust_radius)
+                theta = trust_region_step(model, episode.goal, config.trust_radius)
             else:
-                theta = optimise_towards(model, episode["goal"], config.trust_radius, config.nelder_mead_evaluations)
+                theta = optimise_towards(model, episode.goal, config.trust_radius, config.nelder_mead_evaluations)
         return self._unexecuted(learner.memory.policies[space], theta, config.trust_radius, rng)
 
     @staticmethod
@@ -137,8 +138,8 @@ class Imitation(Strategy):
         return {"demonstration": demo, **({} if outcome is None else {"goal": outcome})}
 
     def propose(self, learner, episode, rng):
-        theta_d = learner.demonstration_theta(episode["demonstration"])
-        if episode["done"] == 0 and episode.get("shown", True):  # as demonstrated, then varied
+        theta_d = learner.demonstration_theta(episode.demonstration)
+        if episode.done == 0 and episode.shown is not False:  # as demonstrated, then varied
             return theta_d.copy()
         noise = rng.normal(0, learner.config.imitation_std, size=learner.policy_dim)
         return np.clip(theta_d + noise, 0.0, 1.0)
@@ -148,7 +149,7 @@ class Observation(Imitation):
     name, acts = "observation", False
 
     def propose(self, learner, episode, rng):
-        return learner.demonstration_theta(episode["demonstration"]).copy()
+        return learner.demonstration_theta(episode.demonstration).copy()
 
 
 STRATEGIES: dict[str, Callable[[float], Strategy]] = {}

@@ -8,7 +8,7 @@ import pytest
 from drake_curio.learning.choice import CHOICE_RULES, Interest
 from drake_curio.learning.memory import EpisodicMemory
 from drake_curio.learning.models import trust_region_step, LocalLinearModel, optimise_towards
-from drake_curio.learning.sgim import Demonstration, Learner, LearnerConfig, Teacher
+from drake_curio.learning.sgim import Demonstration, GoalEpisode, Learner, LearnerConfig, Teacher
 from drake_curio.learning.spaces import Box
 
 
@@ -134,7 +134,7 @@ def test_the_gaussian_step_perturbs_the_nearest_policy_by_its_std_and_reflects_a
     learner = Learner(LearnerConfig(algorithm="saggriac", p_global=0.0, exploration_std=0.08), 4, {"y": 2}, seed=3)
     learner.memory.add(np.full(4, centre), {"y": np.array([0.5, 0.5])})
     learner.memory.add(np.full(4, 0.9), {"y": np.array([0.9, 0.9])})
-    episode = {"space": "y", "goal": np.array([0.45, 0.5])}
+    episode = GoalEpisode("autonomous", "y", np.array([0.45, 0.5]))
     proposed = np.array([AutonomousExploration().propose(learner, episode, learner.rng) for _ in range(3000)])
     assert proposed.min() > 0.0 and proposed.max() < 1.0
     if centre == 0.5:
