@@ -340,17 +340,22 @@ def test_goal_episodes_are_counted_one_by_one():
     assert episodes == [(g, e) for g in (1, 2, 3) for e in range(3)]
 
 
+def _goals_of(learner, executions: int) -> list:
+    """The goals of ``executions`` executions in a world whose outcome is the policy."""
+    goals = []
+    for _ in range(executions):
+        decision = learner.choose()
+        goals.append(decision.goal)
+        learner.absorb(decision, {"y": decision.theta.copy()})
+    return goals
+
+
 def test_random_goal_babbling_never_consults_interest_and_saggriac_does(monkeypatch):
     def consulted(self, *args):
         raise AssertionError("interest consulted")
 
     monkeypatch.setattr(Interest, "triple", consulted)
-    learner = Learner(LearnerConfig(algorithm="random-goal", p_random=0.0), 2, {"y": 2}, seed=1)
-    goals = []
-    for _ in range(300):
-        decision = learner.choose()
-        goals.append(decision.goal)
-        learner.absorb(decision, {"y": decision.theta.copy()})
+    goals = _goals_of(Learner(LearnerConfig(algorithm="random-goal", p_random=0.0), 2, {"y": 2}, seed=1), 300)
     assert np.std(goals, axis=0).min() > 0.25  # uniform goals: std 0.29
     with pytest.raises(AssertionError, match="interest consulted"):
         Learner(LearnerConfig(algorithm="saggriac", p_random=0.0), 2, {"y": 2}, seed=1).choose()
@@ -522,12 +527,7 @@ def test_a_registered_choice_rule_chooses_the_goal_episodes_of_a_preset_that_nam
 
     monkeypatch.setitem(choice.CHOICE_RULES, "centre", Centre())
     monkeypatch.setitem(strategies.PRESETS, "centred", strategies.Preset("centred", ("autonomous",), "centre"))
-    learner = Learner(LearnerConfig(algorithm="centred", executions_per_goal=1), 2, {"y": 2}, seed=0)
-    goals = []
-    for _ in range(5):
-        decision = learner.choose()
-        goals.append(decision.goal)
-        learner.absorb(decision, {"y": decision.theta.copy()})
+    goals = _goals_of(Learner(LearnerConfig(algorithm="centred", executions_per_goal=1), 2, {"y": 2}, seed=0), 5)
     np.testing.assert_array_equal(goals, np.full((5, 2), 0.5))
     with pytest.raises(ValueError, match="choice 'middle'; allowed: interest, greatest-interest, random-goal, none"):
         strategies.Preset("x", ("autonomous",), "middle")
