@@ -59,10 +59,9 @@ import time
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from drake_curio.experiments.planar_arm.arm import (
-    HAND_LOWER, HAND_UPPER, MAX_ANGLE, PlanarArm, PlanarArmConfig, hand_position, segment_lengths,
+    MAX_ANGLE, PlanarArm, PlanarArmConfig, hand_position, segment_lengths,
 )
 from drake_curio.experiments.planar_arm.experiment import EXPERIMENT, test_goals
 from drake_curio.learning.sgim import Learner, LearnerConfig
@@ -87,21 +86,6 @@ THEIRS = {"motor babbling": ("motor", "random"), "random goal": ("goal", "random
 EVERY = 1000
 EARLY = (250, 500)
 """Evaluated after these executions and every EVERY."""
-
-
-def area_goals(joints: int, held_out_seed: int | None = None) -> np.ndarray:
-    """The experiment's 200 test goals, or a held-out draw of as many, spread
-    the same way (uniform in the box, kept within 5 mm of the reachable set)."""
-    if held_out_seed is None:
-        return test_goals(joints, ARMS[joints][1])
-    angles = np.random.default_rng(1000 + held_out_seed).uniform(-MAX_ANGLE, MAX_ANGLE, size=(400_000, joints))
-    reachable = cKDTree(hand_position(angles, segment_lengths(joints, ARMS[joints][1])))
-    rng, goals = np.random.default_rng(held_out_seed), []
-    while len(goals) < len(test_goals(joints, ARMS[joints][1])):
-        candidate = rng.uniform(HAND_LOWER, HAND_UPPER)
-        if reachable.query(candidate)[0] < 0.005:
-            goals.append(candidate)
-    return np.array(goals)
 
 
 def motor_goals(joints: int, n: int = 1000) -> np.ndarray:
@@ -176,7 +160,7 @@ def exploit_error(learner, goals: np.ndarray, joints: int) -> float:
 def one_job(joints: int, noise: float, seed: int, iterations: int, held_out: bool, with_theirs: bool,
             ours: dict[str, dict]) -> list[dict]:
     """Every learner on one (arm, noise, seed), interleaved step by step."""
-    goal_sets = {"motor": motor_goals(joints), "area": area_goals(joints, seed if held_out else None)}
+    goal_sets = {"motor": motor_goals(joints), "area": test_goals(joints, ARMS[joints][1], seed if held_out else None)}
     learners = {("drake_curio", name): Ours(parameters, joints, noise, seed) for name, parameters in ours.items()}
     if with_theirs:
         sampling = _tree_sampling()

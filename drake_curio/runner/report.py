@@ -49,13 +49,14 @@ def load_run(directory: Path) -> dict:
 def run_directories(dirs, finished_only: bool = False) -> list[Path]:
     """The run directories given, a compare directory standing for its jobs'
     (``finished_only``: those with a checkpoint, i.e. begun and saved)."""
+    from drake_curio.runner.checkpoint import CHECKPOINT_FILE
     from drake_curio.runner.compare import JOBS_FILE, read_jobs
 
     found = []
     for directory in map(Path, dirs):
         if (directory / JOBS_FILE).exists():
             found += [Path(job.out) for job in read_jobs(directory / JOBS_FILE)
-                      if not finished_only or (Path(job.out) / "checkpoint.npz").exists()]
+                      if not finished_only or (Path(job.out) / CHECKPOINT_FILE).exists()]
         else:
             found.append(directory)
     return found

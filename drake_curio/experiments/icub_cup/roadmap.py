@@ -42,6 +42,8 @@ from drake_curio.scenes.icub_body import (PALM, PALM_NORMAL, UPPER_BODY_JOINTS, 
                                           upper_body_world)
 
 DATA = Path(__file__).with_name("data") / "roadmap.json"
+
+
 @dc.dataclass(frozen=True)
 class RoadmapSpec:
     """Where the roadmap's nodes lie and how closely their constraints hold.

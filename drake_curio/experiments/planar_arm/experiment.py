@@ -47,15 +47,21 @@ def joint_space(joints: int = N_JOINTS) -> Box:
     return Box((-MAX_ANGLE,) * joints, (MAX_ANGLE,) * joints, tuple(f"joint{i + 1}" for i in range(joints)))
 
 
-@functools.lru_cache(maxsize=4)
-def test_goals(joints: int = N_JOINTS, length_ratio: float = 3.0) -> np.ndarray:
-    if joints == N_JOINTS:
+@functools.lru_cache(maxsize=16)
+def test_goals(joints: int = N_JOINTS, length_ratio: float = 3.0, draw: int | None = None) -> np.ndarray:
+    """The experiment's test goals (module docstring); ``draw`` = k: another
+    draw of as many, spread the same way (goals from default_rng(k), the
+    reachable set from default_rng(1000 + k) joint angles), for choosing
+    parameters on goals other than the reported ones
+    (benchmarks/peers/explauto_arm.py --held-out)."""
+    if draw is None and joints == N_JOINTS:
         grid = np.linspace(-MAX_ANGLE, MAX_ANGLE, 64)
         angles = np.stack(np.meshgrid(grid, grid, grid), axis=-1).reshape(-1, N_JOINTS)
     else:
-        angles = np.random.default_rng(1).uniform(-MAX_ANGLE, MAX_ANGLE, size=(400_000, joints))
+        angles = np.random.default_rng(1 if draw is None else 1000 + draw).uniform(-MAX_ANGLE, MAX_ANGLE,
+                                                                                   size=(400_000, joints))
     reachable = cKDTree(hand_position(angles, segment_lengths(joints, length_ratio)))
-    rng, goals = np.random.default_rng(0), []
+    rng, goals = np.random.default_rng(0 if draw is None else draw), []
     while len(goals) < TEST_GOALS:
         candidate = rng.uniform(HAND_LOWER, HAND_UPPER)
         if reachable.query(candidate)[0] < 0.005:
