@@ -19,11 +19,14 @@ from drake_curio.experiments.icub_cup.world import (
 # %% [markdown]
 # ## The world with its perception
 # Small eye images keep this quick: 20 x 15 per eye, rendered at that size
-# (`block=1`). The SlowFeatureSystem trains at every action step on both
-# images; its ROC node is the hand's roadmap node (the abstracted state).
+# (`block=1`), and the fast mode (the plant at 10 ms steps, validated
+# against the 2 ms dynamic mode in `benchmarks/icub_cup_fast.py`). The
+# eyes are held still, aimed at the cup. The SlowFeatureSystem trains at
+# every action step on both images; its ROC node is the hand's roadmap node
+# (the abstracted state).
 
 # %%
-config = IcubCupConfig(eye_size=(15, 20), block=1)
+config = IcubCupConfig(eye_size=(15, 20), block=1, mode="fast")
 perception = perception_module(config, n_states=50)
 world = build_icub_cup(config, perception)
 events = [grasp_event(world), experimenter_event(world)]
@@ -32,10 +35,10 @@ context = world.simulator.get_context()
 # %% [markdown]
 # ## Walk to the far row, then along it through the cup
 # The first step goes from home to the roadmap's start node (its action is
-# not read). The hand closes to a fist -- an open hand passes around the
-# cup (`open_hand_admits_cup`) -- and North twice reaches the row beyond the
-# cup; West along it hits the cup, which topples: nothing scripts that, it
-# is the plant's contact.
+# not read). The hand closes to a fist -- an open hand arriving from the
+# North would close around the cup (`open_hand`) -- and North twice reaches
+# the row beyond the cup; West along it hits the cup, which topples:
+# nothing scripts that, it is the plant's contact.
 
 # %%
 for action in ["Hand-open", "Hand-close", "North", "North"] + ["West"] * 5:

@@ -6,16 +6,20 @@ signal) of the causes -- the cup toppled or not, the hand's node across (i)
 and away (j) -- and the batch SFA solution on the leading principal
 components of the images: which cause each of the three slowest features
 follows, over all steps and within each node (the ROC nodes' view).
-``--delay LOW,HIGH`` sets the experimenter's delay before it stands a
-toppled cup up again (seconds; the world's default 2-6 s); beside the
+"Cup down" is the experimenter's criterion (toppled past 45 degrees or
+displaced by more than 10 cm).  ``--delay LOW,HIGH`` sets the
+experimenter's delay before it stands the cup up again (seconds; default
+the world's), ``--former`` measures the former world
+(IcubCupConfig.former), ``--mode`` the fidelity mode; beside the
 measured slowness of "cup down", the two-state estimate 2 (1 / L_up + 1 /
 L_down) from its phases' mean lengths in steps (for the cup to be slower
 than the hand, both phases must last long).
 
-    python docs/results/icub_cup_slowness.py [--steps 1500] [--seed 1] [--delay 60,120]
+    python docs/results/icub_cup_slowness.py [--steps 1500] [--seed 1] [--delay 60,120] [--former] [--mode fast]
 """
 
 import argparse
+import dataclasses as dc
 
 import numpy as np
 
@@ -23,19 +27,20 @@ from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.experiments.icub_cup.world import IcubCupConfig, build_icub_cup, experimenter_event, grasp_event, step
 
 
-def record(steps: int, seed: int, delay: tuple[float, float] = IcubCupConfig.experimenter_delay):
-    world = build_icub_cup(IcubCupConfig(seed=seed, experimenter_delay=delay))
+def record(steps: int, config: IcubCupConfig):
+    world = build_icub_cup(config)
+    seed = config.seed
     events = [grasp_event(world), experimenter_event(world)]
     rng = np.random.default_rng((seed, 7))
     step(world, "Hand-open", events)
     context = world.simulator.get_context()
-    X, tilt, node = [], [], []
+    X, down, node = [], [], []
     for _ in range(steps):
         step(world, int(rng.integers(len(ACTIONS))), events)
         X.append(world.diagram.GetOutputPort("observation").Eval(context).copy())
-        tilt.append(world.cup_tilt())
+        down.append(world.experimenter.cup_down(world.cup_pose()))
         node.append(int(world.diagram.GetOutputPort("abstracted_state").Eval(context)[0]))
-    return np.array(X), np.array(tilt), np.array(node)
+    return np.array(X), np.array(down, dtype=float), np.array(node)
 
 
 def slowness(s: np.ndarray) -> float:
@@ -66,14 +71,19 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=1500)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--delay", default=None, help="the experimenter's delay LOW,HIGH in seconds")
+    parser.add_argument("--former", action="store_true", help="the former world (IcubCupConfig.former)")
+    parser.add_argument("--mode", default="dynamic", help="dynamic (default) or fast")
     args = parser.parse_args()
-    delay = tuple(float(v) for v in args.delay.split(",")) if args.delay else IcubCupConfig.experimenter_delay
-    X, tilt, node = record(args.steps, args.seed, delay)
-    down = (tilt > np.radians(45)).astype(float)
+    config = (IcubCupConfig.former if args.former else IcubCupConfig)(seed=args.seed, mode=args.mode)
+    if args.delay:
+        config = dc.replace(config, experimenter_delay=tuple(float(v) for v in args.delay.split(",")))
+    delay = config.experimenter_delay
+    X, down, node = record(args.steps, config)
     i, j = node // 5, node % 5
     down_length, up_length = phase_lengths(down > 0)
-    print(f"{args.steps} steps, experimenter's delay {delay[0]:g}-{delay[1]:g} s, cup down {100 * down.mean():.1f} % "
-          f"of them, {int(np.sum(np.diff(down) > 0))} topples; mean phases: up {up_length:.1f}, down {down_length:.1f} steps")
+    print(f"{'former' if args.former else 'this'} world, {args.mode} mode: {args.steps} steps, experimenter's delay "
+          f"{delay[0]:g}-{delay[1]:g} s, cup down {100 * down.mean():.1f} % "
+          f"of them, {int(np.sum(np.diff(down) > 0))} falls; mean phases: up {up_length:.1f}, down {down_length:.1f} steps")
     print(f"slowness of the causes: cup down {slowness(down):.3f} (two-state estimate "
           f"{2 * (1 / up_length + 1 / down_length):.3f}), hand across (i) {slowness(i):.3f}, "
           f"hand away (j) {slowness(j):.3f}  (smaller is slower)")

@@ -55,6 +55,9 @@ class ViewConfig:
     target: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.5])
 
 
+CONTACT_APPROXIMATIONS = ("lagged", "sap", "similar", "tamsi")
+
+
 @dc.dataclass
 class Scenario:
     name: str = ""
@@ -62,6 +65,8 @@ class Scenario:
     directives: str = ""
     """``package://drake_curio/...`` path of the model directives YAML."""
     time_step: float = 0.001
+    contact_approximation: str = "lagged"
+    """MultibodyPlant's discrete contact approximation (lagged, sap, similar, tamsi)."""
     robot: RobotConfig = dc.field(default_factory=RobotConfig)
     cameras: list[CameraConfig] = dc.field(default_factory=list)
     view: ViewConfig = dc.field(default_factory=ViewConfig)
@@ -75,6 +80,9 @@ class Scenario:
             raise ValueError(f"scene {self.name}: robot.kind={self.robot.kind!r}; allowed: {', '.join(ROBOT_KINDS)}")
         if not self.time_step > 0:
             raise ValueError(f"scene {self.name}: time_step={self.time_step}; must be > 0")
+        if self.contact_approximation not in CONTACT_APPROXIMATIONS:
+            raise ValueError(f"scene {self.name}: contact_approximation={self.contact_approximation!r}; allowed: "
+                             f"{', '.join(CONTACT_APPROXIMATIONS)}")
         if not (self.robot.kp > 0 and self.robot.kd >= 0):
             raise ValueError(f"scene {self.name}: robot.kp={self.robot.kp}, robot.kd={self.robot.kd}; need kp > 0, kd >= 0")
         names = [camera.name for camera in self.cameras]

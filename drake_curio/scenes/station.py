@@ -122,7 +122,8 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
         # Outputs computed from the state when evaluated, not sampled at every
         # step: nothing here reads a plant output between two steps, and
         # sampling them cost about 5 % of a poppy-tablet step.
-        MultibodyPlantConfig(time_step=scenario.time_step, discrete_contact_approximation="lagged",
+        MultibodyPlantConfig(time_step=scenario.time_step,
+                             discrete_contact_approximation=scenario.contact_approximation,
                              use_sampled_output_ports=False),
         builder,
     )

@@ -9,12 +9,13 @@ what is sensed after an action is the world that action made (a hand just
 closed holds the cup, a cup let go is dropped).
 
 The external task: the cup dropped -- let go by an opening hand while held
--- at one of ``TARGETS`` earns 1.  The source lists five grid nodes around
-(6, .) whose other digits were lost in the text, a node and its four
-neighbours, and has the cup dropped near where it was picked up earn
-nothing.  Here they are the node (4, 1) and its neighbours: the cup stands
-at node (7, 3), so a target is at least three moves from where the cup is
-picked up.
+-- at one of the configuration's target nodes
+(:data:`~.world.TARGET_NODES`) earns 1: by default the source's five, a
+node and its four neighbours, (6, 2), (6, 3), (6, 1), (5, 2), (7, 2) with
+their lost digits restored and x counted from this grid's East end (the
+cup stands at node (7, 3), the source's (2, 3), so a target is at least
+four moves from where the cup is picked up); the source has a cup dropped
+near where it was picked up earn nothing.
 
 ``state`` holds everything that changes (JSON values): the simulated time,
 every discrete state of the Diagram (the plant's q and v, the roadmap
@@ -28,18 +29,18 @@ from __future__ import annotations
 import numpy as np
 
 from drake_curio.experiments.icub_cup.systems import ACTIONS, TOPPLED
-from drake_curio.experiments.icub_cup.world import (IcubCupConfig, build_icub_cup, experimenter_event, grasp_event,
-                                                    hand_closed, set_grasp, step)
+from drake_curio.experiments.icub_cup.world import (TARGET_NODES, IcubCupConfig, build_icub_cup, experimenter_event,
+                                                    grasp_event, hand_closed, set_grasp, step)
 from drake_curio.systems.discrete_state import discrete_groups, set_discrete_groups
 
-TARGETS = ((4, 1), (3, 1), (5, 1), (4, 0), (4, 2))
-"""The nodes (i, j) where dropping the cup is rewarded (module docstring)."""
 COUNTS = ("topples", "grasp_attempts", "grasps", "drops", "placed")
 
 
 class IcubCupEnvironment:
     def __init__(self, config: IcubCupConfig = IcubCupConfig()):
         self.world = build_icub_cup(config)
+        self.targets = TARGET_NODES[config.targets]
+        """The nodes (i, j) where dropping the cup is rewarded (module docstring)."""
         self.events = [grasp_event(self.world), experimenter_event(self.world)]
         self._grasp = self.events[0]
         diagram = self.world.diagram
@@ -65,7 +66,8 @@ class IcubCupEnvironment:
     def act(self, m) -> None:
         action = int(m[0])
         world, context = self.world, self.world.simulator.get_mutable_context()
-        held, down, was_open = world.grasped(), world.cup_tilt() > TOPPLED, not hand_closed(world, context)
+        held, was_open = world.grasped(), not hand_closed(world, context)
+        was_down = world.experimenter.cup_down(world.cup_pose())
         step(world, action, self.events)
         k = int(round(context.get_time() / world.config.action_period))
         for event in self.events:  # at the step's end (they are no-ops when the next step starts)
@@ -73,10 +75,12 @@ class IcubCupEnvironment:
         now_held = world.grasped()
         self.counts["grasp_attempts"] += ACTIONS[action] == "Hand-close" and was_open and not held
         self.counts["grasps"] += now_held and not held
-        self.counts["topples"] += world.cup_tilt() > TOPPLED and not down
+        # a topple: tilted past 45 degrees from a cup the experimenter saw standing at its place (a cup
+        # rolled on the table or fallen off it tilts to and fro)
+        self.counts["topples"] += world.cup_tilt() > TOPPLED and not was_down
         dropped = held and not now_held
         self.counts["drops"] += dropped
-        self.reward = 1.0 if dropped and self.node() in TARGETS else 0.0
+        self.reward = 1.0 if dropped and self.node() in self.targets else 0.0
         self.counts["placed"] += self.reward > 0
 
     @property

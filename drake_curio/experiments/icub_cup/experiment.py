@@ -29,7 +29,7 @@ import numpy as np
 
 from drake_curio.bounds import bounded, check
 from drake_curio.experiments.base import StepwiseExperiment, Showcase
-from drake_curio.experiments.icub_cup.world import IcubCupConfig
+from drake_curio.experiments.icub_cup.world import MODES, IcubCupConfig
 from drake_curio.learning.ccsa import TARGET_OPTIONS
 from drake_curio.learning.misfa import SAMPLE_ERRORS
 from drake_curio.learning.presets import AgentConfig, NamedPreset, presets_of
@@ -87,7 +87,7 @@ class IcubCup(StepwiseExperiment):
         replay=("ccsa", 12))
     config_type = IcubCupConfig
     learner_config_type = CcsaLearnerConfig
-    modes = ("dynamic",)
+    modes = MODES
     presets = tuple(PRESETS)
     policies = ("random-walk",)
 

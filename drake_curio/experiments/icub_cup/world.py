@@ -19,15 +19,34 @@ standing on the table by about 1 cm; while it holds, contact between the
 hand (and forearm) and the cup is filtered out in the context (the hand's hull stands
 for the fingers and would otherwise push against the weld).
 
-The open hand (``open_hand_admits_cup``, the default): the hand's hull has
-no gap where an open hand's spread fingers would let the cup in, so with
-it a hand moving onto the cup's node always topples the cup before it is
-around it, and no grasp of a standing cup is possible (measured: seed
-002's Sec. 6.2 needs one).  So while the hand is open, contact between
-the hand (not the forearm) and the cup is filtered out too: the open hand
-passes around the cup, the forearm and a closed hand push it.  The filter
-follows the hand at each step's start, with the grasp; a Hand-close or
-Hand-open step does not move the hand, so the step's lag does not show.
+The open hand (:attr:`IcubCupConfig.open_hand`).  The hand's hull has no
+gap where an open hand's spread fingers would let the cup in: with it
+alone (``hull``) a hand moving onto the cup's node always topples the cup
+before it is around it, and no grasp of a standing cup is possible.  So
+while the hand is open, contact between the hull and the cup is filtered
+out: the spread hand passes around the cup.  With ``fingertips`` (the
+default) the open hand's outstretched fingertips, a box across the far end
+of the hull (:data:`FINGERTIPS`), still push: a hand whose fingers lead
+towards the cup displaces or topples it (seed 002 Sec. 6.1: "the
+outstretched hand ... displace[s] or topple[s] the plastic-cup"), while
+one arriving with its wrist or its side first (from the North or the West
+of the cup's node) closes around it.  ``admits-cup`` (the former world)
+has no fingertips: the open hand passes around the cup from every side.
+The forearm and a closed hand always push.  The filters follow the hand at
+each step's start, with the grasp; a Hand-close or Hand-open step does not
+move the hand, so the step's lag does not show.
+
+Time structure (seed 002 Sec. 6.1).  The experimenter stands a fallen cup
+up again after ``experimenter_delay`` (default 60-120 s, 120-240 steps)
+and only once the hand is ``experimenter_clearance`` (25 cm) from its
+place; the eyes (``eyes="fixed"``) stay where the home pose puts them,
+aimed at the cup, so the image moves only where the robot's arm, hand or
+the cup move.  Contact is Drake's SAP approximation, which gives the same
+topple at 2, 5 and 10 ms plant steps; the ``fast`` mode simulates at 10
+ms (benchmarks/icub_cup_fast.py compares it with the dynamic mode).
+:meth:`IcubCupConfig.former` is the former world: the open hand passing
+around the cup, the eyes on the head, a 2-6 s restoration with 12 cm of
+clearance, the lagged contact approximation and the former targets.
 
 The world events (drake_curio.systems.world_events) run at the start of
 every action step, before the controller reads the next action: the grasp,
@@ -37,8 +56,10 @@ then the experimenter's restoration of the cup.
 from __future__ import annotations
 
 import dataclasses as dc
+import functools
 
 import numpy as np
+from pydrake.common.schema import Transform
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -60,32 +81,95 @@ GRASP_REACH = (0.06, (-0.01, 0.06))
 the palm centre and the cup's top lies between 1 cm below and 6 cm above
 the palm centre, the cup upright (tilt under GRASP_TILT)."""
 GRASP_TILT = np.radians(20.0)
+FAST_PLANT_STEP = 0.01
+"""The fast mode's plant step (s): five times the dynamic mode's."""
+MODES = ("dynamic", "fast")
+OPEN_HANDS = ("fingertips", "admits-cup", "hull")
+EYES = ("fixed", "head")
+TARGET_NODES = {
+    "source": ((3, 2), (3, 3), (3, 1), (4, 2), (2, 2)),
+    "former": ((4, 1), (3, 1), (5, 1), (4, 0), (4, 2)),
+}
+"""The nodes (i, j) where a dropped cup earns the external reward.
+``source``: seed 002 Sec. 6.3's (6, 2), (6, 3), (6, 1), (5, 2), (7, 2), its
+lost digits restored (docs/results/icub-cup.md), with its x counted from
+this grid's East end (i = 9 - x; the cup's node (7, 3) is then the source's
+(2, 3)); ``former``: (4, 1) and its neighbours."""
+FINGERTIPS = ((-0.139, 0.008, 0.02), (0.02, 0.03, 0.08))
+"""The open hand's outstretched fingertips in the r_hand frame: a box
+(centre, size) across the far end of the hand's hull, 8 cm from the palm
+centre along the fingers."""
+FORMER = dict(open_hand="admits-cup", eyes="head", experimenter_delay=(2.0, 6.0), experimenter_clearance=0.12,
+              targets="former", contact="lagged", floor=False,
+              cup_damping=0.0)
 
 
 @dc.dataclass(frozen=True)
 class IcubCupConfig:
     seed: int = bounded(0, ge=0)
     plant_step: float = bounded(0.002, gt=0, le=0.01, unit="s")
-    """The MultibodyPlant step (s); the scene's own is 1 ms."""
+    """The dynamic mode's MultibodyPlant step (s); the scene's own is 1 ms."""
     action_period: float = bounded(0.5, gt=0, le=10, unit="s")
     """Simulated seconds per roadmap action (a move between nodes)."""
     eye_size: tuple[int, int] = (75, 100)
     """Observation image size per eye (rows, columns): the source's 75 x 100."""
     block: int = bounded(2, ge=1, le=8)
     """Rendered at block times eye_size and averaged over block x block pixels."""
-    experimenter_delay: tuple[float, float] = (2.0, 6.0)
-    """Seconds between the cup's fall and its restoration, drawn uniformly."""
-    mode: str = bounded("dynamic", choices=("dynamic",))
-    """The only mode: the plant simulated with contact."""
-    open_hand_admits_cup: bool = True
-    """An open hand passes around the cup (module docstring); False: the hand's hull pushes it, open or closed."""
+    experimenter_delay: tuple[float, float] = (60.0, 120.0)
+    """Seconds between the cup's fall and its restoration, drawn uniformly:
+    long enough that the toppled phase lasts over 120 steps, as "cup down"
+    must to be the slowest cause of the images (docs/results/icub-cup.md)."""
+    experimenter_clearance: float = bounded(0.25, ge=0.05, le=0.5, unit="m")
+    """How far the hand must be from the cup's place for the experimenter
+    to put the cup back (seed 002 Fig. 9c: it replaced the cup "only when
+    the icub's hand is around far east")."""
+    contact: str = bounded("sap", choices=("sap", "lagged"))
+    """MultibodyPlant's discrete contact approximation: ``sap`` gives the
+    same topple at 2, 5 and 10 ms steps, ``lagged`` (the former world's)
+    slides the cup at 10 ms where it topples it at 2 ms
+    (docs/results/icub-cup.md)."""
+    mode: str = bounded("dynamic", choices=MODES)
+    """``dynamic``: the plant at ``plant_step``; ``fast``: the same plant
+    and contact at FAST_PLANT_STEP, validated against it (benchmarks/icub_cup_fast.py)."""
+    open_hand: str = bounded("fingertips", choices=OPEN_HANDS)
+    """How the open hand meets the cup (module docstring): ``fingertips``,
+    ``admits-cup`` (the former world's) or ``hull``."""
+    cup_damping: float = bounded(1e-4, ge=0, le=1e-2, unit="N m s / rad")
+    """Angular damping of the cup's free motion, standing for the rolling
+    resistance a plastic cup has and a rigid cylinder lacks: a toppled cup
+    rolls some 30 cm and stops on the table instead of rolling off it
+    (measured); 0 in the former world."""
+    floor: bool = True
+    """A floor (a collision box, its face at z = 0) where a cup that rolled
+    off the table comes to rest; without it (the former world) such a cup
+    falls for ever."""
+    eyes: str = bounded("fixed", choices=EYES)
+    """``fixed``: the eyes held where the home pose puts them, aimed at the
+    cup (the head held still); ``head``: on the head, moving with the
+    roadmap's poses (the former world's)."""
+    targets: str = bounded("source", choices=tuple(TARGET_NODES))
+    """Where a dropped cup earns the external reward (:data:`TARGET_NODES`)."""
+
+    @property
+    def time_step(self) -> float:
+        """The plant step the mode simulates at (s)."""
+        return FAST_PLANT_STEP if self.mode == "fast" else self.plant_step
+
+    @classmethod
+    def former(cls, **changes) -> "IcubCupConfig":
+        """The world of the runs before the source's time structure
+        (docs/results/icub-cup.md keeps their results): the open hand passing
+        around the cup, the eyes on the head, a 2-6 s restoration and the
+        targets (4, 1) and its neighbours."""
+        return cls(**{**FORMER, **changes})
 
     def __post_init__(self):
         check(self)
-        steps = self.action_period / self.plant_step
-        if not self.action_period > 0 or abs(steps - round(steps)) > 1e-9:
-            raise ValueError(f"IcubCupConfig.action_period={self.action_period}; must be a positive whole number "
-                             f"of plant steps ({self.plant_step})")
+        for plant_step in (self.plant_step, self.time_step):
+            steps = self.action_period / plant_step
+            if abs(steps - round(steps)) > 1e-9:
+                raise ValueError(f"IcubCupConfig.action_period={self.action_period}; must be a whole number "
+                                 f"of plant steps ({plant_step} s)")
         rows, columns = self.eye_size
         if not (4 <= rows <= 480 and 4 <= columns <= 640 and 1 <= self.block <= 8):
             raise ValueError(f"IcubCupConfig: eye_size={self.eye_size} and block={self.block}; need 4 <= rows <= 480, "
@@ -140,19 +224,76 @@ def _scenario(config: IcubCupConfig):
         if camera.name in ("left_eye", "right_eye"):  # a CameraConfig (Drake's, not a dataclass)
             camera.width, camera.height = columns * config.block, rows * config.block
             camera.depth = camera.label = False
+            if config.eyes == "fixed":
+                camera.X_PB = Transform(fixed_eye(camera.name, _cup_centre()))
             eyes.append(camera)
     robot = dc.replace(scenario.robot, controlled_joints=list(UPPER_BODY_JOINTS))
-    return dc.replace(scenario, time_step=config.plant_step, cameras=eyes, robot=robot)
+    return dc.replace(scenario, time_step=config.time_step, contact_approximation=config.contact, cameras=eyes,
+                      robot=robot)
 
 
-def _grasp_weld(added: list):
-    """A before_finalize hook adding the hand-cup weld (module docstring) to
-    ``added``: frame P on the hand at the palm centre, z up when the palm
-    faces down; frame Q on the cup's axis GRASP_TOP below its top, z along
-    its axis.  Constraints are active by default; :func:`build_icub_cup` sets
-    the context's status off."""
+def fixed_eye(name: str, target) -> RigidTransform:
+    """The ``fixed`` eyes' pose in the world: where the home pose puts the
+    eye ``name`` (left_eye or right_eye, on the head), turned to look at
+    ``target`` with the image's rows level (a camera looks along its z, x to
+    the image's right, y down)."""
+    X_WE = _home_eye(name)
+    forward = np.asarray(target, dtype=float) - X_WE.translation()
+    z = forward / np.linalg.norm(forward)
+    x = np.cross(z, [0.0, 0.0, 1.0])
+    x /= np.linalg.norm(x)
+    return RigidTransform(RotationMatrix(np.column_stack([x, np.cross(z, x), z])), X_WE.translation())
+
+
+@functools.cache
+def _home_eye(name: str) -> RigidTransform:
+    from drake_curio.scenes.icub_body import upper_body_world
+
+    scenario = load_scenario("icub-cup")
+    camera = next(c for c in scenario.cameras if c.name == name)
+    world = upper_body_world()
+    X_WH = world.plant.GetFrameByName("head").CalcPoseInWorld(world.context)
+    return X_WH @ camera.X_PB.GetDeterministicValue()
+
+
+@functools.cache
+def _cup_centre() -> tuple[float, float, float]:
+    """The cup's centre at its place, as the scene's directives put it."""
+    from pydrake.multibody.parsing import LoadModelDirectives
+
+    from drake_curio.scenes.packages import models_dir
+
+    scenario = load_scenario("icub-cup")
+    directives = LoadModelDirectives(str(models_dir() / scenario.directives.removeprefix("package://drake_curio/")))
+    cup = next(d.add_model for d in directives.directives if d.add_model and d.add_model.name == "cup")
+    return tuple(cup.default_free_body_pose["cup"].translation)
+
+
+def _hand_and_grasp(added: list, config: IcubCupConfig):
+    """A before_finalize hook adding the open hand's fingertips (with
+    ``open_hand="fingertips"``), the floor (``floor``) and the hand-cup weld (module docstring); the weld's id is appended to
+    ``added``.
+
+    The fingertips: a body ``r_fingertips`` welded to the hand, its one
+    collision box :data:`FINGERTIPS` (no visual: the eyes see the hand's
+    mesh; the other worlds' plants have no such body).  The weld: frame P on the hand at the palm centre, z up when the
+    palm faces down; frame Q on the cup's axis GRASP_TOP below its top, z
+    along its axis.  Constraints are active by default; :func:`build_icub_cup`
+    sets the context's status off."""
     def hook(plant) -> None:
+        from pydrake.geometry import Box, ProximityProperties
+        from pydrake.multibody.tree import SpatialInertia
+
         hand, cup = plant.GetBodyByName("r_hand"), plant.GetBodyByName("cup")
+        if config.floor:
+            plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform([0.0, 0.0, -0.05]), Box(4.0, 4.0, 0.1),
+                                            "floor", ProximityProperties())
+        if config.open_hand == "fingertips":
+            centre, size = FINGERTIPS
+            body = plant.AddRigidBody("r_fingertips", hand.model_instance(),
+                                      SpatialInertia.SolidBoxWithMass(0.005, *size))
+            plant.WeldFrames(hand.body_frame(), body.body_frame(), RigidTransform(centre))
+            plant.RegisterCollisionGeometry(body, RigidTransform(), Box(*size), "r_fingertips", ProximityProperties())
         down = np.asarray(PALM_NORMAL, dtype=float)
         X_HP = RigidTransform(RotationMatrix.MakeFromOneVector(-down, 2), PALM)
         X_CQ = RigidTransform([0.0, 0.0, CUP_HALF_HEIGHT - GRASP_TOP])
@@ -176,7 +317,8 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None, age
     ``action`` input."""
     roadmap = load_roadmap()
     added = []
-    station = build_station(_scenario(config), weld_uncontrolled=True, before_finalize=_grasp_weld(added))
+    station = build_station(_scenario(config), weld_uncontrolled=True,
+                            before_finalize=_hand_and_grasp(added, config))
     plant = station.plant
     grasp = added[0]
     order = [station.controlled_joints.index(name) for name in UPPER_BODY_JOINTS]
@@ -192,7 +334,7 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None, age
     place = default_pose(cup_body)
     experimenter = builder.AddNamedSystem("experimenter", Experimenter(
         int(cup_body.index()), int(hand_body.index()), place.translation(), seed=config.seed,
-        delay=config.experimenter_delay))
+        delay=config.experimenter_delay, hand_clearance=config.experimenter_clearance))
     rows, columns = config.eye_size
     observation = builder.AddNamedSystem("eyes", EyeObservation(rows * config.block, columns * config.block,
                                                                 config.block))
@@ -238,7 +380,10 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None, age
         diagram.GetInputPort("action").FixValue(context, [0.0])
     if perception is not None:
         diagram.GetInputPort("gate").FixValue(context, [1.0])
-    plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), grasp, False)
+    set_grasp(world, context, held=False, closed=False)  # the roadmap's hand starts open
+    if config.cup_damping:
+        cup_joint = next(plant.get_joint(index) for index in plant.GetJointIndices(cup_body.model_instance()))
+        cup_joint.SetDampingVector(plant.GetMyMutableContextFromRoot(context), [config.cup_damping] * 3 + [0.0] * 3)
     return world
 
 
@@ -266,16 +411,25 @@ def can_grasp(world: IcubCupWorld, context=None) -> bool:
 
 
 def set_grasp(world: IcubCupWorld, context, held: bool, closed: bool = True) -> None:
-    """Switch the weld, and the hand-cup contact filter for a hand that
-    holds the cup or (:attr:`IcubCupConfig.open_hand_admits_cup`) is open
-    (module docstring)."""
+    """Switch the weld, and the contact filters between the cup and the
+    hand's bodies as the hand holds the cup, is closed or is open
+    (:attr:`IcubCupConfig.open_hand`, module docstring)."""
     plant = world.plant
     plant.SetConstraintActiveStatus(plant.GetMyMutableContextFromRoot(context), world.grasp, held)
-    if held:
-        _filter(world, context, ("r_hand", "r_forearm"), True)
-    else:
-        _filter(world, context, ("r_forearm",), False)
-        _filter(world, context, ("r_hand",), world.config.open_hand_admits_cup and not closed)
+    for body, touches in contact_of_hand(world.config.open_hand, held, closed).items():
+        _filter(world, context, (body,), not touches)
+
+
+def contact_of_hand(open_hand: str, held: bool, closed: bool) -> dict[str, bool]:
+    """Which of the hand's bodies touch the cup: none while it holds the
+    cup; the forearm always otherwise; a closed hand by its hull; an open
+    one by its fingertips (``fingertips``), by nothing (``admits-cup``) or
+    by its hull (``hull``)."""
+    touches = ({"r_forearm": False, "r_hand": False} if held else
+               {"r_forearm": True, "r_hand": closed or open_hand == "hull"})
+    if open_hand == "fingertips":  # the only world whose hand has them
+        touches["r_fingertips"] = not held and not closed
+    return touches
 
 
 def _filter(world: IcubCupWorld, context, bodies, excluded: bool) -> None:
@@ -304,7 +458,7 @@ def grasp_event(world: IcubCupWorld):
         event.was_closed = closed
 
     event.was_closed = False
-    event.applied = (False, True)  # as built: no weld, contact on
+    event.applied = (False, False)  # as built (build_icub_cup): no weld, the hand open
     return event
 
 

@@ -9,7 +9,7 @@ import pytest
 from test_world import FAST, place_cup_in_the_hand
 
 from drake_curio.experiments import get
-from drake_curio.experiments.icub_cup.environment import TARGETS, IcubCupEnvironment
+from drake_curio.experiments.icub_cup.environment import IcubCupEnvironment
 from drake_curio.experiments.icub_cup.experiment import CcsaLearnerConfig
 from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.learning.abstraction import ModuleFactory
@@ -96,7 +96,7 @@ def test_dropping_the_held_cup_at_a_target_node_earns_the_external_reward():
     walk(environment, ["Hand-close"])
     assert world.grasped() and environment.counts["grasps"] == 1 and environment.sense()[1] == 0
     i, j = environment.node()
-    target = TARGETS[0]
+    target = environment.targets[0]
     walk(environment, ["West" if target[0] > i else "East"] * abs(target[0] - i))
     walk(environment, ["North" if target[1] > j else "South"] * abs(target[1] - j))
     assert environment.node() == target and world.grasped()
@@ -120,9 +120,10 @@ def test_the_logged_events_count_a_grasp_when_it_begins_not_while_it_lasts():
 
 def test_a_drop_away_from_the_targets_earns_nothing():
     environment = IcubCupEnvironment(FAST)
+    walk(environment, ["West", "West", "West"])  # off the targets: the start node (3, 2) is one
     place_cup_in_the_hand(environment.world)
     walk(environment, ["Hand-close"])
-    assert environment.node() not in TARGETS
+    assert environment.node() not in environment.targets
     walk(environment, ["Hand-open"])
     assert environment.counts["drops"] == 1 and environment.sense()[1] == 0.0
 

@@ -12,7 +12,8 @@ from drake_curio.experiments.icub_cup.world import (
     CUP_HALF_HEIGHT, IcubCupConfig, build_icub_cup, can_grasp, experimenter_event, grasp_event,
     palm_position, step)
 
-FAST = IcubCupConfig(eye_size=(15, 20), block=1, experimenter_delay=(1.0, 1.5))
+FAST = IcubCupConfig(eye_size=(15, 20), block=1, experimenter_delay=(1.0, 1.5), experimenter_clearance=0.12,
+                     mode="fast")
 
 
 def node(world):
@@ -141,22 +142,71 @@ def test_the_eye_observation_is_luma_averaged_over_blocks():
         EyeObservation(6, 6, block=4)
 
 
-def test_an_open_hand_passes_around_the_cup_and_a_fist_topples_it():
-    """open_hand_admits_cup: along the same path through the cup's place an
-    open hand leaves the cup standing and a closed one topples it; with the
-    option off the open hand's hull topples it too."""
-    def tilt_after(config, hand):
-        world = build_icub_cup(config)
-        run(world, ["Hand-open", hand, "North", "North"] + ["West"] * 6)  # the first step goes to the start
-        return np.degrees(world.cup_tilt())
+APPROACHES = {
+    # from the start node (3, 2) onto the cup's node (7, 3)
+    "from the North": ["North", "North"] + ["West"] * 4 + ["South"],
+    "from the South": ["West"] * 4 + ["North"],
+}
 
-    assert tilt_after(FAST, "Hand-open") < 5 and tilt_after(FAST, "Hand-close") > 45
-    assert tilt_after(dc.replace(FAST, open_hand_admits_cup=False), "Hand-open") > 45
+
+def cup_after(config, route, hand="Hand-open"):
+    """The cup's tilt (degrees) and its distance from its place (m) after
+    the hand, open or closed, has followed ``route`` (no experimenter)."""
+    world = build_icub_cup(config)
+    run(world, ["Hand-open", hand] + route, [grasp_event(world)])  # the first step goes to the start
+    return np.degrees(world.cup_tilt()), np.linalg.norm(world.cup_pose().translation() - world.cup_place.translation())
+
+
+def test_the_open_hands_fingertips_push_the_cup_where_they_lead_and_the_palm_closes_around_it():
+    """open_hand="fingertips": coming from the North, the open hand's palm
+    arrives around the standing cup; coming from the South, its
+    fingertips reach the cup first and push it off its place; a fist
+    topples it from either side.  "admits-cup" passes the open hand
+    through it from the South too, "hull" pushes it from the North."""
+    north, south = APPROACHES["from the North"], APPROACHES["from the South"]
+    tilt, moved = cup_after(FAST, north)
+    assert tilt < 15 and moved < 0.03
+    tilt, moved = cup_after(FAST, south)
+    assert tilt > 45 or moved > 0.05
+    for route in (north, south):
+        tilt, moved = cup_after(FAST, route, "Hand-close")
+        assert tilt > 45 or moved > 0.05
+    tilt, moved = cup_after(dc.replace(FAST, open_hand="admits-cup"), south)
+    assert tilt < 15 and moved < 0.03
+    tilt, moved = cup_after(dc.replace(FAST, open_hand="hull"), north)
+    assert tilt > 45 or moved > 0.05
 
 
 def test_an_open_hand_moved_onto_the_standing_cup_grasps_it_when_it_closes():
     world = build_icub_cup(FAST)
-    events = run(world, ["Hand-open"] + ["West"] * 4 + ["North"])  # from the start node (3, 2) onto (7, 3)
-    assert node(world) == (7, 3) and np.degrees(world.cup_tilt()) < 2
+    events = run(world, ["Hand-open"] + APPROACHES["from the North"])
+    assert node(world) == (7, 3) and np.degrees(world.cup_tilt()) < 15
     run(world, ["Hand-close", "East"], events)
     assert world.grasped() and world.cup_pose().translation()[2] > world.cup_place.translation()[2]
+
+
+def test_the_fixed_eyes_see_the_cup_at_the_image_centre_wherever_the_hand_is():
+    """eyes="fixed": with the hand away from the cup at two nodes far apart,
+    the red cup's pixels are centred in both eyes' images (within a tenth
+    of the image) and do not move; on the head (the former world) they
+    move with the roadmap's pose."""
+    def red_centres(config, route):
+        world = build_icub_cup(config)
+        run(world, ["Hand-open"] + route, [])
+        context = world.simulator.get_context()
+        station = world.diagram.GetSubsystemByName("station")
+        centres = []
+        for side in ("left", "right"):
+            image = station.GetOutputPort(f"{side}_eye.color_image").Eval(station.GetMyContextFromRoot(context))
+            rgb = np.asarray(image.data, dtype=float)[..., :3]
+            rows, columns = np.nonzero(rgb[..., 0] > rgb[..., 1] + 60)
+            centres.append((rows.mean() / rgb.shape[0], columns.mean() / rgb.shape[1]))
+        return np.array(centres)
+
+    config = dc.replace(FAST, eye_size=(30, 40))
+    routes = (["East", "East"], ["East", "East", "East", "South", "South"])  # from the start node (3, 2)
+    first, second = (red_centres(config, route) for route in routes)
+    np.testing.assert_allclose(first, 0.5, atol=0.1)
+    np.testing.assert_allclose(second, first, atol=0.01)
+    first, second = (red_centres(dc.replace(config, eyes="head"), route) for route in routes)
+    assert np.abs(second - first).max() > 0.05
