@@ -183,6 +183,13 @@ class IcubCup(StepwiseExperiment):
         return {"frozen_abstractions": float(len(ccsa.misfa.frozen)), "options": float(len(ccsa.options)),
                 "external_reward": float(ccsa.external), "misfa_iterations": float(len(ccsa.misfa.history))}
 
+    def analysis(self, groups, at=None, figures=None):
+        """The world's events and what each frozen abstraction encodes, per
+        run (:mod:`.analysis`)."""
+        from drake_curio.experiments.icub_cup.analysis import analysis
+
+        return analysis(groups, at, figures)
+
     def run_figures(self, records, config, out, label):
         from drake_curio.experiments.icub_cup.figures import ccsa_figures
 
@@ -197,9 +204,12 @@ class IcubCup(StepwiseExperiment):
 def _world_fields(world, observed) -> dict:
     """What a step's log line says of the world after it (the step's record
     and its replay's check): the abstracted state, the node, the cup's tilt,
-    the grasp and the external reward."""
+    whether it is down (the experimenter's criterion: toppled or off its
+    place), the grasp and the external reward."""
+    cup = world.world.cup_pose()
     return {"s_next": int(observed[0]), "node": list(world.node()), "tilt": round(world.world.cup_tilt(), 6),
-            "grasped": world.world.grasped(), "reward": float(observed[1])}
+            "down": bool(world.world.experimenter.cup_down(cup)), "grasped": world.world.grasped(),
+            "reward": float(observed[1])}
 
 
 EXPERIMENT = IcubCup()

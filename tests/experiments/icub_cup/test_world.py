@@ -210,3 +210,42 @@ def test_the_fixed_eyes_see_the_cup_at_the_image_centre_wherever_the_hand_is():
     np.testing.assert_allclose(second, first, atol=0.01)
     first, second = (red_centres(dc.replace(config, eyes="head"), route) for route in routes)
     assert np.abs(second - first).max() > 0.05
+
+
+def test_the_fast_mode_topples_the_cup_as_the_dynamic_mode_does():
+    """A fist along the far row through the cup: the same tilts at 10 ms
+    (fast) and 2 ms plant steps, within a few degrees (SAP contact; the
+    lagged approximation slides the cup at 10 ms instead)."""
+    def tilts(config):
+        world = build_icub_cup(config)
+        events = run(world, ["Hand-open", "Hand-close", "North", "North"], [grasp_event(world)])
+        seen = []
+        for action in ["West"] * 6:
+            run(world, [action], events)
+            seen.append(np.degrees(world.cup_tilt()))
+        return np.array(seen)
+
+    fast, dynamic = tilts(FAST), tilts(dc.replace(FAST, mode="dynamic"))
+    assert fast.max() > 80 and dynamic.max() > 80
+    np.testing.assert_allclose(fast, dynamic, atol=5)
+
+
+def test_a_toppled_cup_rolls_to_rest_on_the_table():
+    """The first 30 steps of a random walk that topples the cup early
+    (benchmarks/icub_cup_fast.py's first sequence): with the cup's damping
+    it ends on the table; without it, the rigid cylinder rolls off."""
+    from drake_curio.experiments.icub_cup.environment import IcubCupEnvironment
+    from drake_curio.experiments.icub_cup.systems import ACTIONS
+
+    actions = np.random.default_rng((0, 11)).integers(len(ACTIONS), size=30)
+
+    def cup_height(config):
+        environment = IcubCupEnvironment(config)
+        for action in actions:
+            environment.act([action])
+        return environment.world.cup_pose().translation()[2], environment.counts["topples"]
+
+    height, topples = cup_height(dc.replace(FAST, experimenter_delay=(60.0, 120.0)))
+    assert topples == 1 and height > 0.5
+    height, _ = cup_height(dc.replace(FAST, experimenter_delay=(60.0, 120.0), cup_damping=0.0))
+    assert height < 0.5

@@ -1,0 +1,112 @@
+"""Seed 002's findings read from finished icub-cup runs (``drake-curio
+analyse``): per run, the world's events (falls of the cup, topples, grasp
+attempts and grasps -- the source's "77 out of 91 total attempts", Sec.
+6.2 -- drops, placements and the step of the first external reward, Sec.
+6.3) and each abstraction Curious Dr. MISFA froze, in order: when, on
+which stream, and what its slow feature follows -- |r| with "cup down"
+(the experimenter's criterion), over all samples and within the hand's
+nodes (how its ROC nodes see it), and with the hand's column and row
+(Figs. 8-9, 11: the topple abstraction encodes the cup, not the arm).
+
+A frozen module's outputs are those the log holds of it while it was the
+adaptive module: each Curious Dr. MISFA iteration's ``y`` (one value per
+sample of the option's execution, the samples being the iteration's last
+steps).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+ENCODING_SAMPLES = 1000
+"""The adaptive module's last samples before its freeze that its encoding is measured on."""
+
+
+def world_events(records: list[dict]) -> dict[str, int | None]:
+    """The counts of one run's log (module docstring).  A grasp attempt is a
+    Hand-close by an open hand; a fall is the cup going down by the
+    experimenter's criterion (``down``), a topple its tilt passing 45
+    degrees from standing (the log's ``tilt``, radians)."""
+    from drake_curio.experiments.icub_cup.systems import TOPPLED
+
+    down = np.array([r.get("down", r["tilt"] > TOPPLED) for r in records], dtype=bool)
+    tilted = np.array([r["tilt"] > TOPPLED for r in records], dtype=bool)
+    grasped = np.array([r["grasped"] for r in records], dtype=bool)
+    before = np.r_[False, down[:-1]]
+    attempts, closed = 0, False
+    for record in records:
+        if record["action"] == "Hand-close":
+            attempts += not closed
+            closed = True
+        elif record["action"] == "Hand-open":
+            closed = False
+    rewarded = [k for k, r in enumerate(records) if r["reward"] > 0]
+    return {"steps": len(records), "falls": int(np.sum(down & ~before)), "topples": int(np.sum(tilted & ~before)),
+            "grasp attempts": attempts, "grasps": int(np.sum(grasped & ~np.r_[False, grasped[:-1]])),
+            "drops": int(np.sum(~grasped & np.r_[False, grasped[:-1]])), "placed": len(rewarded),
+            "first external reward": rewarded[0] + 1 if rewarded else None}
+
+
+def _r(a: np.ndarray, b: np.ndarray) -> float:
+    if np.std(a) == 0 or np.std(b) == 0:
+        return float("nan")
+    return abs(float(np.corrcoef(a, b)[0, 1]))
+
+
+def _within(values: np.ndarray, groups: np.ndarray) -> np.ndarray:
+    out = values.astype(float).copy()
+    for g in np.unique(groups):
+        out[groups == g] -= out[groups == g].mean()
+    return out
+
+
+def frozen_encodings(records: list[dict], samples: int = ENCODING_SAMPLES) -> list[dict]:
+    """Each frozen abstraction in the order frozen (module docstring): the
+    step of its freeze, its stream, and |r| of its last ``samples`` outputs
+    with cup down (overall and within nodes) and with the hand's column i
+    and row j."""
+    from drake_curio.experiments.icub_cup.systems import TOPPLED
+
+    frozen, pending = [], []  # pending: (step index, y) of the current adaptive module
+    for k, record in enumerate(records):
+        misfa = record.get("misfa")
+        if not misfa:
+            continue
+        y = misfa.get("y") or []
+        first = k - len(y) + 1
+        pending += [(first + n, value) for n, value in enumerate(y) if first + n >= 0]
+        if not misfa["frozen"]:
+            continue
+        steps, y = (np.array(v) for v in zip(*pending[-samples:])) if pending else (np.zeros(0, int), np.zeros(0))
+        down = np.array([records[s].get("down", records[s]["tilt"] > TOPPLED) for s in steps], dtype=float)
+        node = np.array([records[s]["node"] for s in steps]).reshape(-1, 2)
+        index = node[:, 0] * 100 + node[:, 1]
+        frozen.append({"step": k + 1, "stream": misfa["stream"], "samples": len(y),
+                       "r down": _r(y, down), "r down within nodes": _r(_within(y, index), _within(down, index)),
+                       "r column": _r(y, node[:, 0]), "r row": _r(y, node[:, 1])})
+        pending = []
+    return frozen
+
+
+def analysis(groups: dict[str, list[dict]], at=None, figures=None) -> tuple[str, list]:
+    """Printable tables over the runs of each algorithm: a line of events
+    per run, then each run's frozen abstractions."""
+    lines = []
+    for algorithm, runs in groups.items():
+        lines.append(f"{algorithm} ({len(runs)} run{'s' if len(runs) != 1 else ''})")
+        keys = ("steps", "falls", "topples", "grasp attempts", "grasps", "drops", "placed", "first external reward")
+        lines.append("  " + " | ".join(f"{key:>9s}" if len(key) <= 9 else key for key in ("seed",) + keys))
+        for run in runs:
+            counts = world_events(run["episodes"])
+            cells = [str(run["config"].get("seed", "?"))] + ["-" if counts[k] is None else str(counts[k]) for k in keys]
+            lines.append("  " + " | ".join(f"{c:>9s}" for c in cells))
+        for run in runs:
+            encodings = frozen_encodings(run["episodes"])
+            seed = run["config"].get("seed", "?")
+            if not encodings:
+                lines.append(f"  seed {seed}: no abstraction frozen")
+            for n, e in enumerate(encodings):
+                lines.append(f"  seed {seed}: abstraction {n + 1} frozen at step {e['step']} on stream {e['stream']} "
+                             f"({e['samples']} samples): |r| cup down {e['r down']:.2f} (within nodes "
+                             f"{e['r down within nodes']:.2f}), hand column {e['r column']:.2f}, row {e['r row']:.2f}")
+    return "\n".join(lines), []
