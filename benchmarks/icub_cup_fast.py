@@ -45,8 +45,8 @@ def act(config: IcubCupConfig, actions) -> dict:
     down = np.array(down)
     return {"down": down, "grasped": np.array(grasped), "nodes": nodes, "images": np.array(images), "rate": rate,
             "falls": int(np.sum(np.diff(np.r_[False, down].astype(int)) > 0)),
-            "topples": environment.counts["topples"], "grasps": environment.counts["grasps"], "drops": environment.counts["drops"],
-            "restorations": restorations}
+            "topples": environment.counts["topples"], "grasps": environment.counts["grasps"],
+            "drops": environment.counts["drops"], "restorations": restorations}
 
 
 def compare(label: str, faithful: IcubCupConfig, fast: IcubCupConfig, sequences: int, steps: int) -> None:

@@ -16,7 +16,7 @@ def log(y_of, steps=2000, freeze_at=1600, seed=0):
     freeze at the iteration ending at step ``freeze_at``."""
     rng = np.random.default_rng(seed)
     column, records = 5, []
-    for k in range(steps):
+    for _ in range(steps):
         column = int(np.clip(column + rng.integers(-1, 2), 0, 9))
         down = column < 4 if rng.uniform() < 0.8 else column >= 4
         records.append({"action": "North", "node": [column, 2], "tilt": 1.5 if down else 0.0, "down": bool(down),
