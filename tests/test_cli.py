@@ -250,7 +250,7 @@ def test_bad_options_are_refused_in_one_line(argv, message, capsys, tmp_path, mo
 def test_the_experiments_listing_names_modes_algorithms_and_policies(capsys):
     assert main(["experiments"]) == 0
     out = capsys.readouterr().out
-    assert "modes: dynamic; algorithms: ccsa, no-curiosity; policies: random-walk" in out
+    assert "modes: dynamic, fast; algorithms: ccsa, no-curiosity; policies: random-walk" in out
     assert "algorithms: random, saggriac, imitation, sgim-actscl; policies: random" in out
 
 

@@ -22,29 +22,37 @@ ENCODING_SAMPLES = 1000
 """The adaptive module's last samples before its freeze that its encoding is measured on."""
 
 
+CUP_NODE = (7, 3)
+"""The roadmap node nearest the cup's place, where a grasp of the standing cup is tried."""
+
+
 def world_events(records: list[dict]) -> dict[str, int | None]:
     """The counts of one run's log (module docstring).  A grasp attempt is a
-    Hand-close by an open hand; a fall is the cup going down by the
-    experimenter's criterion (``down``), a topple its tilt passing 45
-    degrees from standing (the log's ``tilt``, radians)."""
+    Hand-close by an open, empty hand (anywhere; "at the cup": at
+    :data:`CUP_NODE`, and how many of those grasped); a fall is the cup
+    going down by the experimenter's criterion (the log's ``down``; logs
+    without it: the tilt), a topple its tilt passing 45 degrees from
+    standing (the log's ``tilt``, radians)."""
     from drake_curio.experiments.icub_cup.systems import TOPPLED
 
     down = np.array([r.get("down", r["tilt"] > TOPPLED) for r in records], dtype=bool)
     tilted = np.array([r["tilt"] > TOPPLED for r in records], dtype=bool)
     grasped = np.array([r["grasped"] for r in records], dtype=bool)
-    before = np.r_[False, down[:-1]]
-    attempts, closed = 0, False
-    for record in records:
-        if record["action"] == "Hand-close":
-            attempts += not closed
-            closed = True
-        elif record["action"] == "Hand-open":
-            closed = False
+    before, held_before = np.r_[False, down[:-1]], np.r_[False, grasped[:-1]]
+    attempts, at_cup, closed = [], [], False  # the hand starts open
+    for k, record in enumerate(records):
+        if record["action"] == "Hand-close" and not closed and not held_before[k]:
+            attempts.append(k)
+            if tuple(record["node"]) == CUP_NODE:
+                at_cup.append(k)
+        if record["action"] in ("Hand-close", "Hand-open"):
+            closed = record["action"] == "Hand-close"
     rewarded = [k for k, r in enumerate(records) if r["reward"] > 0]
     return {"steps": len(records), "falls": int(np.sum(down & ~before)), "topples": int(np.sum(tilted & ~before)),
-            "grasp attempts": attempts, "grasps": int(np.sum(grasped & ~np.r_[False, grasped[:-1]])),
-            "drops": int(np.sum(~grasped & np.r_[False, grasped[:-1]])), "placed": len(rewarded),
-            "first external reward": rewarded[0] + 1 if rewarded else None}
+            "grasp attempts": len(attempts), "attempts at the cup": len(at_cup),
+            "grasped at the cup": int(sum(grasped[k] for k in at_cup)),
+            "grasps": int(np.sum(grasped & ~held_before)), "drops": int(np.sum(~grasped & held_before)),
+            "placed": len(rewarded), "first external reward": rewarded[0] + 1 if rewarded else None}
 
 
 def _r(a: np.ndarray, b: np.ndarray) -> float:

@@ -41,7 +41,7 @@ up again after ``experimenter_delay`` (default 60-120 s, 120-240 steps)
 and only once the hand is ``experimenter_clearance`` (25 cm) from its
 place; the eyes (``eyes="fixed"``) stay where the home pose puts them,
 aimed at the cup, so the image moves only where the robot's arm, hand or
-the cup move.  Contact is Drake's SAP approximation, which gives the same
+the cup move.  Contact is Drake's ``sap`` discrete approximation, which gives the same
 topple at 2, 5 and 10 ms plant steps; the ``fast`` mode simulates at 10
 ms (benchmarks/icub_cup_fast.py compares it with the dynamic mode).
 :meth:`IcubCupConfig.former` is the former world: the open hand passing

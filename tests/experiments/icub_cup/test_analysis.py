@@ -54,10 +54,12 @@ def test_the_events_count_attempts_by_an_open_hand_and_the_first_reward():
     grasped = [False, False, False, True, True, False]
     reward = [0, 0, 0, 0, 0, 1.0]
     tilt = [0.0, 1.2, 1.2, 0.0, 0.0, 0.0]
-    records = [{"action": a, "grasped": g, "reward": r, "tilt": t, "node": [0, 0]}
-               for a, g, r, t in zip(actions, grasped, reward, tilt)]
+    nodes = [[7, 3], [7, 3], [7, 3], [7, 3], [6, 3], [6, 3]]  # the first close finds the cup down
+    records = [{"action": a, "grasped": g, "reward": r, "tilt": t, "node": n}
+               for a, g, r, t, n in zip(actions, grasped, reward, tilt, nodes)]
     counts = world_events(records)
-    assert counts["grasp attempts"] == 2 and counts["grasps"] == 1 and counts["drops"] == 1
+    assert counts["grasp attempts"] == counts["attempts at the cup"] == 2 and counts["grasped at the cup"] == 1
+    assert counts["grasps"] == 1 and counts["drops"] == 1
     assert counts["topples"] == 1 and counts["falls"] == 1
     assert counts["placed"] == 1 and counts["first external reward"] == 6
 
