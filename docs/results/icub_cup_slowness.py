@@ -15,7 +15,15 @@ measured slowness of "cup down", the two-state estimate 2 (1 / L_up + 1 /
 L_down) from its phases' mean lengths in steps (for the cup to be slower
 than the hand, both phases must last long).
 
+``--incsfa`` then runs the learner's IncSFA (one slow feature, float32,
+as the CCSA agent's modules) over the same images in their order, for MCA
+rates 0.1 and 0.01 and at most 5, 10 or 20 whitened components, and
+prints which cause its online output (the last third of the samples)
+and its final weights (all samples) follow: what the learner finds beside
+what batch SFA finds.
+
     python docs/results/icub_cup_slowness.py [--steps 1500] [--seed 1] [--delay 60,120] [--former] [--mode fast]
+                                             [--incsfa]
 """
 
 import argparse
@@ -73,6 +81,7 @@ def main() -> None:
     parser.add_argument("--delay", default=None, help="the experimenter's delay LOW,HIGH in seconds")
     parser.add_argument("--former", action="store_true", help="the former world (IcubCupConfig.former)")
     parser.add_argument("--mode", default="dynamic", help="dynamic (default) or fast")
+    parser.add_argument("--incsfa", action="store_true", help="also the learner's IncSFA on the same images")
     args = parser.parse_args()
     config = (IcubCupConfig.former if args.former else IcubCupConfig)(seed=args.seed, mode=args.mode)
     if args.delay:
@@ -99,6 +108,29 @@ def main() -> None:
             y = Z @ vectors[:, f]
             print(f"{k:5d} {f:8d} {values[f]:9.3f} {r(y, down):7.2f} {r(y, i):5.2f} {r(y, j):5.2f} "
                   f"{r(within(y, node), within(down, node)):20.2f}")
+    if args.incsfa:
+        incsfa(X, down, node)
+
+
+def incsfa(X: np.ndarray, down: np.ndarray, node: np.ndarray) -> None:
+    from drake_curio.learning.sfa import IncSFA
+
+    i = node // 5
+    late = slice(2 * len(X) // 3, None)
+    print("IncSFA (one slow feature): |r| of the online output over the last third, then of the final weights "
+          "over all samples")
+    print(f"{'MCA rate':>8s} {'K':>3s} {'K_eff':>5s} | {'online: down':>12s} {'within':>6s} {'i':>5s} | "
+          f"{'final: down':>11s} {'within':>6s} {'i':>5s}")
+    for rate in (0.1, 0.01):
+        for k in (5, 10, 20):
+            sfa = IncSFA(whitening_components=k, mca_rate=rate, dtype="float32", random_state=0)
+            online = np.array([sfa.partial_fit(x[None]).transform(x[None])[0, 0] for x in X])
+            final = sfa.transform(X)[:, 0]
+            cells = []
+            for y, part in ((online[late], late), (final, slice(None))):
+                cells += [r(y, down[part]), r(within(y, node[part]), within(down[part], node[part])), r(y, i[part])]
+            print(f"{rate:8g} {k:3d} {sfa.whitening_dimension_:5d} | {cells[0]:12.2f} {cells[1]:6.2f} {cells[2]:5.2f} | "
+                  f"{cells[3]:11.2f} {cells[4]:6.2f} {cells[5]:5.2f}")
 
 
 if __name__ == "__main__":

@@ -44,16 +44,22 @@ PRESETS = presets_of(
 @dc.dataclass(frozen=True)
 class CcsaLearnerConfig(AgentConfig):
     algorithm: str = "ccsa"
-    tau: int = bounded(50, ge=1)
-    """Steps per option execution (Curious Dr. MISFA's iteration)."""
-    delta: float = bounded(0.1, gt=0)
-    """Estimation-error threshold per ROC node, for freezing and gating."""
+    tau: int = bounded(20, ge=1)
+    """Steps per option execution (Curious Dr. MISFA's iteration): the
+    source's "tau =" lost its digits, read 20 or 30, 20 here (the sweep in
+    docs/results/icub-cup.md)."""
+    delta: float = bounded(0.03, gt=0)
+    """Estimation-error threshold per ROC node, for freezing and gating: the
+    source's "delta = ." read 0.2, 0.3, 0.02 or 0.03, 0.03 here (the sweep)."""
     window: int = bounded(20, ge=1)
-    whitening_components: int = bounded(20, ge=1)
-    """IncSFA's at most K whitened components (the source: 99 % of the variance, "typically 5-10")."""
-    mca_rate: float = bounded(0.1, gt=0, lt=0.5)
-    """IncSFA's MCA learning rate: the source's ".1" (Sec. 6) reads 0.1 or 0.01 (its digits 0, 2, 3 were
-    lost; docs/results/icub-cup.md, the source's numbers), 0.1 here, 0.01 measured beside it."""
+    """Samples in the window average of the error: the source's one tau."""
+    whitening_components: int = bounded(10, ge=1)
+    """IncSFA's at most K whitened components (the source: 99 % of the
+    variance, "typically between 5-10 ... about 10 dimensions"; 20, the
+    former cap, kept the slow feature off the cup, docs/results/icub-cup.md)."""
+    mca_rate: float = bounded(0.01, gt=0, lt=0.5)
+    """IncSFA's MCA learning rate: the source's ".1" (Sec. 6) reads 0.1, 0.01 or 0.001 (its digits 0, 2, 3 were
+    lost; docs/results/icub-cup.md, the source's numbers), 0.01 here (the sweep)."""
     sample_error: str = bounded("per-node", choices=SAMPLE_ERRORS)
     """How Curious Dr. MISFA reads a sample's estimation error for gating and
     freezing (:attr:`~drake_curio.learning.misfa.MisfaConfig.sample_error`)."""
@@ -79,11 +85,10 @@ class IcubCup(StepwiseExperiment):
     description = "iCub, table and a light cup the hand topples; slow features from the eye cameras (seed 002)"
     showcase = Showcase(
         "seed 002: CCSA (Curious Dr. MISFA)", "icub-cup", "icub-cup.md", "figures/icub-cup/first_external_reward.png",
-        "Steps to the first external reward (the cup placed) in each of three 5000-step runs of CCSA and of the "
-        "same agent without curiosity; hollow: none within the run.",
-        ("for s in 0 1 2; do for a in ccsa no-curiosity; do drake-curio run icub-cup --algorithm $a --steps 5000 "
-         "--seed $s --out runs/icub-cup/icub-cup-$a-s$s; done; done",
-         "drake-curio report runs/icub-cup/icub-cup-*-s* --out report/icub-cup"),
+        "Steps to the first external reward (the cup placed) in each of three 20 000-step runs of CCSA and of "
+        "the same agent without curiosity, fast mode; hollow: none within the run.",
+        ("drake-curio compare icub-cup --algorithms ccsa,no-curiosity --seeds 3 --actions 20000 --jobs 2 --mode fast "
+         "--out runs/icub-cup",),
         replay=("ccsa", 12))
     config_type = IcubCupConfig
     learner_config_type = CcsaLearnerConfig
