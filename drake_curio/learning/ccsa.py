@@ -36,8 +36,12 @@ One action step at a time (:meth:`CcsaAgent.act`, :meth:`CcsaAgent.observe`):
   l. 14); one step changes one entry of each model by at most alpha times
   its error, under any delta but the smallest, so a test per step would
   pass at once, before anything is learnt; per option execution is our
-  reading.  ``target_option="at-freeze"`` makes the options at the freeze
-  from the models so far, as before.
+  reading.  ``target_option="after-bottleneck"`` also waits until the
+  target option has seen its abstraction's feature state change (the
+  bottleneck, Sec. 3: a reward model stable before any change knows only
+  the drift of the feature with the rest of the scene; measured in seed
+  002's world, its results page).  ``target_option="at-freeze"``
+  makes the options at the freeze from the models so far, as before.
 
 An external reward (Sec. 6.3: dropping the cup at a target node), given to
 :meth:`CcsaAgent.observe`, is added to the exploratory options' reward, so
@@ -70,7 +74,7 @@ from drake_curio.learning.snapshot import rebuild, snapshot
 if TYPE_CHECKING:  # the modules are made by the caller; importing IncSFA here would cost scikit-learn's import
     from drake_curio.learning.abstraction import AbstractionModule
 
-TARGET_OPTIONS = ("when-stable", "at-freeze")
+TARGET_OPTIONS = ("when-stable", "after-bottleneck", "at-freeze")
 """When a frozen abstraction's target option is made (:attr:`CcsaConfig.target_option`)."""
 
 
@@ -87,8 +91,9 @@ class CcsaConfig:
     target_option: str = bounded("when-stable", choices=TARGET_OPTIONS)
     """When a frozen abstraction's target option (and its two reuse options)
     is made: ``when-stable``, seed 002 Alg. 2 l. 10-20 (module docstring),
-    or ``at-freeze``, at once from the models so far (the former behaviour,
-    kept so that earlier runs stay reproducible)."""
+    ``after-bottleneck``, the same once the option has also seen its
+    feature state change, or ``at-freeze``, at once from the models so far
+    (the former behaviour, kept so that earlier runs stay reproducible)."""
     stability: float | None = None
     """The threshold under which the target option's reward and transition
     models count as stable (Alg. 2 l. 14's delta); None: Curious Dr.
@@ -254,6 +259,8 @@ class CcsaAgent:
         now = (target.R.copy(), target.transition_model())
         before, self._models_before = self._models_before, now
         if before is None:
+            return False
+        if self.config.target_option == "after-bottleneck" and not getattr(target, "feature_changes", 0):
             return False
         delta = self.config.stability if self.config.stability is not None else self.config.misfa.delta
         return (float(np.linalg.norm(now[0] - before[0])) < delta and float(np.linalg.norm(now[1] - before[1])) < delta

@@ -61,6 +61,9 @@ class TargetOption:
         self.counts = np.zeros((S, n_actions, S))
         self.R = np.zeros((S, n_actions))
         self.policy = np.zeros(S, dtype=int)
+        self.feature_changes = 0
+        """Transitions seen whose discretised feature state changed: the
+        bottleneck the option is for (Sec. 3)."""
 
     def state(self, abstracted: int, feature: int) -> int:
         """The product state of abstracted state and feature state."""
@@ -69,6 +72,7 @@ class TargetOption:
     def observe(self, s: int, a: int, s_next: int, y_before, y_after) -> float:
         """One transition seen while exploring; returns r(t) of eq. 12."""
         self.counts[s, a, s_next] += 1
+        self.feature_changes += s % self.feature_states != s_next % self.feature_states
         r = float(np.linalg.norm(np.asarray(y_after, dtype=float) - np.asarray(y_before, dtype=float)))
         self.R[s, a] = (1 - self.alpha) * self.R[s, a] + self.alpha * r
         return r

@@ -220,3 +220,20 @@ def test_the_target_option_is_made_once_its_models_are_stable_and_biases_its_reu
     np.testing.assert_allclose(biased.R, biased_initial_reward(target))  # the target option's value, scaled
     former, frozen_then, made_then, _ = _until_target(seed, CcsaConfig(misfa=MisfaConfig(tau=tau), target_option="at-freeze"))
     assert made_then == frozen_then and not former.options[2].policy.R.any()
+
+
+@pytest.mark.parametrize("option", ["when-stable", "after-bottleneck"])
+def test_after_bottleneck_waits_for_the_target_option_to_see_its_feature_state_change(option):
+    """Models stable and a reward held: when-stable makes the target option;
+    after-bottleneck waits until a transition changed the feature state."""
+    from drake_curio.learning.options import TargetOption
+
+    agent = CcsaAgent(SIZE * SIZE, len(MOVES), ModuleFactory(SIZE * SIZE, whitening_components=4),
+                      CcsaConfig(target_option=option))
+    target = TargetOption(SIZE * SIZE, 2, len(MOVES))
+    target.observe(2, 0, 4, [0.0], [0.5])  # feature state 0 -> 0: no change
+    agent.pending, agent._models_before = target, (target.R.copy(), target.transition_model())
+    assert target.feature_changes == 0 and agent._stable() == (option == "when-stable")
+    target.observe(4, 1, 7, [0.5], [0.5])  # 0 -> 1, unrewarded: R hardly moves
+    agent._models_before = (target.R.copy(), target.transition_model())
+    assert target.feature_changes == 1 and agent._stable()

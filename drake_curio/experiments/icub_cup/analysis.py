@@ -55,6 +55,34 @@ def world_events(records: list[dict]) -> dict[str, int | None]:
             "placed": len(rewarded), "first external reward": rewarded[0] + 1 if rewarded else None}
 
 
+def option_events(records: list[dict]) -> list[dict]:
+    """Per option (the log's ``option``: 0 the first exploratory option,
+    then each frozen abstraction's target option and its two reuse
+    options, Sec. 5.4): the steps it chose, the falls, topples and grasps
+    its actions caused, and its falls per 1000 of its steps that began
+    with the cup standing -- whether an option that runs a topple skill
+    (Sec. 6.1) topples the cup sooner than the first option's random walk
+    does."""
+    from drake_curio.experiments.icub_cup.systems import TOPPLED
+
+    down = np.array([r.get("down", r["tilt"] > TOPPLED) for r in records], dtype=bool)
+    tilted = np.array([r["tilt"] > TOPPLED for r in records], dtype=bool)
+    grasped = np.array([r["grasped"] for r in records], dtype=bool)
+    fell, toppled = down & ~np.r_[False, down[:-1]], tilted & ~np.r_[False, down[:-1]]
+    took = grasped & ~np.r_[False, grasped[:-1]]
+    standing = ~np.r_[False, down[:-1]]
+    option = np.array([r.get("option", 0) for r in records], dtype=int)
+    rows = []
+    for o in range(option.max() + 1 if len(option) else 0):
+        mine = option == o
+        up = int((mine & standing).sum())
+        rows.append({"option": o, "steps": int(mine.sum()), "steps with the cup standing": up,
+                     "falls": int((fell & mine).sum()), "topples": int((toppled & mine).sum()),
+                     "grasps": int((took & mine).sum()),
+                     "falls per 1000 standing steps": 1000 * float((fell & mine).sum()) / up if up else float("nan")})
+    return rows
+
+
 def _r(a: np.ndarray, b: np.ndarray) -> float:
     if np.std(a) == 0 or np.std(b) == 0:
         return float("nan")
@@ -111,6 +139,10 @@ def analysis(groups: dict[str, list[dict]], at=None, figures=None) -> tuple[str,
         for run in runs:
             encodings = frozen_encodings(run["episodes"])
             seed = run["config"].get("seed", "?")
+            lines.append(f"  seed {seed}, per option: " + "; ".join(
+                f"{o['option']}: {o['steps']} steps ({o['steps with the cup standing']} with the cup standing), "
+                f"{o['falls']} falls ({o['falls per 1000 standing steps']:.1f} per 1000 standing steps), "
+                f"{o['grasps']} grasps" for o in option_events(run["episodes"])))
             if not encodings:
                 lines.append(f"  seed {seed}: no abstraction frozen")
             for n, e in enumerate(encodings):

@@ -65,7 +65,8 @@ class CcsaLearnerConfig(AgentConfig):
     freezing (:attr:`~drake_curio.learning.misfa.MisfaConfig.sample_error`)."""
     target_option: str = bounded("when-stable", choices=TARGET_OPTIONS)
     """When a frozen abstraction's target option is made: once its models
-    are stable (seed 002 Alg. 2 l. 10-20) or, as before, at the freeze
+    are stable (seed 002 Alg. 2 l. 10-20), once they are and its feature
+    state has changed (``after-bottleneck``) or, as before, at the freeze
     (:class:`~drake_curio.learning.ccsa.CcsaConfig`)."""
     presets: ClassVar[dict[str, NamedPreset]] = PRESETS
 

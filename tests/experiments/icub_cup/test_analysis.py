@@ -68,3 +68,17 @@ def test_the_analysis_prints_a_line_per_run_and_per_frozen_abstraction():
     runs = [{"config": {"seed": s}, "episodes": log(lambda c, d, rng: float(d), seed=s)} for s in (0, 1)]
     text, figures = analysis({"ccsa": runs})
     assert figures == [] and text.count("abstraction 1 frozen at step 1600") == 2 and "ccsa (2 runs)" in text
+
+
+def test_the_events_are_counted_for_the_option_that_acted():
+    from drake_curio.experiments.icub_cup.analysis import option_events
+
+    down = [False, True, True, False, True, False, False, False]
+    option = [0, 1, 1, 0, 1, 1, 0, 0]
+    grasped = [False, False, False, False, False, False, True, True]
+    records = [{"down": d, "tilt": 1.5 if d else 0.0, "grasped": g, "option": o}
+               for d, o, g in zip(down, option, grasped)]
+    first, target = option_events(records)
+    assert (first["steps"], first["falls"], first["grasps"]) == (4, 0, 1)
+    assert (target["steps"], target["falls"], target["topples"]) == (4, 2, 2)
+    assert target["steps with the cup standing"] == 2 and target["falls per 1000 standing steps"] == 1000
