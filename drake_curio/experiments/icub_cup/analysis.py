@@ -124,6 +124,11 @@ def frozen_encodings(records: list[dict], samples: int = ENCODING_SAMPLES) -> li
     return frozen
 
 
+def _seed(run: dict):
+    config = run["config"]
+    return config.get("world", {}).get("seed", config.get("seed", "?"))
+
+
 def analysis(groups: dict[str, list[dict]], at=None, figures=None) -> tuple[str, list]:
     """Printable tables over the runs of each algorithm: a line of events
     per run, then each run's frozen abstractions."""
@@ -134,11 +139,11 @@ def analysis(groups: dict[str, list[dict]], at=None, figures=None) -> tuple[str,
         lines.append("  " + " | ".join(f"{key:>9s}" if len(key) <= 9 else key for key in ("seed",) + keys))
         for run in runs:
             counts = world_events(run["episodes"])
-            cells = [str(run["config"].get("seed", "?"))] + ["-" if counts[k] is None else str(counts[k]) for k in keys]
+            cells = [str(_seed(run))] + ["-" if counts[k] is None else str(counts[k]) for k in keys]
             lines.append("  " + " | ".join(f"{c:>9s}" for c in cells))
         for run in runs:
             encodings = frozen_encodings(run["episodes"])
-            seed = run["config"].get("seed", "?")
+            seed = _seed(run)
             lines.append(f"  seed {seed}, per option: " + "; ".join(
                 f"{o['option']}: {o['steps']} steps ({o['steps with the cup standing']} with the cup standing), "
                 f"{o['falls']} falls ({o['falls per 1000 standing steps']:.1f} per 1000 standing steps), "
