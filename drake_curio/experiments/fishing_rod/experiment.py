@@ -141,7 +141,7 @@ class FishingRodExperiment(EpisodicExperiment):
 
     def analysis(self, groups, at=None, figures=None):
         """Sec. V-A and VI-A's comparisons as Welch's t-tests, the tiles of Y
-        each run reached, Figs. 6 and 8 (:mod:`.analysis`)."""
+        each run reached, Figs. 6 and 8 (:mod:`drake_curio.experiments.fishing_rod.analysis`)."""
         from drake_curio.experiments.fishing_rod.analysis import analysis
 
         return analysis(groups, at, figures)

@@ -191,7 +191,7 @@ class IcubCup(StepwiseExperiment):
 
     def analysis(self, groups, at=None, figures=None):
         """The world's events and what each frozen abstraction encodes, per
-        run (:mod:`.analysis`)."""
+        run (:mod:`drake_curio.experiments.icub_cup.analysis`)."""
         from drake_curio.experiments.icub_cup.analysis import analysis
 
         return analysis(groups, at, figures)
