@@ -86,8 +86,8 @@ class IcubCup(StepwiseExperiment):
     description = "iCub, table and a light cup the hand topples; slow features from the eye cameras (seed 002)"
     showcase = Showcase(
         "seed 002: CCSA (Curious Dr. MISFA)", "icub-cup", "icub-cup.md", "figures/icub-cup/first_external_reward.png",
-        "Steps to the first external reward (the cup placed) in each of three 20 000-step runs of CCSA and of "
-        "the same agent without curiosity, fast mode; hollow: none within the run.",
+        "Steps to the first external reward (the cup placed) in 20 000-step runs of CCSA (two seeds) and of the "
+        "same agent without curiosity (three), fast mode; hollow: none within the run.",
         ("drake-curio compare icub-cup --algorithms ccsa,no-curiosity --seeds 3 --actions 20000 --jobs 2 --mode fast "
          "--out runs/icub-cup",),
         replay=("ccsa", 12))
