@@ -249,3 +249,14 @@ def test_a_toppled_cup_rolls_to_rest_on_the_table():
     assert topples == 1 and height > 0.5
     height, _ = cup_height(dc.replace(FAST, experimenter_delay=(60.0, 120.0), cup_damping=0.0))
     assert height < 0.5
+
+
+def test_the_former_worlds_config_file_is_the_former_world():
+    """docs/results/icub-cup-former-world.json (what the page tells a user
+    to pass) sets every field IcubCupConfig.former() changes."""
+    import json
+    from pathlib import Path
+
+    values = json.loads((Path(__file__).parents[3] / "docs/results/icub-cup-former-world.json").read_text())["world"]
+    values = {key: tuple(value) if isinstance(value, list) else value for key, value in values.items()}
+    assert IcubCupConfig(**values) == IcubCupConfig.former()
