@@ -29,7 +29,7 @@ default) the open hand's outstretched fingertips, a box across the far end
 of the hull (:data:`FINGERTIPS`), still push: a hand whose fingers lead
 towards the cup displaces or topples it (seed 002 Sec. 6.1: "the
 outstretched hand ... displace[s] or topple[s] the plastic-cup"), while
-one arriving with its wrist or its side first (from the North or the West
+one arriving with its wrist or its side first (from the North or the East
 of the cup's node) closes around it.  ``admits-cup`` (the former world)
 has no fingertips: the open hand passes around the cup from every side.
 The forearm and a closed hand always push.  The filters follow the hand at
