@@ -13,7 +13,7 @@ import argparse
 
 import numpy as np
 
-from drake_curio.experiments.icub_cup.analysis import world_events
+from drake_curio.experiments.icub_cup.analysis import phase_lengths, world_events
 from drake_curio.experiments.icub_cup.environment import IcubCupEnvironment
 from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.experiments.icub_cup.world import IcubCupConfig
@@ -33,13 +33,6 @@ def walk(config: IcubCupConfig, steps: int) -> list[dict]:
     return records
 
 
-def phases(flags: np.ndarray) -> tuple[float, float]:
-    """Mean lengths (steps) of the runs of False and of True."""
-    runs = np.split(flags, np.flatnonzero(np.diff(flags.astype(int))) + 1)
-    up, down = [len(x) for x in runs if not x[0]], [len(x) for x in runs if x[0]]
-    return float(np.mean(up)) if up else float("nan"), float(np.mean(down)) if down else float("nan")
-
-
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--steps", type=int, default=5000)
@@ -54,7 +47,7 @@ def main() -> None:
     for seed in (int(s) for s in args.seeds.split(",")):
         records = walk(make(seed=seed, mode=args.mode), args.steps)
         counts = world_events(records)
-        up, down = phases(np.array([r["down"] for r in records]))
+        up, down = phase_lengths(np.array([r["down"] for r in records]))
         cells = ["-" if counts[k] is None else str(counts[k]) for k in keys]
         print(f"{seed:4d} | " + " | ".join(cells) + f" | {up:.0f} / {down:.0f}")
 

@@ -31,6 +31,7 @@ import dataclasses as dc
 
 import numpy as np
 
+from drake_curio.experiments.icub_cup.analysis import correlation, phase_lengths, within_groups
 from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.experiments.icub_cup.world import IcubCupConfig, build_icub_cup, experimenter_event, grasp_event, step
 
@@ -56,24 +57,6 @@ def slowness(s: np.ndarray) -> float:
     return float(np.mean(np.diff(s) ** 2))
 
 
-def phase_lengths(flags: np.ndarray) -> tuple[float, float]:
-    """The mean length in steps of the runs of True and of False."""
-    runs = np.split(flags, np.flatnonzero(np.diff(flags.astype(int))) + 1)
-    on, off = [len(x) for x in runs if x[0]], [len(x) for x in runs if not x[0]]
-    return float(np.mean(on)) if on else float("nan"), float(np.mean(off)) if off else float("nan")
-
-
-def within(y: np.ndarray, node: np.ndarray) -> np.ndarray:
-    out = y.astype(float).copy()
-    for n in np.unique(node):
-        out[node == n] -= out[node == n].mean()
-    return out
-
-
-def r(a, b) -> float:
-    return abs(float(np.corrcoef(a, b)[0, 1]))
-
-
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--steps", type=int, default=1500)
@@ -89,7 +72,7 @@ def main() -> None:
     delay = config.experimenter_delay
     X, down, node = record(args.steps, config)
     i, j = node // 5, node % 5
-    down_length, up_length = phase_lengths(down > 0)
+    up_length, down_length = phase_lengths(down > 0)
     print(f"{'former' if args.former else 'this'} world, {args.mode} mode: {args.steps} steps, experimenter's delay "
           f"{delay[0]:g}-{delay[1]:g} s, cup down {100 * down.mean():.1f} % "
           f"of them, {int(np.sum(np.diff(down) > 0))} falls; mean phases: up {up_length:.1f}, down {down_length:.1f} steps")
@@ -106,8 +89,9 @@ def main() -> None:
         values, vectors = np.linalg.eigh(np.cov(np.diff(Z, axis=0).T))
         for f in range(3):
             y = Z @ vectors[:, f]
-            print(f"{k:5d} {f:8d} {values[f]:9.3f} {r(y, down):7.2f} {r(y, i):5.2f} {r(y, j):5.2f} "
-                  f"{r(within(y, node), within(down, node)):20.2f}")
+            within = correlation(within_groups(y, node), within_groups(down, node))
+            print(f"{k:5d} {f:8d} {values[f]:9.3f} {correlation(y, down):7.2f} {correlation(y, i):5.2f} "
+                  f"{correlation(y, j):5.2f} {within:20.2f}")
     if args.incsfa:
         incsfa(X, down, node)
 
@@ -128,7 +112,8 @@ def incsfa(X: np.ndarray, down: np.ndarray, node: np.ndarray) -> None:
             final = sfa.transform(X)[:, 0]
             cells = []
             for y, part in ((online[late], late), (final, slice(None))):
-                cells += [r(y, down[part]), r(within(y, node[part]), within(down[part], node[part])), r(y, i[part])]
+                within = correlation(within_groups(y, node[part]), within_groups(down[part], node[part]))
+                cells += [correlation(y, down[part]), within, correlation(y, i[part])]
             print(f"{rate:8g} {k:3d} {sfa.whitening_dimension_:5d} | {cells[0]:12.2f} {cells[1]:6.2f} {cells[2]:5.2f} | "
                   f"{cells[3]:11.2f} {cells[4]:6.2f} {cells[5]:5.2f}")
 

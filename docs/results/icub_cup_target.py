@@ -10,7 +10,6 @@ the cup's four neighbours.
 """
 
 import argparse
-import io
 import json
 from pathlib import Path
 
@@ -18,22 +17,24 @@ import numpy as np
 
 from drake_curio.experiments import get
 from drake_curio.experiments.icub_cup.systems import ACTIONS
+from drake_curio.files import EPISODES_FILE
 from drake_curio.runner import interaction
-from drake_curio.runner.checkpoint import TRAILER_BYTES, read_checkpoint
+from drake_curio.runner.checkpoint import CHECKPOINT_FILE, fingerprint, read_checkpoint
+from drake_curio.runner.config import from_mapping, read_json
+from drake_curio.runner.learning_run import CONFIG_FILE, RUN_KEYS
 
 ROWS = 5
 """The roadmap's rows: node (i, j) is abstracted state i * ROWS + j."""
 
 
 def restored_agent(directory: Path):
-    config = json.loads((directory / "config.json").read_text())
-    data = (directory / "checkpoint.npz").read_bytes()
-    with np.load(io.BytesIO(data[:-TRAILER_BYTES]), allow_pickle=False) as stored:
-        key = json.loads(stored["meta"].tobytes().decode())["fingerprint"]
-    meta, arrays = read_checkpoint(directory / "checkpoint.npz", key)
+    """The agent of the run's checkpoint, read as ``--resume`` reads it."""
+    config = read_json(directory / CONFIG_FILE, "run configuration")
+    meta, arrays = read_checkpoint(directory / CHECKPOINT_FILE, fingerprint({k: config[k] for k in RUN_KEYS}))
     experiment = get("icub-cup")
-    world = experiment.config_type(**{k: tuple(v) if isinstance(v, list) else v for k, v in config["world"].items()})
-    run = interaction.of(experiment).run(experiment, world, experiment.learner_config_type(**config["learner"]))
+    world = from_mapping(experiment.config_type, config["world"], "world")
+    learner = from_mapping(experiment.learner_config_type, config["learner"], "learner")
+    run = interaction.of(experiment).run(experiment, world, learner)
     run.restore(meta, arrays)
     return run.agent.agent
 
@@ -57,7 +58,7 @@ def main() -> None:
             tried = int(target.counts[state * target.feature_states + feature, action].sum())
             cells.append(f"node {divmod(state, ROWS)} {ACTIONS[action]} {part.ravel()[k]:.3f} (tried {tried})")
         print(f"feature state {feature}: mean reward {part.mean():.4f}; largest: " + "; ".join(cells))
-    records = [json.loads(line) for line in (args.run / "episodes.jsonl").open()]
+    records = [json.loads(line) for line in (args.run / EPISODES_FILE).open()]
     frozen = next(k for k, r in enumerate(records) if r.get("misfa") and r["misfa"].get("frozen"))
     ups = [k for k in range(frozen + 1, len(records)) if records[k - 1]["down"] and not records[k]["down"]]
     print(f"restorations after the freeze: {len(ups)}, the hand at " + ", ".join(str(tuple(records[k]["node"]))

@@ -26,32 +26,42 @@ CUP_NODE = (7, 3)
 """The roadmap node nearest the cup's place, where a grasp of the standing cup is tried."""
 
 
-def world_events(records: list[dict]) -> dict[str, int | None]:
-    """The counts of one run's log (module docstring).  A grasp attempt is a
-    Hand-close by an open, empty hand (anywhere; "at the cup": at
-    :data:`CUP_NODE`, and how many of those grasped); a fall is the cup
-    going down by the experimenter's criterion (the log's ``down``; logs
-    without it: the tilt), a topple its tilt passing 45 degrees from
-    standing (the log's ``tilt``, radians)."""
+def step_events(records: list[dict]) -> dict[str, np.ndarray]:
+    """Per step of a log: whether the cup is down after it (the log's
+    ``down``, the experimenter's criterion; logs without it: the tilt),
+    whether it stood before it, whether the step made it fall, made it
+    topple (its tilt passing 45 degrees from standing, the log's ``tilt``
+    in radians), whether the cup is held after it, and whether the step
+    began or ended a grasp."""
     from drake_curio.experiments.icub_cup.systems import TOPPLED
 
     down = np.array([r.get("down", r["tilt"] > TOPPLED) for r in records], dtype=bool)
     tilted = np.array([r["tilt"] > TOPPLED for r in records], dtype=bool)
     grasped = np.array([r["grasped"] for r in records], dtype=bool)
-    before, held_before = np.r_[False, down[:-1]], np.r_[False, grasped[:-1]]
+    standing, held_before = ~np.r_[False, down[:-1]], np.r_[False, grasped[:-1]]
+    return {"down": down, "standing": standing, "fell": down & standing, "toppled": tilted & standing,
+            "grasped": grasped, "held before": held_before, "grasp": grasped & ~held_before,
+            "drop": ~grasped & held_before}
+
+
+def world_events(records: list[dict]) -> dict[str, int | None]:
+    """The counts of one run's log (module docstring, :func:`step_events`).
+    A grasp attempt is a Hand-close by an open, empty hand (anywhere; "at
+    the cup": at :data:`CUP_NODE`, and how many of those grasped)."""
+    happened = step_events(records)
     attempts, at_cup, closed = [], [], False  # the hand starts open
     for k, record in enumerate(records):
-        if record["action"] == "Hand-close" and not closed and not held_before[k]:
+        if record["action"] == "Hand-close" and not closed and not happened["held before"][k]:
             attempts.append(k)
             if tuple(record["node"]) == CUP_NODE:
                 at_cup.append(k)
         if record["action"] in ("Hand-close", "Hand-open"):
             closed = record["action"] == "Hand-close"
     rewarded = [k for k, r in enumerate(records) if r["reward"] > 0]
-    return {"steps": len(records), "falls": int(np.sum(down & ~before)), "topples": int(np.sum(tilted & ~before)),
+    return {"steps": len(records), "falls": int(happened["fell"].sum()), "topples": int(happened["toppled"].sum()),
             "grasp attempts": len(attempts), "attempts at the cup": len(at_cup),
-            "grasped at the cup": int(sum(grasped[k] for k in at_cup)),
-            "grasps": int(np.sum(grasped & ~held_before)), "drops": int(np.sum(~grasped & held_before)),
+            "grasped at the cup": int(sum(happened["grasped"][k] for k in at_cup)),
+            "grasps": int(happened["grasp"].sum()), "drops": int(happened["drop"].sum()),
             "placed": len(rewarded), "first external reward": rewarded[0] + 1 if rewarded else None}
 
 
@@ -63,33 +73,36 @@ def option_events(records: list[dict]) -> list[dict]:
     with the cup standing -- whether an option that runs a topple skill
     (Sec. 6.1) topples the cup sooner than the first option's random walk
     does."""
-    from drake_curio.experiments.icub_cup.systems import TOPPLED
-
-    down = np.array([r.get("down", r["tilt"] > TOPPLED) for r in records], dtype=bool)
-    tilted = np.array([r["tilt"] > TOPPLED for r in records], dtype=bool)
-    grasped = np.array([r["grasped"] for r in records], dtype=bool)
-    fell, toppled = down & ~np.r_[False, down[:-1]], tilted & ~np.r_[False, down[:-1]]
-    took = grasped & ~np.r_[False, grasped[:-1]]
-    standing = ~np.r_[False, down[:-1]]
+    happened = step_events(records)
     option = np.array([r.get("option", 0) for r in records], dtype=int)
     rows = []
     for o in range(option.max() + 1 if len(option) else 0):
         mine = option == o
-        up = int((mine & standing).sum())
-        rows.append({"option": o, "steps": int(mine.sum()), "steps with the cup standing": up,
-                     "falls": int((fell & mine).sum()), "topples": int((toppled & mine).sum()),
-                     "grasps": int((took & mine).sum()),
-                     "falls per 1000 standing steps": 1000 * float((fell & mine).sum()) / up if up else float("nan")})
+        up, falls = int((mine & happened["standing"]).sum()), int((happened["fell"] & mine).sum())
+        rows.append({"option": o, "steps": int(mine.sum()), "steps with the cup standing": up, "falls": falls,
+                     "topples": int((happened["toppled"] & mine).sum()), "grasps": int((happened["grasp"] & mine).sum()),
+                     "falls per 1000 standing steps": 1000 * falls / up if up else float("nan")})
     return rows
 
 
-def _r(a: np.ndarray, b: np.ndarray) -> float:
+def phase_lengths(flags: np.ndarray) -> tuple[float, float]:
+    """The mean length (steps) of the runs of False, then of True, in a
+    sequence of flags (the cup up, the cup down)."""
+    runs = np.split(flags, np.flatnonzero(np.diff(flags.astype(int))) + 1)
+    off, on = [len(x) for x in runs if not x[0]], [len(x) for x in runs if x[0]]
+    return float(np.mean(off)) if off else float("nan"), float(np.mean(on)) if on else float("nan")
+
+
+def correlation(a: np.ndarray, b: np.ndarray) -> float:
+    """|r| of two series; NaN where either is constant."""
     if np.std(a) == 0 or np.std(b) == 0:
         return float("nan")
     return abs(float(np.corrcoef(a, b)[0, 1]))
 
 
-def _within(values: np.ndarray, groups: np.ndarray) -> np.ndarray:
+def within_groups(values: np.ndarray, groups: np.ndarray) -> np.ndarray:
+    """``values`` less their mean in each group (each hand node, as the ROC
+    nodes see a feature)."""
     out = values.astype(float).copy()
     for g in np.unique(groups):
         out[groups == g] -= out[groups == g].mean()
@@ -101,8 +114,7 @@ def frozen_encodings(records: list[dict], samples: int = ENCODING_SAMPLES) -> li
     step of its freeze, its stream, and |r| of its last ``samples`` outputs
     with cup down (overall and within nodes) and with the hand's column i
     and row j."""
-    from drake_curio.experiments.icub_cup.systems import TOPPLED
-
+    down_after = step_events(records)["down"].astype(float)
     frozen, pending = [], []  # pending: (step index, y) of the current adaptive module
     for k, record in enumerate(records):
         misfa = record.get("misfa")
@@ -114,12 +126,13 @@ def frozen_encodings(records: list[dict], samples: int = ENCODING_SAMPLES) -> li
         if not misfa["frozen"]:
             continue
         steps, y = (np.array(v) for v in zip(*pending[-samples:])) if pending else (np.zeros(0, int), np.zeros(0))
-        down = np.array([records[s].get("down", records[s]["tilt"] > TOPPLED) for s in steps], dtype=float)
+        down = down_after[steps.astype(int)]
         node = np.array([records[s]["node"] for s in steps]).reshape(-1, 2)
         index = node[:, 0] * 100 + node[:, 1]
         frozen.append({"step": k + 1, "stream": misfa["stream"], "samples": len(y),
-                       "r down": _r(y, down), "r down within nodes": _r(_within(y, index), _within(down, index)),
-                       "r column": _r(y, node[:, 0]), "r row": _r(y, node[:, 1])})
+                       "r down": correlation(y, down),
+                       "r down within nodes": correlation(within_groups(y, index), within_groups(down, index)),
+                       "r column": correlation(y, node[:, 0]), "r row": correlation(y, node[:, 1])})
         pending = []
     return frozen
 

@@ -165,7 +165,7 @@ class IcubCupConfig:
 
     def __post_init__(self):
         check(self)
-        for plant_step in (self.plant_step, self.time_step):
+        for plant_step in dict.fromkeys((self.plant_step, self.time_step)):  # the dynamic mode's, the mode's
             steps = self.action_period / plant_step
             if abs(steps - round(steps)) > 1e-9:
                 raise ValueError(f"IcubCupConfig.action_period={self.action_period}; must be a whole number "
@@ -269,17 +269,19 @@ def _cup_centre() -> tuple[float, float, float]:
     return tuple(cup.default_free_body_pose["cup"].translation)
 
 
-def _hand_and_grasp(added: list, config: IcubCupConfig):
-    """A before_finalize hook adding the open hand's fingertips (with
-    ``open_hand="fingertips"``), the floor (``floor``) and the hand-cup weld (module docstring); the weld's id is appended to
-    ``added``.
+def _before_finalize(added: list, config: IcubCupConfig):
+    """A before_finalize hook adding what the world puts in the plant; the
+    weld's id is appended to ``added``.
 
-    The fingertips: a body ``r_fingertips`` welded to the hand, its one
-    collision box :data:`FINGERTIPS` (no visual: the eyes see the hand's
-    mesh; the other worlds' plants have no such body).  The weld: frame P on the hand at the palm centre, z up when the
-    palm faces down; frame Q on the cup's axis GRASP_TOP below its top, z
-    along its axis.  Constraints are active by default; :func:`build_icub_cup`
-    sets the context's status off."""
+    - The floor (``floor``): a collision box, its face at z = 0.
+    - The open hand's fingertips (``open_hand="fingertips"``): a body
+      ``r_fingertips`` welded to the hand, its one collision box
+      :data:`FINGERTIPS` (no visual: the eyes see the hand's mesh; the
+      other worlds' plants have no such body).
+    - The hand-cup weld (module docstring): frame P on the hand at the palm
+      centre, z up when the palm faces down; frame Q on the cup's axis
+      GRASP_TOP below its top, z along its axis.  Constraints are active by
+      default; :func:`build_icub_cup` sets the context's status off."""
     def hook(plant) -> None:
         from pydrake.geometry import Box, ProximityProperties
         from pydrake.multibody.tree import SpatialInertia
@@ -318,7 +320,7 @@ def build_icub_cup(config: IcubCupConfig = IcubCupConfig(), perception=None, age
     roadmap = load_roadmap()
     added = []
     station = build_station(_scenario(config), weld_uncontrolled=True,
-                            before_finalize=_hand_and_grasp(added, config))
+                            before_finalize=_before_finalize(added, config))
     plant = station.plant
     grasp = added[0]
     order = [station.controlled_joints.index(name) for name in UPPER_BODY_JOINTS]

@@ -253,10 +253,11 @@ def test_a_toppled_cup_rolls_to_rest_on_the_table():
 
 def test_the_former_worlds_config_file_is_the_former_world():
     """docs/results/icub-cup-former-world.json (what the page tells a user
-    to pass) sets every field IcubCupConfig.former() changes."""
+    to pass with --config) sets every field IcubCupConfig.former() changes."""
     import json
     from pathlib import Path
 
+    from drake_curio.runner.config import from_mapping
+
     values = json.loads((Path(__file__).parents[3] / "docs/results/icub-cup-former-world.json").read_text())["world"]
-    values = {key: tuple(value) if isinstance(value, list) else value for key, value in values.items()}
-    assert IcubCupConfig(**values) == IcubCupConfig.former()
+    assert from_mapping(IcubCupConfig, values, "world") == IcubCupConfig.former()  # as --config reads it
