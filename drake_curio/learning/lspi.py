@@ -12,10 +12,17 @@ reward R(s, a).  Policy iteration alternates
   the current policy -- its expectation sum_s' P(s' | s, a) phi(s', pi(s'))
   over the model for every (s, a) (model-based), or the one observed
   next state of each sample (s, a, r, s') (sample-based);
-* improvement: pi(s) = argmax_a Q(s, a), ties to the lowest action;
+* improvement: pi(s) = argmax_a Q(s, a).  The current action is kept
+  wherever it is within a rounding tolerance of the best, otherwise the
+  lowest best action is taken, so that rounding in the evaluation cannot
+  make the iteration cycle between policies of equal value (one did, to
+  ``max_iterations``, on a 200-state model of the iCub cup);
 
 until the policy repeats.  With tabular features (one per (s, a), the
-default) model-based LSPI is exact policy iteration.
+default) model-based LSPI is exact policy iteration, and its evaluation
+is done over states rather than state-action features: V solves
+(I - gamma P_pi) V = R_pi and Q = R + gamma P V, the same weights as
+LSTD-Q's (S A) x (S A) system at an S x S solve.
 """
 
 from __future__ import annotations
@@ -40,6 +47,24 @@ def tabular(n_states: int, n_actions: int) -> Features:
 
 def _greedy(Q: np.ndarray) -> np.ndarray:
     return np.argmax(Q, axis=1)
+
+
+def _improved(Q: np.ndarray, policy: np.ndarray) -> np.ndarray:
+    """The greedy policy of Q, keeping ``policy``'s action wherever it is
+    within a rounding tolerance of the best (module docstring)."""
+    tolerance = 1e-9 * max(1.0, float(np.abs(Q).max()))
+    best = Q.max(axis=1)
+    kept = Q[np.arange(len(policy)), policy] >= best - tolerance
+    return np.where(kept, policy, np.argmax(Q >= best[:, None] - tolerance, axis=1))
+
+
+def q_tabular(P: np.ndarray, R: np.ndarray, policy: np.ndarray, gamma: float) -> np.ndarray:
+    """Q (S, A) of ``policy`` under the model P (S, A, S) and R (S, A),
+    exactly: V = (I - gamma P_pi)^-1 R_pi, Q = R + gamma P V."""
+    S = R.shape[0]
+    rows = np.arange(S)
+    V = np.linalg.solve(np.eye(S) - gamma * P[rows, policy], R[rows, policy])
+    return R + gamma * P @ V
 
 
 def _table(phi: Features, n_states: int, n_actions: int) -> np.ndarray:
@@ -68,16 +93,22 @@ def lspi_model(P, R, gamma: float, phi: Features | None = None, policy=None, max
         raise ValueError(f"lspi_model: P has shape {P.shape}, expected ({S}, {A}, {S}) for R {R.shape}")
     if not 0 <= gamma < 1:
         raise ValueError(f"lspi_model: gamma={gamma}; must be in [0, 1)")
-    Phi = _table(phi or tabular(S, A), S, A)
+    if phi is None:
+        def evaluate(policy):
+            return q_tabular(P, R, policy, gamma)
+    else:
+        Phi = _table(phi, S, A)
+
+        def evaluate(policy):
+            return Phi @ lstdq_model(P, R, policy, gamma, Phi)
     policy = np.zeros(S, dtype=int) if policy is None else np.asarray(policy, dtype=int)
     for iteration in range(1, max_iterations + 1):
-        w = lstdq_model(P, R, policy, gamma, Phi)
-        Q = Phi @ w
-        improved = _greedy(Q)
+        Q = evaluate(policy)
+        improved = _improved(Q, policy)
         if np.array_equal(improved, policy):
             return policy, Q, iteration
         policy = improved
-    return policy, Phi @ lstdq_model(P, R, policy, gamma, Phi), max_iterations
+    return policy, evaluate(policy), max_iterations
 
 
 def lspi_samples(samples, n_states: int, n_actions: int, gamma: float, phi: Features | None = None,
@@ -95,7 +126,7 @@ def lspi_samples(samples, n_states: int, n_actions: int, gamma: float, phi: Feat
         nxt = Phi[s_next.astype(int), policy[s_next.astype(int)]]
         w = np.linalg.solve(X.T @ (X - gamma * nxt) + ridge * np.eye(k), X.T @ r.astype(float))
         Q = Phi @ w
-        improved = _greedy(Q)
+        improved = _improved(Q, policy)
         if np.array_equal(improved, policy):
             return policy, Q, iteration
         policy = improved

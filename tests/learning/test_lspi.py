@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from drake_curio.learning.lspi import chain_walk, lspi_model, lspi_samples, value_iteration
+from drake_curio.learning.lspi import (chain_walk, lspi_model, lspi_samples, lstdq_model, q_tabular, tabular,
+                                      value_iteration)
 
 CHAINS = {4: (1, 2), 20: (0, 19), 50: (9, 40)}
 """Chain length -> rewarded states (0-based): the paper's 4-state chain
@@ -33,9 +34,49 @@ def test_model_based_lspi_finds_the_optimal_policy_of_each_chain(n):
     P, R = chain_walk(n, CHAINS[n])
     optimal, Q_star = value_iteration(P, R, 0.9)
     policy, Q, iterations = lspi_model(P, R, 0.9)
-    np.testing.assert_array_equal(policy, optimal)
+    clear = np.abs(Q_star[:, 1] - Q_star[:, 0]) > 1e-9  # states 9 and 40 of the 50-chain are exact ties
+    assert clear.sum() >= n - 2
+    np.testing.assert_array_equal(policy[clear], optimal[clear])
     np.testing.assert_allclose(Q, Q_star, atol=1e-6)  # tabular features: exact policy iteration
+    np.testing.assert_allclose(policy_value(P, R, policy, 0.9), Q_star.max(axis=1), atol=1e-6)
     assert iterations < 20
+
+
+def random_model(S: int, A: int, seed: int, tried: float = 0.5):
+    """A model as the options estimate one: counts on a share ``tried`` of
+    the (s, a), an untried pair staying where it is, rewards on the tried."""
+    rng = np.random.default_rng(seed)
+    counts = rng.poisson(0.05, (S, A, S)) * (rng.random((S, A, 1)) < tried)
+    totals = counts.sum(axis=2, keepdims=True)
+    P = np.divide(counts, totals, out=np.zeros((S, A, S)), where=totals > 0)
+    s, a = np.nonzero(totals[..., 0] == 0)
+    P[s, a, s] = 1.0
+    return P, rng.random((S, A)) ** 8 * (totals[..., 0] > 0)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_tabular_evaluation_is_lstdq_with_tabular_features(seed):
+    P, R = random_model(60, 6, seed)
+    policy = np.random.default_rng(seed).integers(6, size=60)
+    Phi = np.array([[tabular(60, 6)(s, a) for a in range(6)] for s in range(60)])
+    np.testing.assert_allclose(q_tabular(P, R, policy, 0.95), Phi @ lstdq_model(P, R, policy, 0.95, Phi),
+                               atol=1e-6)
+    fast, Q_fast, _ = lspi_model(P, R, 0.95)
+    slow, Q_slow, _ = lspi_model(P, R, 0.95, phi=tabular(60, 6))
+    np.testing.assert_allclose(Q_fast, Q_slow, atol=1e-6)
+    _, Q_star = value_iteration(P, R, 0.95)
+    np.testing.assert_allclose(policy_value(P, R, fast, 0.95), Q_star.max(axis=1), atol=1e-6)
+
+
+def test_policy_iteration_ends_on_a_model_full_of_ties_and_keeps_the_tied_action():
+    P, R = random_model(200, 6, 7, tried=0.2)  # most pairs untried: their Q values tie exactly
+    start = np.full(200, 5)
+    policy, Q, iterations = lspi_model(P, R, 0.95, policy=start)
+    assert iterations < 20
+    rows = np.arange(200)
+    np.testing.assert_allclose(Q[rows, policy], Q.max(axis=1), atol=1e-9)  # greedy
+    tied = np.isclose(Q[:, 5], Q.max(axis=1), atol=1e-12, rtol=0)
+    assert tied.sum() > 20 and np.all(policy[tied] == 5)  # a tied start action is kept, not moved to 0
 
 
 def test_the_four_state_chains_optimum_is_right_right_left_left_with_the_papers_polynomials_too():
