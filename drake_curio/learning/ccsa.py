@@ -260,7 +260,7 @@ class CcsaAgent:
         before, self._models_before = self._models_before, now
         if before is None:
             return False
-        if self.config.target_option == "after-bottleneck" and not getattr(target, "feature_changes", 0):
+        if self.config.target_option == "after-bottleneck" and not target.feature_changes:
             return False
         delta = self.config.stability if self.config.stability is not None else self.config.misfa.delta
         return (float(np.linalg.norm(now[0] - before[0])) < delta and float(np.linalg.norm(now[1] - before[1])) < delta

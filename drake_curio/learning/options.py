@@ -49,6 +49,11 @@ class TargetOption:
     ``n_states`` abstracted states x ``feature_states`` discretised feature
     states, ``n_actions`` actions."""
 
+    feature_changes = 0
+    """Transitions seen whose discretised feature state changed: the
+    bottleneck the option is for (Sec. 3).  A class-level start, so that a
+    checkpoint written before it was counted resumes counting from 0."""
+
     def __init__(self, n_states: int, feature_states: int, n_actions: int, alpha: float = 0.1,
                  gamma: float = 0.95):
         if n_states < 1 or feature_states < 1 or n_actions < 1:
@@ -61,9 +66,6 @@ class TargetOption:
         self.counts = np.zeros((S, n_actions, S))
         self.R = np.zeros((S, n_actions))
         self.policy = np.zeros(S, dtype=int)
-        self.feature_changes = 0
-        """Transitions seen whose discretised feature state changed: the
-        bottleneck the option is for (Sec. 3)."""
 
     def state(self, abstracted: int, feature: int) -> int:
         """The product state of abstracted state and feature state."""
