@@ -19,16 +19,17 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.experiments.base import ReportFigure
-from drake_curio.experiments.icub_cup.systems import ACTIONS, STEPS, TOPPLED
+from drake_curio.experiments.icub_cup.analysis import step_events
+from drake_curio.experiments.icub_cup.systems import ACTIONS, STEPS
 
 
 def events(records: list[dict]) -> dict[str, np.ndarray]:
-    """Per step of a log, whether the cup toppled (its tilt passed TOPPLED),
-    was grasped, was dropped, and whether the step earned an external reward."""
-    down = np.array([r["tilt"] > TOPPLED for r in records], dtype=bool)
-    grasped = np.array([r["grasped"] for r in records], dtype=bool)
-    was_down, was_grasped = np.r_[False, down[:-1]], np.r_[False, grasped[:-1]]
-    return {"topples": down & ~was_down, "grasps": grasped & ~was_grasped, "drops": ~grasped & was_grasped,
+    """Per step of a log, whether the step toppled the cup, began a grasp,
+    ended one (as :func:`.analysis.step_events` counts them: a topple only
+    from a standing cup, not a down cup rolling past 45 degrees), and
+    whether it earned an external reward."""
+    happened = step_events(records)
+    return {"topples": happened["toppled"], "grasps": happened["grasp"], "drops": happened["drop"],
             "external rewards": np.array([r["reward"] > 0 for r in records], dtype=bool)}
 
 

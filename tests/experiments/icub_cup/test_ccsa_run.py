@@ -116,6 +116,9 @@ def test_the_logged_events_count_a_grasp_when_it_begins_not_while_it_lasts():
     assert np.flatnonzero(happened["grasps"]).tolist() == [1, 6]
     assert np.flatnonzero(happened["drops"]).tolist() == [4]
     assert np.flatnonzero(happened["topples"]).tolist() == [2, 7]
+    rolling = [{"grasped": False, "tilt": t, "down": d, "reward": 0.0}  # a down cup rolling past 45 degrees
+               for t, d in zip([0.0, 2.0, 0.5, 2.0, 0.0], [False, True, True, True, False])]
+    assert np.flatnonzero(events(rolling)["topples"]).tolist() == [1]
 
 
 def test_a_drop_away_from_the_targets_earns_nothing():
