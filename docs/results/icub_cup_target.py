@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from drake_curio.experiments import get
+from drake_curio.experiments.icub_cup.figures import model_figures
 from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.files import EPISODES_FILE
 from drake_curio.runner import interaction
@@ -42,8 +43,12 @@ def restored_agent(directory: Path):
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("run", type=Path)
+    parser.add_argument("--figures", type=Path)
     args = parser.parse_args()
     agent = restored_agent(args.run)
+    if args.figures:
+        for path in model_figures(agent, args.figures):
+            print(f"wrote {path}")
     if not agent.targets:
         print("no target option was made")
         return

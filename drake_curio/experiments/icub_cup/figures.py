@@ -10,6 +10,16 @@
 ``fig9bc_policies.png`` each target option's last policy as arrows on the
                         grid, per feature state (a circle: Hand-close, a
                         cross: Hand-open)
+
+From an agent (a run's checkpoint, :func:`model_figures`):
+
+``fig12af_target_K_reward.png``  target option K's reward model R(s, a)
+                        (eq. 13) per action over the grid, one row per
+                        discretised feature state
+``fig10_biased_K.png``  the biased-initialisation option of target option
+                        K: (b) the target's normalised value max_a Q (its
+                        initial reward), (d-i) its LSPI-Exploration reward
+                        per action, learnt from the novelty signal
 """
 
 from __future__ import annotations
@@ -188,3 +198,67 @@ def _centres_figure(frozen, out, plt, save):
         ax.set_zlabel("y")
         ax.set_title(f"(9a) module {k + 1}: ROC centres", fontsize=9)
     return save(figure, Path(out) / "fig9a_cluster_centres.png")
+
+
+def _grid_rows(table: np.ndarray, columns: int, rows: int) -> list[tuple[str, np.ndarray]]:
+    """A table over augmented states (node x 2^depth feature bits, the
+    bits last, :func:`~drake_curio.learning.ccsa.augmented_state`) split
+    per feature state: [(label, values (nodes, ...))]."""
+    nodes = columns * rows
+    depth = int(round(np.log2(table.shape[0] // nodes)))
+    per_bits = table.reshape(nodes, 2 ** depth, *table.shape[1:])
+    return [("features " + "".join("+" if b else "-" for b in bits), per_bits[:, index])
+            for index, bits in enumerate(np.ndindex(*(2,) * depth))]
+
+
+def _heatmaps(grid, titles, columns: int, rows: int, out: Path, title: str, shared: bool = True):
+    """One heat map per (row label, column) of ``grid`` [(label, (nodes, k))]
+    over the nodes' (i, j) (i to the right, j up); one colour scale for
+    all, or (``shared=False``) one per column, its top in the title."""
+    from drake_curio.figures import plt, save
+
+    tops = np.array([max(float(values[:, c].max()) for _, values in grid) for c in range(len(titles))])
+    tops = np.where(tops > 0, tops, 1.0)
+    if shared:
+        tops[:] = tops.max()
+    figure, axes = plt.subplots(len(grid), len(titles), figsize=(2.1 * len(titles), 1.5 * len(grid) + 0.7),
+                                squeeze=False)
+    for r, (label, values) in enumerate(grid):
+        for c, name in enumerate(titles):
+            ax = axes[r][c]
+            ax.imshow(values[:, c].reshape(columns, rows).T, origin="lower", vmin=0.0, vmax=tops[c], cmap="viridis")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title(f"{name}, {label}" + ("" if shared else f"\n(top {tops[c]:.2g})"), fontsize=7)
+    figure.suptitle(f"{title}\nnode i to the right, j up; colour 0 (dark) to "
+                    f"{'%.2g' % tops.max() if shared else 'each top'} (yellow)", fontsize=9)
+    return save(figure, out)
+
+
+def model_figures(agent, out: Path) -> list[Path]:
+    """Figs. 10 and 12a-f of a :class:`~drake_curio.learning.ccsa.CcsaAgent`
+    (module docstring): every target option's reward model, and every
+    biased-initialisation option's initial and learnt reward.  The models
+    are those of the agent as it is (a run's end): a target option goes on
+    learning after it is made, so its value here is not the one its
+    biased option started from."""
+    from drake_curio.experiments.icub_cup.roadmap import load_roadmap
+    from drake_curio.learning.options import LspiExploration, biased_initial_reward
+
+    spec, out = load_roadmap().spec, Path(out)
+    files = []
+    biased = [option for option in agent.options if option.depth and isinstance(option.policy, LspiExploration)]
+    for k, target in enumerate(agent.targets):
+        files.append(_heatmaps(_grid_rows(target.R, spec.columns, spec.rows),
+                               ACTIONS, spec.columns, spec.rows,
+                               out / f"fig12af_target_{k + 1}_reward.png",
+                               f"(12a-f) target option {k + 1}: reward model R(s, a), eq. 13 (max {target.R.max():.2f})"))
+        if k < len(biased):
+            value = biased_initial_reward(target).max(axis=1, keepdims=True)
+            table = np.concatenate([value, biased[k].policy.R], axis=1)
+            files.append(_heatmaps(_grid_rows(table, spec.columns, spec.rows),
+                                   ("(b) normalised value",) + tuple(f"(d-i) {a}" for a in ACTIONS),
+                                   spec.columns, spec.rows, out / f"fig10_biased_{k + 1}.png",
+                                   f"(10) the biased option of target option {k + 1}: the target's normalised value "
+                                   f"(b) and the option's LSPI-Exploration reward (d-i)", shared=False))
+    return files

@@ -241,3 +241,26 @@ def test_the_agent_in_the_closed_loop_diagram_acts_as_through_the_runner():
     assert len({(s, a) for s, a, _ in counted}) > 5
     for s, a, s_next in counted:
         assert s_next == _moved(s, a), f"{ACTIONS[a]} from {divmod(s, 5)} counted as reaching {divmod(s_next, 5)}"
+
+
+def test_the_model_figures_put_each_augmented_state_at_its_node_and_feature_state(tmp_path):
+    from drake_curio.experiments.icub_cup.figures import _grid_rows, model_figures
+    from drake_curio.learning.ccsa import augmented_state
+    from drake_curio.learning.options import TargetOption
+
+    columns, rows, nodes = 10, 5, 50
+    table = np.zeros((nodes * 4, 2))
+    for s in range(nodes):
+        for bits in np.ndindex(2, 2):
+            table[augmented_state(s, list(bits), 2)] = [s, 10 * bits[0] + bits[1]]
+    split = _grid_rows(table, columns, rows)
+    assert [label for label, _ in split] == ["features --", "features -+", "features +-", "features ++"]
+    for index, (_, values) in enumerate(split):
+        np.testing.assert_array_equal(values[:, 0], np.arange(nodes))
+        np.testing.assert_array_equal(values[:, 1], 10 * (index // 2) + index % 2)
+    agent = CcsaAgent(nodes, len(ACTIONS), ModuleFactory(nodes, whitening_components=3), CcsaConfig())
+    target = TargetOption(nodes, 2, len(ACTIONS))
+    target.observe(target.state(17, 0), 2, target.state(18, 1), [0.0], [1.0])
+    agent.targets.append(target)
+    files = model_figures(agent, tmp_path)  # no biased option yet: the reward model only
+    assert [f.name for f in files] == ["fig12af_target_1_reward.png"] and files[0].stat().st_size > 0
