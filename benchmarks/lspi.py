@@ -8,7 +8,12 @@ tied).  Per size: solves per second of each, their ratio, the share of
 states where the two policies agree, the share where they differ by a
 tie (|Q| equal within 1e-9), and the largest difference in Q.
 
-    python benchmarks/lspi.py [--repeat 3]
+With ``--runs DIR ...`` (finished or stopped CCSA runs on the iCub cup),
+the same on every option's and target option's model as the run's
+checkpoint holds it, with each policy's regret against value iteration
+(the largest V*(s) - Q*(s, pi(s))).
+
+    python benchmarks/lspi.py [--repeat 3] [--runs DIR ...]
 """
 
 import argparse
@@ -21,7 +26,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "learning"))
 from test_lspi import random_model  # noqa: E402
 
-from drake_curio.learning.lspi import lspi_model, tabular  # noqa: E402
+from drake_curio.learning.lspi import lspi_model, tabular, value_iteration  # noqa: E402
 
 ACTIONS = 6
 GAMMA = 0.95
@@ -37,7 +42,11 @@ def rate(solve, repeat: int) -> tuple[float, tuple]:
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--runs", type=Path, nargs="*", default=[])
     args = parser.parse_args()
+    if args.runs:
+        checkpoints(args.runs)
+        return
     print("| states | tabular solves/s | LSTD-Q solves/s | ratio | iterations (tabular, LSTD-Q) | policies agree"
           " | differ by a tie | max abs dQ |")
     print("|---|---|---|---|---|---|---|---|")
@@ -52,6 +61,37 @@ def main() -> None:
         tie = differ & np.isclose(Q_fast[rows, fast], Q_fast[rows, slow], rtol=0, atol=1e-9)
         print(f"| {S} | {fast_rate:.1f} | {slow_rate:.2f} | {fast_rate / slow_rate:.0f} | {fast_iterations}, "
               f"{slow_iterations} | {1 - differ.mean():.3f} | {tie.mean():.3f} | {np.abs(Q_fast - Q_slow).max():.1e} |")
+
+
+def run_models(directory: Path):
+    """(name, P, R, gamma) of every option and target option of a CCSA
+    run's checkpoint, as each solves them."""
+    from drake_curio.runner.learning_run import restored_run
+
+    agent = restored_run(directory).agent.agent
+    for k, target in enumerate(agent.targets):
+        yield f"target option {k + 1}", target.transition_model(), target.R, target.gamma
+    for k, option in enumerate(agent.options):
+        e = option.exploration
+        totals = e.counts.sum(axis=2, keepdims=True)
+        P = np.divide(e.counts, totals, out=np.zeros_like(e.counts), where=totals > 0)
+        s, a = np.nonzero(totals[..., 0] == 0)
+        P[s, a, s] = 1.0
+        yield f"option {k + 1}", P, e.R + e.bonus / np.sqrt(1.0 + totals[..., 0]), e.gamma
+
+
+def checkpoints(runs) -> None:
+    print("| run | model | states | iterations (tabular, LSTD-Q) | policies agree | regret (tabular, LSTD-Q) |")
+    print("|---|---|---|---|---|---|")
+    for directory in runs:
+        for name, P, R, gamma in run_models(directory):
+            fast, _, fast_iterations = lspi_model(P, R, gamma)
+            slow, _, slow_iterations = lspi_model(P, R, gamma, phi=tabular(*R.shape))
+            _, Q_star = value_iteration(P, R, gamma)
+            rows, V = np.arange(R.shape[0]), Q_star.max(axis=1)
+            print(f"| {directory.name} | {name} | {R.shape[0]} | {fast_iterations}, {slow_iterations} | "
+                  f"{np.mean(fast == slow):.3f} | {(V - Q_star[rows, fast]).max():.1e}, "
+                  f"{(V - Q_star[rows, slow]).max():.1e} |")
 
 
 if __name__ == "__main__":

@@ -15,29 +15,13 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments import get
 from drake_curio.experiments.icub_cup.figures import model_figures
 from drake_curio.experiments.icub_cup.systems import ACTIONS
 from drake_curio.files import EPISODES_FILE
-from drake_curio.runner import interaction
-from drake_curio.runner.checkpoint import CHECKPOINT_FILE, fingerprint, read_checkpoint
-from drake_curio.runner.config import from_mapping, read_json
-from drake_curio.runner.learning_run import CONFIG_FILE, RUN_KEYS
+from drake_curio.runner.learning_run import restored_run
 
 ROWS = 5
 """The roadmap's rows: node (i, j) is abstracted state i * ROWS + j."""
-
-
-def restored_agent(directory: Path):
-    """The agent of the run's checkpoint, read as ``--resume`` reads it."""
-    config = read_json(directory / CONFIG_FILE, "run configuration")
-    meta, arrays = read_checkpoint(directory / CHECKPOINT_FILE, fingerprint({k: config[k] for k in RUN_KEYS}))
-    experiment = get("icub-cup")
-    world = from_mapping(experiment.config_type, config["world"], "world")
-    learner = from_mapping(experiment.learner_config_type, config["learner"], "learner")
-    run = interaction.of(experiment).run(experiment, world, learner)
-    run.restore(meta, arrays)
-    return run.agent.agent
 
 
 def main() -> None:
@@ -45,7 +29,7 @@ def main() -> None:
     parser.add_argument("run", type=Path)
     parser.add_argument("--figures", type=Path)
     args = parser.parse_args()
-    agent = restored_agent(args.run)
+    agent = restored_run(args.run).agent.agent
     if args.figures:
         for path in model_figures(agent, args.figures):
             print(f"wrote {path}")

@@ -332,6 +332,32 @@ def read_finished_run(directory: Path) -> FinishedRun:
     return FinishedRun(config, logged.records, evaluation, meta)
 
 
+def restored_run(directory: Path):
+    """The interaction run of a run directory as its checkpoint left it
+    (its learner at ``.agent``), read as ``--resume`` reads it: the
+    configuration's fingerprint over RUN_KEYS, not the one the file holds.
+    For reading what a learner learnt; errors are one line, as ``--resume``'s."""
+    from drake_curio.experiments import get
+    from drake_curio.runner.config import from_mapping
+
+    directory = Path(directory)
+    config = read_json(directory / CONFIG_FILE, "run configuration")
+    try:
+        key = fingerprint({k: config[k] for k in RUN_KEYS})
+        experiment = get(config["experiment"])
+    except (KeyError, TypeError, ValueError) as error:
+        raise RunFileError(f"{directory / CONFIG_FILE} is not a run configuration ({type(error).__name__}: {error})") from None
+    world = from_mapping(experiment.config_type, config["world"], "world")
+    learner = from_mapping(experiment.learner_config_type, config["learner"], "learner")
+    run = interaction.of(experiment).run(experiment, world, learner)
+    meta, arrays = read_checkpoint(directory / CHECKPOINT_FILE, key)
+    try:
+        run.restore(meta, arrays)
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as error:
+        raise CheckpointError(f"{directory / CHECKPOINT_FILE} does not fit this run ({type(error).__name__}: {error})") from None
+    return run
+
+
 def _check_replay(logged: dict, record: dict, log_path: Path, episode: int, origin: str) -> None:
     replayed = json.loads(json.dumps(record))
     for field, value in replayed.items():

@@ -242,3 +242,33 @@ def test_each_evaluation_draws_noise_of_its_own_time(name, tmp_path):
     finally:
         if registered:
             experiments.unregister(name)
+
+
+
+def test_a_finished_runs_learner_is_restored_as_its_checkpoint_holds_it_and_an_edited_config_is_refused(case, whole,
+                                                                                                     tmp_path):
+    import shutil
+
+    from drake_curio.runner.checkpoint import read_checkpoint
+    from drake_curio.runner.learning_run import restored_run
+
+    meta, arrays = read_checkpoint(whole / "checkpoint.npz", _fingerprint_of(whole))
+    values, restored = restored_run(whole).state()
+    assert values == {k: meta[k] for k in values}  # every part of the run's state, the checkpoint's
+    for k, array in restored.items():
+        np.testing.assert_array_equal(array, arrays[k])
+    copy = tmp_path / "edited"
+    shutil.copytree(whole, copy)
+    edited = json.loads((copy / "config.json").read_text())
+    edited["world"]["seed"] = 5
+    (copy / "config.json").write_text(json.dumps(edited))
+    with pytest.raises(CheckpointError):
+        restored_run(copy)
+
+
+def _fingerprint_of(out):
+    from drake_curio.runner.checkpoint import fingerprint
+    from drake_curio.runner.learning_run import RUN_KEYS
+
+    config = json.loads((out / "config.json").read_text())
+    return fingerprint({k: config[k] for k in RUN_KEYS})
