@@ -73,6 +73,8 @@ def run_models(directory: Path):
         yield f"target option {k + 1}", target.transition_model(), target.R, target.gamma
     for k, option in enumerate(agent.options):
         e = option.exploration
+        if e is None:  # a random walk
+            continue
         totals = e.counts.sum(axis=2, keepdims=True)
         P = np.divide(e.counts, totals, out=np.zeros_like(e.counts), where=totals > 0)
         s, a = np.nonzero(totals[..., 0] == 0)

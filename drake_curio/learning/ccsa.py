@@ -13,8 +13,14 @@ One action step at a time (:meth:`CcsaAgent.act`, :meth:`CcsaAgent.observe`):
   (-1 / +1) of every frozen abstraction (Sec. 5.3: the initiation set is
   the product state space), so each freeze doubles the state space and
   options made before it keep their own (smaller) state space;
-* the first exploratory option is LSPI-Exploration over s^Phi, a random
-  walk until an abstraction predicts the observations;
+* the first exploratory option O^e_1 is, with ``first_option=
+  "lspi-exploration"``, LSPI-Exploration over s^Phi (Sec. 5.1: a random
+  walk until an abstraction predicts the observations, then an LSPI
+  policy seeking estimation error), or, with ``"random-walk"``, a random
+  walk throughout, as Sec. 6 defines the experiment's one input option
+  ("O^e = {O^e_1}, which is a random-walk in the icub's abstracted-state
+  space"; Sec. 6.2: executing it after the topple abstraction is frozen,
+  "the cup gets toppled in the process");
 * a new frozen abstraction gets a :class:`~.options.TargetOption`, whose
   models every later step feeds (y from the abstraction before and after
   the step) and which is solved at the end of each option execution.  Its
@@ -68,7 +74,8 @@ import numpy as np
 
 from drake_curio.bounds import bounded, check
 from drake_curio.learning.misfa import CuriousDrMisfa, MisfaConfig
-from drake_curio.learning.options import LspiExploration, PolicyChunkAndExplore, TargetOption, biased_initial_reward
+from drake_curio.learning.options import (LspiExploration, PolicyChunkAndExplore, RandomWalk, TargetOption,
+                                         biased_initial_reward)
 from drake_curio.learning.snapshot import rebuild, snapshot
 
 if TYPE_CHECKING:  # the modules are made by the caller; importing IncSFA here would cost scikit-learn's import
@@ -76,6 +83,9 @@ if TYPE_CHECKING:  # the modules are made by the caller; importing IncSFA here w
 
 TARGET_OPTIONS = ("when-stable", "after-bottleneck", "at-freeze")
 """When a frozen abstraction's target option is made (:attr:`CcsaConfig.target_option`)."""
+
+FIRST_OPTIONS = ("lspi-exploration", "random-walk")
+"""The first exploratory option's policy (:attr:`CcsaConfig.first_option`)."""
 
 
 @dc.dataclass(frozen=True)
@@ -94,6 +104,10 @@ class CcsaConfig:
     ``after-bottleneck``, the same once the option has also seen its
     feature state change, or ``at-freeze``, at once from the models so far
     (the former behaviour, kept so that earlier runs stay reproducible)."""
+    first_option: str = bounded("lspi-exploration", choices=FIRST_OPTIONS)
+    """The curious agent's first exploratory option (module docstring):
+    ``lspi-exploration`` (Sec. 5.1) or ``random-walk`` (Sec. 6).  The agent
+    without curiosity keeps its own (LSPI on the external reward)."""
     stability: float | None = None
     """The threshold under which the target option's reward and transition
     models count as stable (Alg. 2 l. 14's delta); None: Curious Dr.
@@ -113,8 +127,11 @@ class _Option:
     depth: int
 
     @property
-    def exploration(self) -> LspiExploration:
-        """The option's LSPI-Exploration (a policy-chunk option's exploring part)."""
+    def exploration(self) -> LspiExploration | None:
+        """The option's LSPI-Exploration (a policy-chunk option's exploring
+        part); None for a random walk, which learns nothing."""
+        if isinstance(self.policy, RandomWalk):
+            return None
         return self.policy.exploration if isinstance(self.policy, PolicyChunkAndExplore) else self.policy
 
 
@@ -136,8 +153,11 @@ class CcsaAgent:
         self.n_states, self.n_actions, self.config = n_states, n_actions, config
         self.misfa = CuriousDrMisfa(1, make_module, config.misfa, seed=seed)
         bonus = 0.1 if config.curiosity else 0.0
-        self.options = [_Option(LspiExploration(n_states, n_actions, config.alpha, config.gamma, bonus=bonus,
-                                                seed=seed), 0)]
+        if config.curiosity and config.first_option == "random-walk":
+            first = RandomWalk(n_actions, seed)
+        else:
+            first = LspiExploration(n_states, n_actions, config.alpha, config.gamma, bonus=bonus, seed=seed)
+        self.options = [_Option(first, 0)]
         self.external = 0.0
         """The external reward received so far."""
         self.targets: list[TargetOption] = []
@@ -205,7 +225,7 @@ class CcsaAgent:
         self.moves[s, a, s_next] += 1
         for option in self.options:
             exploration = option.exploration
-            if exploration.n_states == self.n_states * 2 ** option.depth:
+            if exploration is not None and exploration.n_states == self.n_states * 2 ** option.depth:
                 exploration.observe(augmented_state(s, before, option.depth), a,
                                     augmented_state(s_next, after, option.depth), reward)
         for k, target in enumerate(self.targets + ([self.pending] if self.pending is not None else [])):
@@ -229,7 +249,8 @@ class CcsaAgent:
         else:
             record = {"stream": self.stream, "action": self.action, "reward": 0.0, "gated": None, "frozen": False}
         for option in self.options:
-            option.exploration.solve()
+            if option.exploration is not None:
+                option.exploration.solve()
         for target in self.targets:
             target.solve()
         if record["frozen"]:

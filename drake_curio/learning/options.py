@@ -40,7 +40,8 @@ class RandomWalk:
     def __init__(self, n_actions: int, seed=0):
         self.n_actions, self.rng = n_actions, np.random.default_rng(seed)
 
-    def act(self, state: int) -> int:
+    def act(self, state: int, predictable: bool = False) -> int:
+        """A uniformly random action, whatever the state and its predictability."""
         return int(self.rng.integers(self.n_actions))
 
 

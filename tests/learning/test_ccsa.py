@@ -237,3 +237,27 @@ def test_after_bottleneck_waits_for_the_target_option_to_see_its_feature_state_c
     target.observe(4, 1, 7, [0.5], [0.5])  # 0 -> 1, unrewarded: R hardly moves
     agent._models_before = (target.R.copy(), target.transition_model())
     assert target.feature_changes == 1 and agent._stable()
+
+
+@pytest.mark.parametrize("first", ["lspi-exploration", "random-walk"])
+def test_the_first_option_read_as_sec_6_walks_at_random_where_the_frozen_abstraction_predicts(first):
+    """Sec. 6 defines the experiment's one input option as a random walk;
+    Sec. 5.1's LSPI-Exploration acts by its policy wherever a frozen
+    abstraction predicts the observations.  After the freeze, at nodes the
+    abstraction predicts, the first option's actions vary only as the random
+    walk; the agent rebuilt from its snapshot goes on alike."""
+    agent, _, _, _ = _until_target(1, CcsaConfig(misfa=MisfaConfig(tau=50), first_option=first))
+    rng = np.random.default_rng(1)
+    A = rng.normal(size=8)  # _until_target(1)'s upright pattern
+    agent.stream = 0
+    predicted = [s for s in range(SIZE * SIZE) if agent.predictable(A, s)]
+    assert len(predicted) > SIZE * SIZE // 2
+    actions = {s: {agent.act(s, A) for _ in range(12)} for s in predicted}
+    varied = sum(len(a) > 1 for a in actions.values())
+    if first == "random-walk":
+        assert varied == len(predicted) and agent.options[0].exploration is None
+    else:
+        assert varied == 0
+    values, arrays = snapshot(agent)
+    twin = rebuild(json.loads(json.dumps(values)), arrays)
+    assert [twin.act(s, A) for s in predicted] == [agent.act(s, A) for s in predicted]

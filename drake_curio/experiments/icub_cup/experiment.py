@@ -30,7 +30,7 @@ import numpy as np
 from drake_curio.bounds import bounded, check
 from drake_curio.experiments.base import StepwiseExperiment, Showcase
 from drake_curio.experiments.icub_cup.world import MODES, IcubCupConfig
-from drake_curio.learning.ccsa import TARGET_OPTIONS
+from drake_curio.learning.ccsa import FIRST_OPTIONS, TARGET_OPTIONS
 from drake_curio.learning.misfa import SAMPLE_ERRORS
 from drake_curio.learning.presets import AgentConfig, NamedPreset, presets_of
 
@@ -68,6 +68,10 @@ class CcsaLearnerConfig(AgentConfig):
     are stable (seed 002 Alg. 2 l. 10-20), once they are and its feature
     state has changed (``after-bottleneck``) or, as before, at the freeze
     (:class:`~drake_curio.learning.ccsa.CcsaConfig`)."""
+    first_option: str = bounded("lspi-exploration", choices=FIRST_OPTIONS)
+    """The first exploratory option: LSPI-Exploration (seed 002 Sec. 5.1) or
+    a random walk throughout, as Sec. 6 defines the experiment's one input
+    option (:class:`~drake_curio.learning.ccsa.CcsaConfig`)."""
     presets: ClassVar[dict[str, NamedPreset]] = PRESETS
 
     def __post_init__(self):
@@ -134,7 +138,7 @@ class IcubCup(StepwiseExperiment):
         factory = ModuleFactory(n, whitening_components=learner_config.whitening_components,
                                 mca_rate=learner_config.mca_rate, dtype="float32", seed=seed)
         ccsa = CcsaConfig(misfa=learner_config.misfa(), curiosity=learner_config.algorithm == "ccsa",
-                          target_option=learner_config.target_option)
+                          target_option=learner_config.target_option, first_option=learner_config.first_option)
         return CcsaStepwise(CcsaAgent(n, len(ACTIONS), factory, ccsa, seed=seed))
 
     def replay_station(self, config):
