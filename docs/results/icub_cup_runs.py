@@ -6,9 +6,14 @@ drake_curio.experiments.icub_cup.analysis), Curious Dr. MISFA's
 iterations and gated ones, the adaptive module's error per node over its
 last iteration, the options at the end, and each frozen abstraction: the
 step it was frozen at and |r| of its slow feature with cup down within
-the hand's nodes, and with the hand's column.
+the hand's nodes, and with the hand's column; each target option: the
+step it was made at and the cup's falls between its abstraction's freeze
+and then.  With ``--options``, a second table: the falls per 1000 steps
+that began with the cup standing, before the first freeze and, after it,
+per option (0 the first exploratory option, then each target option's
+policy-chunk and biased-initialisation options).
 
-    python docs/results/icub_cup_runs.py RUN_DIR [RUN_DIR ...]
+    python docs/results/icub_cup_runs.py RUN_DIR [RUN_DIR ...] [--options]
 """
 
 import argparse
@@ -16,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_curio.experiments.icub_cup.analysis import frozen_encodings, world_events
+from drake_curio.experiments.icub_cup.analysis import frozen_encodings, option_events, targets_made, world_events
 from drake_curio.runner.runs import load_run
 
 
@@ -40,19 +45,40 @@ def summary(directory: Path) -> dict:
         "options at the end": 1 + max((r["option"] for r in records), default=0),
         "frozen at step (r cup down within nodes; r hand column)":
             "; ".join(f"{e['step']} ({e['r down within nodes']:.2f}; {e['r column']:.2f})" for e in frozen) or "none",
+        "target option made at step (falls since the freeze)":
+            "; ".join(f"{m['step']} ({m['falls since the freeze']})" for m in targets_made(records)) or "none",
     }
+
+
+def option_rates(directory: Path) -> dict:
+    """Falls per 1000 standing steps before the first freeze, and after it per option."""
+    records = load_run(directory)["episodes"]
+    frozen = frozen_encodings(records)
+    first = frozen[0]["step"] if frozen else len(records)
+    row = {"run": directory.name, "before the freeze": option_events(records, stop=first)[0]}
+    for o in option_events(records, start=first):
+        row[f"after: option {o['option']}"] = o
+    return {k: v if isinstance(v, str) else f"{v['falls per 1000 standing steps']:.1f} ({v['steps']} steps)"
+            for k, v in row.items()}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("runs", nargs="+", type=Path)
+    parser.add_argument("--options", action="store_true")
     args = parser.parse_args()
-    rows = [summary(d) for d in args.runs]
-    keys = list(rows[0])
+    table([summary(d) for d in args.runs])
+    if args.options:
+        print()
+        table([option_rates(d) for d in args.runs])
+
+
+def table(rows: list[dict]) -> None:
+    keys = list(dict.fromkeys(k for row in rows for k in row))
     print("| " + " | ".join(keys) + " |")
     print("|" + "---|" * len(keys))
     for row in rows:
-        print("| " + " | ".join(str(row[k]) for k in keys) + " |")
+        print("| " + " | ".join(str(row.get(k, "-")) for k in keys) + " |")
 
 
 if __name__ == "__main__":

@@ -65,24 +65,45 @@ def world_events(records: list[dict]) -> dict[str, int | None]:
             "placed": len(rewarded), "first external reward": rewarded[0] + 1 if rewarded else None}
 
 
-def option_events(records: list[dict]) -> list[dict]:
+def option_events(records: list[dict], start: int = 0, stop: int | None = None) -> list[dict]:
     """Per option (the log's ``option``: 0 the first exploratory option,
     then each frozen abstraction's target option and its two reuse
     options, Sec. 5.4): the steps it chose, the falls, topples and grasps
     its actions caused, and its falls per 1000 of its steps that began
     with the cup standing -- whether an option that runs a topple skill
     (Sec. 6.1) topples the cup sooner than the first option's random walk
-    does."""
+    does.  Over the steps ``start`` .. ``stop`` (0-based, stop excluded)."""
     happened = step_events(records)
     option = np.array([r.get("option", 0) for r in records], dtype=int)
+    span = np.zeros(len(records), dtype=bool)
+    span[start:stop] = True
     rows = []
     for o in range(option.max() + 1 if len(option) else 0):
-        mine = option == o
+        mine = (option == o) & span
         up, falls = int((mine & happened["standing"]).sum()), int((happened["fell"] & mine).sum())
         rows.append({"option": o, "steps": int(mine.sum()), "steps with the cup standing": up, "falls": falls,
                      "topples": int((happened["toppled"] & mine).sum()), "grasps": int((happened["grasp"] & mine).sum()),
                      "falls per 1000 standing steps": 1000 * falls / up if up else float("nan")})
     return rows
+
+
+def targets_made(records: list[dict]) -> list[dict]:
+    """Each target option in the order made (Alg. 2 l. 10-20): the step
+    (1-based) of the option end at which the log's policies first hold it,
+    and the falls of the cup since its abstraction was frozen -- whether it
+    was made from models that had seen the bottleneck."""
+    fell = step_events(records)["fell"]
+    frozen, made = [], []
+    for k, record in enumerate(records):
+        misfa = record.get("misfa")
+        if not misfa:
+            continue
+        if misfa["frozen"]:
+            frozen.append(k)
+        while len(misfa.get("policies") or []) > len(made) and len(made) < len(frozen):
+            f = frozen[len(made)]
+            made.append({"step": k + 1, "frozen at": f + 1, "falls since the freeze": int(fell[f + 1:k + 1].sum())})
+    return made
 
 
 def phase_lengths(flags: np.ndarray) -> tuple[float, float]:
@@ -161,6 +182,9 @@ def analysis(groups: dict[str, list[dict]], at=None, figures=None) -> tuple[str,
                 f"{o['option']}: {o['steps']} steps ({o['steps with the cup standing']} with the cup standing), "
                 f"{o['falls']} falls ({o['falls per 1000 standing steps']:.1f} per 1000 standing steps), "
                 f"{o['grasps']} grasps" for o in option_events(run["episodes"])))
+            for n, made in enumerate(targets_made(run["episodes"])):
+                lines.append(f"  seed {seed}: target option {n + 1} made at step {made['step']}, "
+                             f"{made['falls since the freeze']} falls after its abstraction's freeze")
             if not encodings:
                 lines.append(f"  seed {seed}: no abstraction frozen")
             for n, e in enumerate(encodings):

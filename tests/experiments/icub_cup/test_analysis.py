@@ -82,3 +82,18 @@ def test_the_events_are_counted_for_the_option_that_acted():
     assert (first["steps"], first["falls"], first["grasps"]) == (4, 0, 1)
     assert (target["steps"], target["falls"], target["topples"]) == (4, 2, 2)
     assert target["steps with the cup standing"] == 2 and target["falls per 1000 standing steps"] == 1000
+
+
+def test_a_target_option_is_dated_by_the_policies_logged_and_counts_the_falls_since_its_freeze():
+    from drake_curio.experiments.icub_cup.analysis import option_events, targets_made
+
+    records = log(lambda column, down, rng: float(down) + 0.1 * rng.normal())
+    fell = [k for k in range(1600, 1700) if not records[k - 1]["down"] and records[k]["down"]]
+    for end in range(TAU - 1, 2000, TAU):
+        records[end]["misfa"]["policies"] = [[0] * 100] if end + 1 >= 1700 else []
+    made = targets_made(records)
+    assert [m["step"] for m in made] == [1700] and made[0]["frozen at"] == 1600
+    assert made[0]["falls since the freeze"] == len(fell) > 0
+    everything, after = option_events(records)[0], option_events(records, start=1600)[0]
+    assert everything["steps"] == 2000 and after["steps"] == 400
+    assert after["falls"] == sum(not records[k - 1]["down"] and records[k]["down"] for k in range(1600, 2000))
