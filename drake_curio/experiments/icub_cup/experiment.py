@@ -68,10 +68,13 @@ class CcsaLearnerConfig(AgentConfig):
     are stable (seed 002 Alg. 2 l. 10-20), once they are and its feature
     state has changed (``after-bottleneck``) or, as before, at the freeze
     (:class:`~drake_curio.learning.ccsa.CcsaConfig`)."""
-    first_option: str = bounded("lspi-exploration", choices=FIRST_OPTIONS)
-    """The first exploratory option: LSPI-Exploration (seed 002 Sec. 5.1) or
-    a random walk throughout, as Sec. 6 defines the experiment's one input
-    option (:class:`~drake_curio.learning.ccsa.CcsaConfig`)."""
+    first_option: str = bounded("random-walk", choices=FIRST_OPTIONS)
+    """The first exploratory option: a random walk throughout, as seed 002
+    Sec. 6 defines the experiment's one input option ("O^e = {O^e_1}, which
+    is a random-walk in the icub's abstracted-state space"), or Sec. 5.1's
+    LSPI-Exploration (the former reading: after the freeze it kept the hand
+    from the cup, docs/results/icub-cup.md;
+    :class:`~drake_curio.learning.ccsa.CcsaConfig`)."""
     presets: ClassVar[dict[str, NamedPreset]] = PRESETS
 
     def __post_init__(self):

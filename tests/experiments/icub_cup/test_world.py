@@ -261,3 +261,21 @@ def test_the_former_worlds_config_file_is_the_former_world():
 
     values = json.loads((Path(__file__).parents[3] / "docs/results/icub-cup-former-world.json").read_text())["world"]
     assert from_mapping(IcubCupConfig, values, "world") == IcubCupConfig.former()  # as --config reads it
+
+
+def test_the_chosen_reading_file_is_the_learners_defaults_and_the_former_file_the_former_learner():
+    """docs/results/icub-cup-reading.json (the page's --config for its runs)
+    holds the learner's defaults; the former world's file keeps the former
+    learner (among them Sec. 5.1's LSPI-Exploration as the first option)."""
+    import json
+    from pathlib import Path
+
+    from drake_curio.experiments.icub_cup.experiment import CcsaLearnerConfig
+    from drake_curio.runner.config import from_mapping
+
+    results = Path(__file__).parents[3] / "docs/results"
+    chosen = json.loads((results / "icub-cup-reading.json").read_text())["learner"]
+    assert from_mapping(CcsaLearnerConfig, chosen, "learner") == CcsaLearnerConfig()
+    former = from_mapping(CcsaLearnerConfig, json.loads((results / "icub-cup-former-world.json").read_text())["learner"],
+                          "learner")
+    assert former.first_option == "lspi-exploration" and (former.delta, former.tau, former.mca_rate) == (0.1, 50, 0.1)
