@@ -56,7 +56,7 @@ def option_rates(directory: Path) -> dict:
     frozen = frozen_encodings(records)
     first = frozen[0]["step"] if frozen else len(records)
     row = {"run": directory.name, "before the freeze": option_events(records, stop=first)[0]}
-    for o in option_events(records, start=first):
+    for o in option_events(records, start=first) if frozen else []:
         row[f"after: option {o['option']}"] = o
     return {k: v if isinstance(v, str) else f"{v['falls per 1000 standing steps']:.1f} ({v['steps']} steps)"
             for k, v in row.items()}
