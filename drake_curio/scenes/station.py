@@ -97,7 +97,8 @@ class Station:
 
 
 def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
-                  before_finalize: Callable[[MultibodyPlant], None] | None = None) -> Station:
+                  before_finalize: Callable[[MultibodyPlant], None] | None = None,
+                  renderers: dict | None = None) -> Station:
     """Build the station Diagram of ``scenario`` (a Scenario or a scene name).
 
     The robot's revolute and prismatic joints get PD actuators, except its
@@ -112,6 +113,11 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
 
     ``before_finalize(plant)`` adds what must come before the plant is
     finalised (a constraint, a body); it runs after the robot's actuators.
+
+    ``renderers`` adds render engines beside the cameras' own: name ->
+    ``RenderEngineVtkParams`` (other lights, for one), for a camera whose
+    render camera is switched to one of them in its context
+    (``RgbdSensor.SetColorRenderCamera``).
     """
     if isinstance(scenario, str):
         scenario = load_scenario(scenario)
@@ -160,6 +166,8 @@ def build_station(scenario: Scenario | str, weld_uncontrolled: bool = False,
 
     for renderer in sorted({camera.renderer_name for camera in scenario.cameras}):
         scene_graph.AddRenderer(renderer, MakeRenderEngineVtk(RenderEngineVtkParams()))
+    for renderer, params in (renderers or {}).items():
+        scene_graph.AddRenderer(renderer, MakeRenderEngineVtk(params))
     name = robot_cfg.model_instance
     actuated = [plant.get_joint_actuator(index).joint().name() for index in plant.GetJointActuatorIndices(robot)]
     controlled = list(robot_cfg.controlled_joints) or actuated

@@ -12,8 +12,10 @@ function of the scene and the poses.
 ``python -m drake_curio.experiments.icub_toys.evaluation`` writes the file again.
 
 The views' elements (what the recogniser extracts before quantising) depend
-only on the poses, the scene and the recogniser's segmentation and feature
-settings, so :func:`evaluation_set` keeps them in a cache file
+only on the poses, the scene, the world's physics and appearance settings
+(every field of the world's configuration but its mode, seed and teacher:
+the database's world has its own seed) and the recogniser's segmentation
+and feature settings, so :func:`evaluation_set` keeps them in a cache file
 (``$DRAKE_CURIO_CACHE``, else ``~/.cache/drake_curio``), named by the
 SHA-256 of all of these and written atomically; an unreadable one is built
 again.
@@ -133,7 +135,7 @@ def cache_key(recognizer_config, world_config) -> str:
 
     digest = hashlib.sha256(DATA.read_bytes())
     settings = {k: v for k, v in dc.asdict(recognizer_config).items() if k not in ("novelty", "c1")}
-    world = {k: v for k, v in dc.asdict(world_config).items() if k in ("plant_step", "settle", "database")}
+    world = {k: v for k, v in dc.asdict(world_config).items() if k not in ("mode", "seed", "teacher")}
     digest.update(json.dumps([settings, world], sort_keys=True).encode())
     for path in sorted((models_dir() / "toys").iterdir()) + sorted(models_dir().glob("**/icub[-_]toys*")):
         digest.update(path.name.encode() + path.read_bytes())

@@ -101,10 +101,10 @@ class IcubToys(EpisodicExperiment):
         return {}
 
     def database(self, learner, config):
-        from drake_curio.experiments.icub_toys.evaluation import evaluation_set
+        from drake_curio.experiments.icub_toys.evaluation import cache_key, evaluation_set
 
         recognizer = learner.models["object"].recognizer
-        key = (recognizer.config, config.plant_step, config.settle, config.database)
+        key = cache_key(recognizer.config, config)
         if key not in self._databases:
             self._databases[key] = evaluation_set(recognizer, config)
         return self._databases[key]

@@ -38,6 +38,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
 from drake_curio.bounds import bounded, check
+from drake_curio.experiments.icub_toys.appearance import LIGHTS, look, renderers
 from drake_curio.experiments.icub_toys.manipulation import (ARM_JOINTS, GRASP_TOLERANCE, ArmController, ArmPlanner,
                                                              hold_point, reach_radius)
 from drake_curio.experiments.icub_toys.views import AREA, CAMERA, LOOKING, SCENE, TABLE_TOP, TOYS, place_toys
@@ -50,6 +51,8 @@ CONTROLLED = tuple(dict.fromkeys((*LOOKING, *ARM_JOINTS)))
 SIDES = ((0.0, 0.0), (np.pi, 0.0), (np.pi / 2, 0.0), (-np.pi / 2, 0.0), (0.0, np.pi / 2), (0.0, -np.pi / 2))
 """The sides a toy can be put down on: (roll, pitch) before its turn about the vertical."""
 CLEARANCE = 0.001
+VIEWS = 7
+"""The stream of the views' generators, (seed, VIEWS, k): apart from the caregiver's (seed)."""
 REACH_MARGIN = 0.08
 """A toy whose centre ends farther than this (m) outside the manipulation area, or below the table
 top (knocked off the table), is out of the robot's reach: the caregiver puts it back before the next trial."""
@@ -65,6 +68,18 @@ class IcubToysConfig:
     """Simulated seconds for a toy put down, pushed or dropped to come to rest before the camera looks."""
     database: int = bounded(64, ge=1, le=64, unit="views per toy")
     """Views per toy of the evaluation database (Sec. V-C: 64), the first of the poses file's; fewer for a quick look."""
+    lightings: int = bounded(1, ge=1, le=len(LIGHTS))
+    """Light setups a view is lit by, one drawn per view (:mod:`.appearance`); 1: the camera's headlight alone."""
+    gain: float = bounded(0.0, ge=0, le=1)
+    """Spread of the per-view brightness and colour gain, exp(N(0, gain)) per channel (:mod:`.appearance`)."""
+    view_shift: float = bounded(0.0, ge=0, le=0.05, unit="m")
+    """Standard deviation of the camera's per-view displacement along each axis (:mod:`.appearance`)."""
+    view_turn: float = bounded(0.0, ge=0, le=5, unit="deg")
+    """Standard deviation of the camera's per-view turn about a random axis (:mod:`.appearance`)."""
+    rgb_noise: float = bounded(0.0, ge=0, le=50, unit="8-bit levels")
+    """Standard deviation of the colour image's additive noise (:mod:`.appearance`)."""
+    depth_noise: float = bounded(0.0, ge=0, le=0.02, unit="m at 1 m")
+    """The depth image's noise: standard deviation depth_noise z^2 at depth z (:mod:`.appearance`)."""
 
     def __post_init__(self):
         check(self)
@@ -143,7 +158,8 @@ def toys_station(config: IcubToysConfig, radii=None, grasps=None):
     return build_station(dc.replace(scenario, time_step=config.plant_step, robot=robot, cameras=cameras),
                          weld_uncontrolled=True,
                          before_finalize=_grasp_constraints(toy_radii() if radii is None else radii,
-                                                            {} if grasps is None else grasps))
+                                                            {} if grasps is None else grasps),
+                         renderers=renderers(config.lightings))
 
 
 class IcubToysWorld:
@@ -190,6 +206,9 @@ class IcubToysWorld:
         self._controlled = np.array([self.station.plant.GetJointByName(j).position_start() for j in CONTROLLED])
         self.rng = np.random.default_rng(config.seed)
         self.shown: str | None = None
+        self.views = 0
+        """Views the camera has taken: view k's appearance is drawn from its own generator (seed, VIEWS, k)."""
+        self._camera = self.station.diagram.GetSubsystemByName(f"camera_{CAMERA}")
 
     @property
     def context(self):
@@ -221,14 +240,18 @@ class IcubToysWorld:
             raise RuntimeError(f"icub-toys: no collision geometry between {toy} and the table ({inspector})")
         return min(gaps)
 
-    def show(self, toy: str, pose: tuple[float, float, float, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def present(self, toy: str, pose: tuple[float, float, float, int] | None = None) -> None:
         """The caregiver puts ``toy`` down (at ``pose``, else as the teacher
-        does), the world settles, and the camera's (RGB, depth) are returned."""
+        does), and the world settles."""
         pose = presentation(toy, self.config.teacher, self.rng) if pose is None else pose
         context = self.simulator.get_mutable_context()
         self.put_down(context, toy, *pose)
         self.simulator.Initialize()
         self.simulator.AdvanceTo(context.get_time() + self.config.settle)
+
+    def show(self, toy: str, pose: tuple[float, float, float, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`present`, then the camera's (RGB, depth)."""
+        self.present(toy, pose)
         return self.images()
 
     # -- the robot's strategies ----------------------------------------------------------
@@ -286,7 +309,7 @@ class IcubToysWorld:
             raise ValueError(f"icub-toys: unknown strategy {strategy!r}; strategies: {', '.join(STRATEGIES)}")
         switched = strategy == "ask" or toy != self.shown
         if switched:
-            self.show(toy)
+            self.present(toy)
         moved, held = (True, False) if strategy == "ask" else self.manipulate(strategy, toy, theta)
         colour, depth = self.images()
         pose = self.toy_state(toy)
@@ -311,7 +334,7 @@ class IcubToysWorld:
         on the table and the caregiver's generator: all a trial depends on."""
         context = self.context
         return {"time": context.get_time(), "discrete": discrete_groups(context), "shown": self.shown,
-                "rng": self.rng.bit_generator.state}
+                "rng": self.rng.bit_generator.state, "views": self.views}
 
     @state.setter
     def state(self, values: dict) -> None:
@@ -323,6 +346,7 @@ class IcubToysWorld:
         self.arm.start(self.arm.GetMyMutableContextFromRoot(context), None)
         self.rng.bit_generator.state = values["rng"]
         self.shown = values["shown"]
+        self.views = int(values.get("views", 0))  # a checkpoint from before views were counted: from 0
         self.simulator.Initialize()
 
     noise_state = state
@@ -330,10 +354,12 @@ class IcubToysWorld:
     here the whole state, since the toy's pose carries over from one trial to the next."""
 
     def images(self) -> tuple[np.ndarray, np.ndarray]:
-        context = self.context
-        colour = np.array(self.diagram.GetOutputPort("color_image").Eval(context).data[:, :, :3])
-        depth = np.array(self.diagram.GetOutputPort("depth_image").Eval(context).data[:, :, 0], dtype=np.float32)
-        return colour, depth
+        """The camera's (RGB, depth) now, looked at as :mod:`.appearance`
+        has it, from view ``views``'s own generator."""
+        rng = np.random.default_rng([self.config.seed, VIEWS, self.views])
+        self.views += 1
+        return look(self._camera, self.simulator.get_mutable_context(), self.diagram.GetOutputPort("color_image"),
+                    self.diagram.GetOutputPort("depth_image"), self.config, rng)
 
     def toy_pose(self, toy: str):
         plant = self.station.plant
