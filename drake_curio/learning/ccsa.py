@@ -18,7 +18,7 @@ One action step at a time (:meth:`CcsaAgent.act`, :meth:`CcsaAgent.observe`):
   walk until an abstraction predicts the observations, then an LSPI
   policy seeking estimation error), or, with ``"random-walk"``, a random
   walk throughout, as Sec. 6 defines the experiment's one input option
-  ("O^e = {O^e_1}, which is a random-walk in the icub's abstracted-state
+  ("O^e = {O^e_1}, which is a random-walk in the [robot]'s abstracted-state
   space"; Sec. 6.2: executing it after the topple abstraction is frozen,
   "the cup gets toppled in the process");
 * a new frozen abstraction gets a :class:`~.options.TargetOption`, whose

@@ -16,7 +16,7 @@ reward R(s, a).  Policy iteration alternates
   wherever it is within a rounding tolerance of the best, otherwise the
   lowest best action is taken, so that rounding in the evaluation cannot
   make the iteration cycle between policies of equal value (one did, to
-  ``max_iterations``, on a 200-state model of the iCub cup);
+  ``max_iterations``, on a 200-state model of seed 002's cup world);
 
 until the policy repeats.  With tabular features (one per (s, a), the
 default) model-based LSPI is exact policy iteration, and its evaluation
