@@ -79,13 +79,17 @@ class EvaluationSet:
     def __init__(self, recognizer, world=None, poses: dict[str, np.ndarray] | None = None):
         from drake_curio.experiments.icub_toys.world import IcubToysWorld
 
+        from tqdm import tqdm
+
         world = world or IcubToysWorld()
         poses = load_poses() if poses is None else poses
         self.truth, self.elements = [], []
-        for toy in TOYS:
-            for x, y, yaw, side in poses[toy]:
-                self.truth.append(toy)
-                self.elements.append(recognizer.elements(*world.show(toy, (x, y, yaw, int(side)))))
+        views = [(toy, pose) for toy in TOYS for pose in poses[toy]]
+        # a bar on stderr while the database renders (minutes), shown only on a terminal
+        for toy, (x, y, yaw, side) in tqdm(views, desc="icub-toys evaluation database", unit="view", disable=None,
+                                           leave=False):
+            self.truth.append(toy)
+            self.elements.append(recognizer.elements(*world.show(toy, (x, y, yaw, int(side)))))
 
     def to_bytes(self) -> bytes:
         """The set as one .npz (per view: positions, kinds, and the keypoint
