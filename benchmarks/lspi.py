@@ -32,10 +32,11 @@ ACTIONS = 6
 GAMMA = 0.95
 
 
-def rate(solve, repeat: int) -> tuple[float, tuple]:
+def rate(repeat: int, *args, **kwargs) -> tuple[float, tuple]:
+    """Solves per second of lspi_model(*args, **kwargs), and its result."""
     began = time.perf_counter()
     for _ in range(repeat):
-        out = solve()
+        out = lspi_model(*args, **kwargs)
     return repeat / (time.perf_counter() - began), out
 
 
@@ -52,10 +53,9 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|")
     for S in (50, 100, 200, 400):
         P, R = random_model(S, ACTIONS, S, tried=0.2)
-        fast_rate, (fast, Q_fast, fast_iterations) = rate(lambda: lspi_model(P, R, GAMMA), args.repeat)
+        fast_rate, (fast, Q_fast, fast_iterations) = rate(args.repeat, P, R, GAMMA)
         repeat = args.repeat if S <= 200 else 1
-        slow_rate, (slow, Q_slow, slow_iterations) = rate(lambda: lspi_model(P, R, GAMMA, phi=tabular(S, ACTIONS)),
-                                                           repeat)
+        slow_rate, (slow, Q_slow, slow_iterations) = rate(repeat, P, R, GAMMA, phi=tabular(S, ACTIONS))
         rows = np.arange(S)
         differ = fast != slow
         tie = differ & np.isclose(Q_fast[rows, fast], Q_fast[rows, slow], rtol=0, atol=1e-9)
