@@ -72,14 +72,8 @@ def run_models(directory: Path):
     for k, target in enumerate(agent.targets):
         yield f"target option {k + 1}", target.transition_model(), target.R, target.gamma
     for k, option in enumerate(agent.options):
-        e = option.exploration
-        if e is None:  # a random walk
-            continue
-        totals = e.counts.sum(axis=2, keepdims=True)
-        P = np.divide(e.counts, totals, out=np.zeros_like(e.counts), where=totals > 0)
-        s, a = np.nonzero(totals[..., 0] == 0)
-        P[s, a, s] = 1.0
-        yield f"option {k + 1}", P, e.R + e.bonus / np.sqrt(1.0 + totals[..., 0]), e.gamma
+        if option.exploration is not None:  # None: a random walk, which solves nothing
+            yield f"option {k + 1}", *option.exploration.model(), option.exploration.gamma
 
 
 def checkpoints(runs) -> None:

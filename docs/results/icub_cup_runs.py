@@ -25,8 +25,8 @@ from drake_curio.experiments.icub_cup.analysis import frozen_encodings, option_e
 from drake_curio.runner.runs import load_run
 
 
-def summary(directory: Path) -> dict:
-    run = load_run(directory)
+def summary(directory: Path, run: dict) -> dict:
+    """The first table's row of the run in ``directory`` (``run``: it loaded)."""
     config, records = run["config"], run["episodes"]
     learner = config["learner"]
     counts = world_events(records)
@@ -50,11 +50,11 @@ def summary(directory: Path) -> dict:
     }
 
 
-def option_rates(directory: Path) -> dict:
+def option_rates(directory: Path, run: dict) -> dict:
     """Falls per 1000 standing steps before the first freeze, and after it per option."""
-    records = load_run(directory)["episodes"]
-    frozen = frozen_encodings(records)
-    first = frozen[0]["step"] if frozen else len(records)
+    records = run["episodes"]
+    frozen = [k + 1 for k, r in enumerate(records) if r.get("misfa") and r["misfa"]["frozen"]]
+    first = frozen[0] if frozen else len(records)
     row = {"run": directory.name, "before the freeze": option_events(records, stop=first)[0]}
     for o in option_events(records, start=first) if frozen else []:
         row[f"after: option {o['option']}"] = o
@@ -67,10 +67,11 @@ def main() -> None:
     parser.add_argument("runs", nargs="+", type=Path)
     parser.add_argument("--options", action="store_true")
     args = parser.parse_args()
-    table([summary(d) for d in args.runs])
+    runs = {d: load_run(d) for d in args.runs}
+    table([summary(d, run) for d, run in runs.items()])
     if args.options:
         print()
-        table([option_rates(d) for d in args.runs])
+        table([option_rates(d, run) for d, run in runs.items()])
 
 
 def table(rows: list[dict]) -> None:

@@ -34,6 +34,16 @@ import numpy as np
 from drake_curio.learning.lspi import lspi_model
 
 
+def counted_model(counts: np.ndarray) -> np.ndarray:
+    """P(s' | s, a) from transition counts (S, A, S); an (s, a) never
+    tried stays where it is."""
+    totals = counts.sum(axis=2, keepdims=True)
+    P = np.divide(counts, totals, out=np.zeros_like(counts), where=totals > 0)
+    s, a = np.nonzero(totals[..., 0] == 0)
+    P[s, a, s] = 1.0
+    return P
+
+
 class RandomWalk:
     """Uniformly random actions (the exploratory option O^e_1)."""
 
@@ -81,13 +91,8 @@ class TargetOption:
         return r
 
     def transition_model(self) -> np.ndarray:
-        """P(s' | s, a) from the counts; an untried (s, a) stays in s."""
-        totals = self.counts.sum(axis=2, keepdims=True)
-        P = np.divide(self.counts, totals, out=np.zeros_like(self.counts), where=totals > 0)
-        untried = totals[..., 0] == 0
-        s, a = np.nonzero(untried)
-        P[s, a, s] = 1.0
-        return P
+        """P(s' | s, a) from the counts (:func:`counted_model`)."""
+        return counted_model(self.counts)
 
     def solve(self) -> np.ndarray:
         """The policy of eq. 14 by model-based LSPI on the estimated models."""
@@ -139,13 +144,14 @@ class LspiExploration:
         self.counts[s, a, s_next] += 1
         self.R[s, a] = (1 - self.alpha) * self.R[s, a] + self.alpha * float(error)
 
+    def model(self) -> tuple[np.ndarray, np.ndarray]:
+        """(P, reward) that :meth:`solve` solves: the counted transition
+        model (:func:`counted_model`) and R plus the novelty bonus."""
+        tried = self.counts.sum(axis=2)
+        return counted_model(self.counts), self.R + self.bonus / np.sqrt(1.0 + tried)
+
     def solve(self) -> np.ndarray:
-        totals = self.counts.sum(axis=2, keepdims=True)
-        P = np.divide(self.counts, totals, out=np.zeros_like(self.counts), where=totals > 0)
-        s, a = np.nonzero(totals[..., 0] == 0)
-        P[s, a, s] = 1.0
-        reward = self.R + self.bonus / np.sqrt(1.0 + totals[..., 0])
-        self.policy, self.Q, _ = lspi_model(P, reward, self.gamma, policy=self.policy)
+        self.policy, self.Q, _ = lspi_model(*self.model(), self.gamma, policy=self.policy)
         return self.policy
 
     def act(self, s: int, predictable: bool) -> int:
