@@ -33,7 +33,8 @@ import numpy as np
 from drake_curio.learning.spaces import Discrete
 
 MIN_TRIES = 2
-"""Goals an option must have been tried with before its interest is judged."""
+"""Goals an option must have been tried with before its interest is judged: the default of
+``LearnerConfig.min_tries``."""
 
 
 class ChoiceRule:
@@ -80,9 +81,13 @@ class Interest(ChoiceRule):
 
     def episode(self, learner):
         if learner.rng.random() < learner.config.p_random:
-            return uniform_episode(learner)
+            episode = uniform_episode(learner)
+            episode.chosen = "random"
+            return episode
         space, region, strategy = self.triple(learner, list(learner.task_dims), learner.config.strategies)
-        return learner._begun(strategy, space, learner._goal_in(region, space))
+        episode = learner._begun(strategy, space, learner._goal_in(region, space))
+        episode.chosen = "interest"
+        return episode
 
     def triple(self, learner, spaces, strategies):
         """(space, region, strategy): the option by its probability, then the region by its own."""
@@ -101,7 +106,7 @@ class GreatestInterest(Interest):
         greatest interest / cost, ties uniformly."""
         triples = [(space, region, strategy) for space in spaces for region in learner.trees[space].leaves()
                    for strategy in strategies]
-        untried = [t for t in triples if len(t[1].competences(t[2])) < MIN_TRIES]
+        untried = [t for t in triples if len(t[1].competences(t[2])) < learner.config.min_tries]
         if untried:
             return untried[learner.rng.integers(len(untried))]
         pooled = learner.config.preset.pooled

@@ -42,7 +42,14 @@ With the choice ``greatest-interest`` (seed 000 Alg. IV.3 as written:
 their minimum over their sum, which orders the options as the interests
 do), the option and the region are chosen together: the (task space,
 region, strategy) triple of greatest interest / cost, ties broken
-uniformly, after every triple has been tried MIN_TRIES times.
+uniformly, after every triple has been tried ``min_tries`` times.
+
+A run may open with fixed goal episodes before any choice (``opening``):
+every label of the discrete task spaces once, in order, with one strategy
+(seed 000 Sec. V-B: "the human first presents and labels each of the
+objects one by one").  Each goal episode records how it was chosen
+(``chosen``: ``opening``, ``random`` for the random mode, ``interest``,
+else the choice rule's name), and so does each execution's log line.
 
 A discrete task space (:class:`.spaces.Discrete`, seed 000's objects) has
 one region per label (:meth:`.interest.RegionTree.per_label`), never
@@ -140,6 +147,13 @@ class LearnerConfig(AgentConfig):
     min_region_width: float = bounded(0.02, ge=0, lt=0.5)
     """No region of a task space is cut narrower than this share of the
     space along an axis (:class:`.interest.RegionTree`)."""
+    min_tries: int = bounded(MIN_TRIES, ge=0, le=100)
+    """Goals each option (``interest``) or triple (``greatest-interest``) is tried with, uniformly among the
+    untried, before interest chooses; 0: interest from the first choice, an option without competences at
+    interest 0."""
+    opening: str = ""
+    """A strategy: the run opens with one goal episode of it per label of each discrete task space, in order,
+    before any choice (module docstring); empty: none."""
 
     presets: ClassVar[dict[str, Preset]] = PRESETS
     """The algorithm names this configuration knows (an experiment's own
@@ -154,6 +168,9 @@ class LearnerConfig(AgentConfig):
                 raise ValueError(f"LearnerConfig.costs names {strategy!r}, not a strategy; strategies: {', '.join(known)}")
             if not cost > 0:
                 raise ValueError(f"LearnerConfig.costs: the cost of {strategy} is {cost}; every cost must be > 0")
+        if self.opening and self.opening not in self.strategies:
+            raise ValueError(f"LearnerConfig.opening={self.opening!r} is not a strategy of {self.algorithm!r}: "
+                             f"{', '.join(self.strategies)}")
 
     @property
     def strategies(self) -> tuple[str, ...]:
@@ -175,13 +192,15 @@ class Decision:
     goal_episode: int
     execution: int
     demonstration: int | None = None
+    chosen: str = ""
+    """How the goal episode was chosen (:attr:`GoalEpisode.chosen`)."""
 
     def log_fields(self) -> dict:
         """The decision as its run's log line records it (theta exact: a
         replay executes it again, docs/results/fishing-rod.md: sensitivity)."""
         goal = self.goal if self.goal is None or isinstance(self.goal, str) else np.round(self.goal, 6).tolist()
         return {"goal_episode": self.goal_episode, "execution": self.execution, "strategy": self.strategy,
-                "task_space": self.space, "goal": goal, "demonstration": self.demonstration,
+                "task_space": self.space, "goal": goal, "demonstration": self.demonstration, "chosen": self.chosen,
                 "theta": np.asarray(self.theta, dtype=float).tolist()}
 
     @classmethod
@@ -193,7 +212,7 @@ class Decision:
                    space=record.get("task_space"),
                    goal=goal if goal is None or isinstance(goal, str) else np.asarray(goal),
                    goal_episode=record.get("goal_episode", record["episode"]), execution=record.get("execution", 0),
-                   demonstration=record.get("demonstration"))
+                   demonstration=record.get("demonstration"), chosen=record.get("chosen", ""))
 
 
 @dc.dataclass
@@ -213,11 +232,13 @@ class GoalEpisode:
     """True: the teacher shows its demonstration now (an observer stores it);
     False: the learner recalls the latest one; None: not a scheduled
     demonstration (an imitation asked for repeats the demonstration first)."""
+    chosen: str = ""
+    """How it was chosen: ``opening``, ``random`` (the random mode), ``interest``, else the choice rule's name."""
 
     def to_json(self) -> dict:
         values = {"strategy": self.strategy, "space": self.space,
                   "goal": None if self.goal is None else self.goal.tolist(), "demonstration": self.demonstration,
-                  "done": self.done, "best_competence": self.best_competence}
+                  "done": self.done, "best_competence": self.best_competence, "chosen": self.chosen}
         return values if self.shown is None else {**values, "shown": self.shown}
 
     @staticmethod
@@ -225,7 +246,7 @@ class GoalEpisode:
         goal = values["goal"]
         return GoalEpisode(values["strategy"], values["space"], None if goal is None else np.asarray(goal, dtype=float),
                            values["demonstration"], int(values["done"]), float(values["best_competence"]),
-                           values.get("shown"))
+                           values.get("shown"), values.get("chosen", ""))
 
 
 class TaskModel(Protocol):
@@ -347,14 +368,32 @@ class Learner:
         theta = self.strategies[c.strategy].propose(self, c, self.rng)
         goal = None if c.goal is None else self.task_spaces[c.space].from_unit(c.goal)
         return Decision(self.policy_space.from_unit(theta), c.strategy, c.space, goal, self.goal_episodes,
-                        c.done, c.demonstration)
+                        c.done, c.demonstration, c.chosen)
 
     def _new_goal_episode(self) -> GoalEpisode:
         self.goal_episodes += 1
+        opening = self.opening()
+        if self.goal_episodes <= len(opening):
+            space, label = opening[self.goal_episodes - 1]
+            episode = self._begun(self.config.opening, space, np.eye(self.task_dims[space])[label])
+            episode.chosen = "opening"
+            return episode
         if self.schedule is not None and self.schedule.due(self.executions):
             demo = self.schedule.demonstrate(self.memory.outcomes[self.teacher.domain[0]].points, self.rng)
-            return self._imitation_of(demo, self.config.preset.social)
-        return CHOICE_RULES[self.config.preset.choice].episode(self)
+            episode = self._imitation_of(demo, self.config.preset.social)
+            episode.chosen = "schedule"
+            return episode
+        rule = CHOICE_RULES[self.config.preset.choice]
+        episode = rule.episode(self)
+        episode.chosen = episode.chosen or rule.name
+        return episode
+
+    def opening(self) -> list[tuple[str, int]]:
+        """The (discrete task space, label) of each opening goal episode (``LearnerConfig.opening``)."""
+        if not self.config.opening:
+            return []
+        return [(space, label) for space, tasks in self.task_spaces.items() if isinstance(tasks, Discrete)
+                for label in range(self.task_dims[space])]
 
     def _begun(self, strategy: str, space: str, goal) -> GoalEpisode:
         """A goal episode of ``strategy`` towards ``goal``, begun by the strategy (:meth:`Strategy.begin`)."""
@@ -390,13 +429,13 @@ class Learner:
     def choice_probabilities(self, spaces=None, strategies=None) -> tuple[list[tuple[str, str]], np.ndarray]:
         """The (task space, strategy) options of the interest-driven choice
         and their probabilities (module docstring, steps 1-2): the options
-        tried fewer than MIN_TRIES times share all of it while there are
+        tried fewer than ``min_tries`` times share all of it while there are
         any; then interest / cost minus the minimum over the options (seed
         000 Alg. IV.3, eq. 2), uniform when every option is at the minimum."""
         spaces = list(self.task_dims) if spaces is None else spaces
         strategies = self.config.strategies if strategies is None else strategies
         options = [(space, strategy) for space in spaces for strategy in strategies]
-        untried = np.array([self.trees[space].attempts(strategy) < MIN_TRIES for space, strategy in options])
+        untried = np.array([self.trees[space].attempts(strategy) < self.config.min_tries for space, strategy in options])
         if untried.any():
             return options, untried / untried.sum()
         interests = np.array([self.trees[space].interest(strategy, *self._window_cost(strategy))

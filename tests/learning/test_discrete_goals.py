@@ -160,3 +160,39 @@ def test_a_task_model_for_an_unknown_space_is_refused():
 def test_an_algorithm_outside_the_configuration_presets_is_named_with_them():
     with pytest.raises(ValueError, match=r"Config.algorithm='saggriac'; allowed: argmax, random"):
         Config(algorithm="saggriac")
+
+
+def test_an_opening_takes_every_label_once_in_order_with_its_strategy_then_interest_chooses():
+    """``opening="touch"``: goal episodes 1-3 are (a, touch), (b, touch), (c, touch), whatever the interests;
+    they are logged as the opening, and the next is chosen (and logged) by interest.  With ``min_tries`` 0 the
+    choice after the opening is the argmax at once: the competences make (c, look) the only option with progress,
+    which a sweep of the untried (the default min_tries) would not take first."""
+    config = dc.replace(Config(), opening="touch", min_tries=0, executions_per_goal=1)
+    learner, _ = _learner(config, competences={"a": -0.5, "b": -0.5, "c": -0.5}, seed=3)
+    opened = []
+    for _ in range(3):
+        decision = learner.choose()
+        learner.absorb(decision, {"object": "view"})
+        opened.append((decision.goal, decision.strategy, decision.chosen, decision.log_fields()["chosen"]))
+    assert opened == [(label, "touch", "opening", "opening") for label in LABELS]
+    _fill(learner, {("c", "look"): [-0.9, -0.9, -0.1, -0.1]})
+    after = learner.choose()
+    assert (after.goal, after.strategy, after.chosen) == ("c", "look", "interest")
+    swept, _ = _learner(dc.replace(config, min_tries=2), seed=3)
+    for _ in range(3):
+        swept.absorb(swept.choose(), {"object": "view"})
+    _fill(swept, {("c", "look"): [-0.9, -0.9, -0.1, -0.1]})
+    first = swept.choose()
+    assert (first.goal, first.strategy) != ("c", "look")
+
+
+def test_the_random_mode_is_logged_as_random_and_a_rule_by_its_name():
+    learner, _ = _learner(dc.replace(Config(), p_random=1.0, executions_per_goal=1))
+    assert learner.choose().chosen == "random"
+    plain, _ = _learner(dc.replace(Config(), algorithm="random", executions_per_goal=1))
+    assert plain.choose().chosen == "random-goal"
+
+
+def test_an_opening_of_a_strategy_outside_the_preset_is_refused_by_name():
+    with pytest.raises(ValueError, match=r"LearnerConfig.opening='ask' is not a strategy of 'argmax': look, touch"):
+        Config(opening="ask")

@@ -197,17 +197,19 @@ def test_a_decision_is_logged_exactly_and_read_back_as_the_same_decision():
     from drake_curio.learning.sgim import Decision
 
     theta = np.array([0.1234567891234, -2.0, 1e-12])
-    decision = Decision(theta, "imitation", "omega2", np.array([0.12345678, 0.5]), 7, 2, demonstration=3)
+    decision = Decision(theta, "imitation", "omega2", np.array([0.12345678, 0.5]), 7, 2, demonstration=3,
+                        chosen="interest")
     fields = decision.log_fields()
-    assert list(fields) == ["goal_episode", "execution", "strategy", "task_space", "goal", "demonstration", "theta"]
+    assert list(fields) == ["goal_episode", "execution", "strategy", "task_space", "goal", "demonstration", "chosen",
+                            "theta"]
     assert fields["theta"] == theta.tolist() and fields["goal"] == [0.123457, 0.5]
     assert (fields["goal_episode"], fields["execution"], fields["strategy"], fields["task_space"],
             fields["demonstration"]) == (7, 2, "imitation", "omega2", 3)
     back = Decision.from_log(json.loads(json.dumps({"episode": 40, **fields})))
     np.testing.assert_array_equal(back.theta, theta)
     np.testing.assert_array_equal(back.goal, [0.123457, 0.5])
-    assert (back.strategy, back.space, back.goal_episode, back.execution, back.demonstration) == \
-        ("imitation", "omega2", 7, 2, 3)
+    assert (back.strategy, back.space, back.goal_episode, back.execution, back.demonstration, back.chosen) == \
+        ("imitation", "omega2", 7, 2, 3, "interest")
     labelled = Decision.from_log({"episode": 1, **Decision([0.5], "autonomous", "toy", "bear", 1, 0).log_fields()})
     assert labelled.goal == "bear" and labelled.space == "toy"
     random = Decision.from_log({"episode": 9, "theta": [0.25, 0.75]})

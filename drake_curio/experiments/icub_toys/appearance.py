@@ -13,6 +13,9 @@ Per view, drawn from the view's own generator:
 ``view_shift``   the camera moved by N(0, view_shift) m along each axis and
 ``view_turn``    turned by N(0, view_turn) degrees about a random axis
                  (``RgbdSensor.SetX_PB``), for colour and depth alike;
+``blur``         the optics' blur: a Gaussian of that standard deviation
+                 (pixels) over the colour image (a Kinect's RGB camera is
+                 soft at 640 x 480), drawing nothing from the generator;
 ``rgb_noise``    additive Gaussian noise of that standard deviation (8-bit
                  levels) on every channel;
 ``depth_noise``  additive Gaussian noise of ``depth_noise`` z^2 m on a
@@ -92,6 +95,10 @@ def look(sensor, context, colour_port, depth_port, config, rng: np.random.Genera
         if lighting:
             sensor.SetColorRenderCamera(own, camera)
     colour = colour * gain
+    if config.blur > 0:
+        import cv2
+
+        colour = cv2.GaussianBlur(colour, (0, 0), config.blur)
     if config.rgb_noise > 0:
         colour += config.rgb_noise * rng.normal(size=colour.shape)
     if config.depth_noise > 0:

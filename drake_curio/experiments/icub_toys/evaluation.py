@@ -141,8 +141,9 @@ def cache_key(recognizer_config, world_config) -> str:
     settings = {k: v for k, v in dc.asdict(recognizer_config).items() if k not in ("novelty", "c1")}
     world = {k: v for k, v in dc.asdict(world_config).items() if k not in ("mode", "seed", "teacher")}
     digest.update(json.dumps([settings, world], sort_keys=True).encode())
-    for path in sorted((models_dir() / "toys").iterdir()) + sorted(models_dir().glob("**/icub[-_]toys*")):
-        digest.update(path.name.encode() + path.read_bytes())
+    models = [path for path in sorted((models_dir() / "toys").rglob("*")) if path.is_file()]
+    for path in models + sorted(models_dir().glob("**/icub[-_]toys*")):
+        digest.update(str(path.relative_to(models_dir())).encode() + path.read_bytes())
     return digest.hexdigest()[:16]
 
 

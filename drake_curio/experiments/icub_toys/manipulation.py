@@ -100,8 +100,8 @@ class Motion:
 
 def reach_radius(plant, inspector, toy: str) -> float:
     """The largest distance from the toy's centre of mass to a point of its
-    collision geometry (spheres and boxes: the toys' shapes)."""
-    from pydrake.geometry import Box, Sphere
+    collision geometry (spheres, boxes and convex polyhedra: the toys' shapes)."""
+    from pydrake.geometry import Box, Convex, Sphere
 
     body = plant.GetBodyByName(toy)
     com = body.default_com()
@@ -113,8 +113,13 @@ def reach_radius(plant, inspector, toy: str) -> float:
             radius = max(radius, centre + shape.radius())
         elif isinstance(shape, Box):
             radius = max(radius, centre + 0.5 * np.linalg.norm(shape.size()))
+        elif isinstance(shape, Convex):
+            hull = shape.GetConvexHull()
+            corners = np.array([X_BG @ hull.vertex(i) for i in range(hull.num_vertices())])
+            radius = max(radius, float(np.linalg.norm(corners - com, axis=1).max()))
         else:
-            raise ValueError(f"reach_radius: {toy} has a {type(shape).__name__}; only spheres and boxes are measured")
+            raise ValueError(f"reach_radius: {toy} has a {type(shape).__name__}; only spheres, boxes and convex "
+                             "polyhedra are measured")
     return float(radius)
 
 

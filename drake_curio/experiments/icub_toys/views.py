@@ -12,10 +12,15 @@ decides it.
 
 from __future__ import annotations
 
+import dataclasses as dc
+
 import numpy as np
 
 TOYS = ("dog", "ball", "bear", "car", "cubes")
 SCENE = "icub-toys"
+TOY_SETS = ("plain", "textured")
+"""The toys' models: ``plain``, coloured primitives (``models/toys``); ``textured``, the faces printed and the
+fur textured (``models/toys/textured``, :mod:`.toy_models`)."""
 CAMERA = "overhead"
 TABLE_TOP = 0.5005
 """The toys' resting height (the scene's default: their frames at their footprint's centre)."""
@@ -28,6 +33,25 @@ LOOKING = {"r_shoulder_pitch": -1.2, "l_shoulder_pitch": -1.2, "r_shoulder_roll"
 AREA_IN_IMAGE = (0.0, 0.8, 0.0, 1.0)
 """The manipulation area in the overhead image (top, bottom, left, right shares): the rows below show
 the robot's head and shoulders at the table's edge (RecognizerConfig.area)."""
+
+
+def toy_url(toy: str, toys: str = "plain") -> str:
+    """The model of ``toy`` in the set ``toys`` (one of TOY_SETS)."""
+    if toys not in TOY_SETS:
+        raise ValueError(f"unknown toy set {toys!r}; valid: {', '.join(TOY_SETS)}")
+    return f"package://drake_curio/toys/{'' if toys == 'plain' else toys + '/'}{toy}.sdf"
+
+
+def toys_scenario(toys: str = "plain"):
+    """The ``icub-toys`` scene with the toys of the set ``toys``: the textured set's directives are the plain
+    set's with the models' paths changed (written by :mod:`.toy_models`)."""
+    from drake_curio.scenes.scenario import load_scenario
+
+    scenario = load_scenario(SCENE)
+    if toys == "plain":
+        return scenario
+    toy_url("dog", toys)  # the set's name checked
+    return dc.replace(scenario, directives=scenario.directives.replace(".dmd.yaml", f"_{toys}.dmd.yaml"))
 
 
 def place_toys(plant, plant_context, toy: str, X_WT) -> None:
@@ -46,10 +70,10 @@ def place_toys(plant, plant_context, toy: str, X_WT) -> None:
 class ToyViews:
     """Renders ``view(toy, x, y, yaw)`` -> (RGB uint8 (480, 640, 3), depth float32 m (480, 640))."""
 
-    def __init__(self):
+    def __init__(self, toys: str = "plain"):
         from drake_curio.scenes.station import build_station
 
-        self.station = build_station(SCENE)
+        self.station = build_station(toys_scenario(toys))
         self.context = self.station.diagram.CreateDefaultContext()
         plant = self.station.plant
         self._plant_context = plant.GetMyContextFromRoot(self.context)

@@ -41,7 +41,8 @@ from drake_curio.bounds import bounded, check
 from drake_curio.experiments.icub_toys.appearance import LIGHTS, look, renderers
 from drake_curio.experiments.icub_toys.manipulation import (ARM_JOINTS, GRASP_TOLERANCE, ArmController, ArmPlanner,
                                                              hold_point, reach_radius)
-from drake_curio.experiments.icub_toys.views import AREA, CAMERA, LOOKING, SCENE, TABLE_TOP, TOYS, place_toys
+from drake_curio.experiments.icub_toys.views import (AREA, CAMERA, LOOKING, TABLE_TOP, TOY_SETS, TOYS, place_toys, toy_url,
+                                                     toys_scenario)
 from drake_curio.experiments.icub_toys.learner import STRATEGIES
 from drake_curio.systems.discrete_state import discrete_groups, set_discrete_groups
 from drake_curio.systems.maybe import Maybe
@@ -53,6 +54,8 @@ SIDES = ((0.0, 0.0), (np.pi, 0.0), (np.pi / 2, 0.0), (-np.pi / 2, 0.0), (0.0, np
 CLEARANCE = 0.001
 VIEWS = 7
 """The stream of the views' generators, (seed, VIEWS, k): apart from the caregiver's (seed)."""
+REST_STEP = 0.1
+"""Seconds between two checks of the settling toy's speed."""
 REACH_MARGIN = 0.08
 """A toy whose centre ends farther than this (m) outside the manipulation area, or below the table
 top (knocked off the table), is out of the robot's reach: the caregiver puts it back before the next trial."""
@@ -63,9 +66,18 @@ class IcubToysConfig:
     mode: str = bounded("dynamic", choices=("dynamic",))
     seed: int = bounded(0, ge=0)
     teacher: str = bounded("unbiased", choices=TEACHERS)
+    toys: str = bounded("plain", choices=TOY_SETS)
+    """The toys' models (:data:`~.views.TOY_SETS`): coloured primitives, or printed faces and fur."""
     plant_step: float = bounded(0.002, gt=0, le=0.01, unit="s")
     settle: float = bounded(1.0, gt=0, le=10, unit="s")
-    """Simulated seconds for a toy put down, pushed or dropped to come to rest before the camera looks."""
+    """Simulated seconds a toy put down, pushed or dropped is left before the camera looks; then, with
+    ``rest_speed``, more until it is at rest."""
+    rest_speed: float = bounded(0.0, ge=0, le=1, unit="m/s")
+    """At rest: every point of the toy slower than this (its centre's speed plus its angular speed times its
+    reach radius); the world runs on by ``REST_STEP`` until then, ``settle_limit`` s at the most.  0: no
+    check, ``settle`` s alone."""
+    settle_limit: float = bounded(5.0, gt=0, le=20, unit="s")
+    """The most simulated seconds a settle lasts, however the toy still moves (a rolling ball)."""
     database: int = bounded(64, ge=1, le=64, unit="views per toy")
     """Views per toy of the evaluation database (Sec. V-C: 64), the first of the poses file's; fewer for a quick look."""
     lightings: int = bounded(1, ge=1, le=len(LIGHTS))
@@ -76,6 +88,8 @@ class IcubToysConfig:
     """Standard deviation of the camera's per-view displacement along each axis (:mod:`.appearance`)."""
     view_turn: float = bounded(0.0, ge=0, le=5, unit="deg")
     """Standard deviation of the camera's per-view turn about a random axis (:mod:`.appearance`)."""
+    blur: float = bounded(0.0, ge=0, le=5, unit="pixels")
+    """Standard deviation of the colour image's Gaussian blur (:mod:`.appearance`)."""
     rgb_noise: float = bounded(0.0, ge=0, le=50, unit="8-bit levels")
     """Standard deviation of the colour image's additive noise (:mod:`.appearance`)."""
     depth_noise: float = bounded(0.0, ge=0, le=0.02, unit="m at 1 m")
@@ -119,7 +133,7 @@ def presentation(toy: str, teacher: str, rng: np.random.Generator) -> tuple[floa
             int(rng.integers(len(SIDES))))
 
 
-def toy_radii() -> dict[str, float]:
+def toy_radii(toys: str = "plain") -> dict[str, float]:
     """Each toy's :func:`~.manipulation.reach_radius`, from its model alone."""
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.framework import DiagramBuilder
@@ -129,7 +143,7 @@ def toy_radii() -> dict[str, float]:
     plant, scene_graph = AddMultibodyPlantSceneGraph(DiagramBuilder(), 0.0)
     parser = make_parser(plant, icub_model=None)
     for toy in TOYS:
-        parser.AddModels(url=f"package://drake_curio/toys/{toy}.sdf")
+        parser.AddModels(url=toy_url(toy, toys))
     return {toy: reach_radius(plant, scene_graph.model_inspector(), toy) for toy in TOYS}
 
 
@@ -149,15 +163,14 @@ def toys_station(config: IcubToysConfig, radii=None, grasps=None):
     """The world's station: the arm's joints controlled from the looking
     pose, the others welded, the overhead camera, the grasp constraints
     (into ``grasps``)."""
-    from drake_curio.scenes.scenario import load_scenario
     from drake_curio.scenes.station import build_station
 
-    scenario = load_scenario(SCENE)
+    scenario = toys_scenario(config.toys)
     robot = dc.replace(scenario.robot, home={**scenario.robot.home, **LOOKING}, controlled_joints=list(CONTROLLED))
     cameras = [camera for camera in scenario.cameras if camera.name == CAMERA]
     return build_station(dc.replace(scenario, time_step=config.plant_step, robot=robot, cameras=cameras),
                          weld_uncontrolled=True,
-                         before_finalize=_grasp_constraints(toy_radii() if radii is None else radii,
+                         before_finalize=_grasp_constraints(toy_radii(config.toys) if radii is None else radii,
                                                             {} if grasps is None else grasps),
                          renderers=renderers(config.lightings))
 
@@ -172,11 +185,9 @@ class IcubToysWorld:
         from pydrake.systems.analysis import Simulator
         from pydrake.systems.framework import DiagramBuilder
 
-        from drake_curio.scenes.scenario import load_scenario
-
         self.config = config
-        home = {**load_scenario(SCENE).robot.home, **LOOKING}
-        self.radii, self.grasps = toy_radii(), {}
+        home = {**toys_scenario(config.toys).robot.home, **LOOKING}
+        self.radii, self.grasps = toy_radii(config.toys), {}
         self.station = toys_station(config, self.radii, self.grasps)
         builder = DiagramBuilder()
         station = builder.AddNamedSystem("station", self.station.diagram)
@@ -247,7 +258,29 @@ class IcubToysWorld:
         context = self.simulator.get_mutable_context()
         self.put_down(context, toy, *pose)
         self.simulator.Initialize()
-        self.simulator.AdvanceTo(context.get_time() + self.config.settle)
+        self.settle(toy)
+
+    def settle(self, toy: str) -> float:
+        """Let the world run until ``toy`` is at rest (``IcubToysConfig.settle``, ``rest_speed``,
+        ``settle_limit``); returns the seconds it took."""
+        context = self.simulator.get_context()
+        start = context.get_time()
+        self.simulator.AdvanceTo(start + self.config.settle)
+        if self.config.rest_speed > 0:
+            while self.speed(toy) > self.config.rest_speed and context.get_time() < start + self.config.settle_limit:
+                self.simulator.AdvanceTo(min(context.get_time() + REST_STEP, start + self.config.settle_limit))
+        return context.get_time() - start
+
+    def speed(self, toy: str) -> float:
+        """An upper bound on the speed of every point of ``toy``: its centre of mass's plus its angular speed
+        times its reach radius (m/s)."""
+        plant = self.station.plant
+        plant_context = plant.GetMyContextFromRoot(self.context)
+        body = plant.GetBodyByName(toy)
+        velocity = plant.EvalBodySpatialVelocityInWorld(plant_context, body)
+        offset = body.EvalPoseInWorld(plant_context).rotation() @ body.CalcCenterOfMassInBodyFrame(plant_context)
+        centre = velocity.translational() + np.cross(velocity.rotational(), offset)
+        return float(np.linalg.norm(centre) + np.linalg.norm(velocity.rotational()) * self.radii[toy])
 
     def show(self, toy: str, pose: tuple[float, float, float, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`present`, then the camera's (RGB, depth)."""
@@ -282,7 +315,7 @@ class IcubToysWorld:
         self.simulator.AdvanceTo(motion.end)
         self.station.set_contact(context, ("r_hand",), (toy,), True)
         self.arm.start(self.arm.GetMyMutableContextFromRoot(context), None)
-        self.simulator.AdvanceTo(motion.end + self.config.settle)
+        self.settle(toy)
         return True, held
 
     def can_grasp(self, context, toy: str) -> bool:
@@ -366,9 +399,10 @@ class IcubToysWorld:
         return plant.EvalBodyPoseInWorld(plant.GetMyContextFromRoot(self.context), plant.GetBodyByName(toy))
 
 
-TRIAL_PERIOD = 12.0
-"""Seconds between two events of the in-Diagram learner: longer than any trial
-(a caregiver's switch, a motion and the settling: at most about 9 s)."""
+TRIAL_PERIOD = 20.0
+"""Seconds between two events of the in-Diagram learner: longer than a trial
+(a caregiver's switch and its settle, a motion of at most about 6 s and its settle: 16 s with the
+default ``settle_limit``; a trial that runs past it is an error)."""
 
 
 class TrialSensor(LeafSystem):

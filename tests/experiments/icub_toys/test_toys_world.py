@@ -40,3 +40,33 @@ def test_a_bad_world_configuration_is_refused_in_one_line():
         IcubToysConfig(teacher="kind")
     with pytest.raises(ValueError, match="settle=0"):
         IcubToysConfig(settle=0)
+
+
+def test_a_settle_without_a_rest_check_lasts_its_time_and_with_one_ends_at_rest_or_at_its_limit(world):
+    import dataclasses as dc
+
+    world.present("car", (0.35, 0.0, 0.0, 2))
+    assert world.settle("car") == pytest.approx(world.config.settle)
+    original = world.config
+    try:
+        world.config = dc.replace(original, settle=0.2, rest_speed=0.002, settle_limit=3.0)
+        world.put_down(world.simulator.get_mutable_context(), "car", 0.35, 0.0, 0.0, 2)
+        world.simulator.Initialize()
+        took = world.settle("car")
+        assert 0.2 <= took <= 3.0 + 1e-9
+        assert world.speed("car") <= 0.002 or took == pytest.approx(3.0)
+        world.config = dc.replace(original, settle=0.2, rest_speed=1e-9, settle_limit=0.5)
+        assert world.settle("car") == pytest.approx(0.5)  # never at rest: the limit ends it
+    finally:
+        world.config = original
+
+
+def test_an_unknown_toy_set_is_refused_by_name():
+    from drake_curio.experiments.icub_toys.views import toy_url, toys_scenario
+
+    with pytest.raises(ValueError, match="toys='felt'; allowed: plain, textured"):
+        IcubToysConfig(toys="felt")
+    with pytest.raises(ValueError, match="unknown toy set 'felt'; valid: plain, textured"):
+        toys_scenario("felt")
+    assert toy_url("car", "textured") == "package://drake_curio/toys/textured/car.sdf"
+    assert toy_url("car") == "package://drake_curio/toys/car.sdf"
