@@ -22,6 +22,15 @@ learner as presets of the shared learner (:mod:`drake_curio.learning.sgim`).
   object's last delta (``window``) competences with that strategy / (delta
   kappa) (the choice ``greatest-interest`` of the shared learner).
 * ``random``: "at each episode a random object and a random strategy" (Sec. VI).
+* The start of a run, for both: "the human first presents and labels each
+  of the objects one by one and lets the iCub manipulate them" (Sec. V-B):
+  the opening is one ask episode per object, in the objects' order
+  (``opening``), and from the next episode on the choice follows interest
+  (``min_tries`` 0).  The text has no sweep of every (object, strategy)
+  before interest is used, nor an initial interest; eq. 2 over fewer than
+  delta competences is read as the shared learner reads it (0 with fewer
+  than 2), so an option never tried waits for the random mode (p1) or for
+  every tried one to stop progressing.
 """
 
 from __future__ import annotations
@@ -61,13 +70,16 @@ class IcubToysLearnerConfig(LearnerConfig):
     ``executions_per_goal`` 2 trials per episode, ``window`` delta = 6
     competences per (object, strategy), ``p_random`` p1 = 0.1, the costs
     kappa push 1, take-lift-drop 1.5, ask 3 (the caregiver's effort counted
-    highest), and the recogniser's configuration."""
+    highest), and the recogniser's configuration; the opening and
+    ``min_tries`` are the source's protocol (module docstring)."""
 
     presets: ClassVar[dict[str, Preset]] = PRESETS
     algorithm: str = "sgim-acts"
     executions_per_goal: int = 2
     window: int = 6
     costs: tuple[tuple[str, float], ...] = (("push", 1.0), ("take-lift-drop", 1.5), ("ask", 3.0))
+    min_tries: int = 0
+    opening: str = "ask"
     recognizer: RecognizerConfig = RecognizerConfig(area=AREA_IN_IMAGE)
     """The recogniser, looking for proto-objects in the manipulation area of the image."""
 

@@ -319,12 +319,13 @@ FUR = {GREY: "grey", (0.4, 0.4, 0.41): "dark_grey", (0.7, 0.7, 0.7): "light_grey
 
 
 def furred(toy: str, plain: Path, folder: Path) -> str:
-    """The dog or the bear: the plain model's parts, those of the furred colours in fur."""
+    """The dog or the bear: the plain model's parts, its spheres and boxes of the furred colours in fur
+    (Drake's renderer gives a cylinder no texture coordinates: the legs, arms and tail keep their colour)."""
     lines, parts = _plain(toy, plain), []
     for line in lines:
         found = re.search(r"<diffuse>([^<]*) 1</diffuse>", line)
         colour = tuple(float(c) for c in found.group(1).split()) if found else None
-        if line.strip().startswith("<visual") and colour in FUR:
+        if line.strip().startswith("<visual") and colour in FUR and "<cylinder>" not in line:  # (no UVs: plain)
             texture = f"fur_{FUR[colour]}.png"
             write_png(folder / texture, fur(RED if FUR[colour] == "red" else colour, f"{toy}-{texture}"))
             line = line.replace(found.group(0),

@@ -73,9 +73,9 @@ class IcubToysConfig:
     """Simulated seconds a toy put down, pushed or dropped is left before the camera looks; then, with
     ``rest_speed``, more until it is at rest."""
     rest_speed: float = bounded(0.0, ge=0, le=1, unit="m/s")
-    """At rest: every point of the toy slower than this (its centre's speed plus its angular speed times its
-    reach radius); the world runs on by ``REST_STEP`` until then, ``settle_limit`` s at the most.  0: no
-    check, ``settle`` s alone."""
+    """At rest: every point of the toy moved slower than this over the last ``REST_STEP`` s
+    (:meth:`IcubToysWorld.mean_speed`); the world runs on by ``REST_STEP`` until then, ``settle_limit`` s at
+    the most.  0: no check, ``settle`` s alone."""
     settle_limit: float = bounded(5.0, gt=0, le=20, unit="s")
     """The most simulated seconds a settle lasts, however the toy still moves (a rolling ball)."""
     database: int = bounded(64, ge=1, le=64, unit="views per toy")
@@ -267,20 +267,27 @@ class IcubToysWorld:
         start = context.get_time()
         self.simulator.AdvanceTo(start + self.config.settle)
         if self.config.rest_speed > 0:
-            while self.speed(toy) > self.config.rest_speed and context.get_time() < start + self.config.settle_limit:
-                self.simulator.AdvanceTo(min(context.get_time() + REST_STEP, start + self.config.settle_limit))
+            before = self.toy_pose(toy)
+            while context.get_time() < start + self.config.settle_limit - 1e-9:
+                step = min(REST_STEP, start + self.config.settle_limit - context.get_time())
+                self.simulator.AdvanceTo(context.get_time() + step)
+                after = self.toy_pose(toy)
+                if self.mean_speed(toy, before, after, step) <= self.config.rest_speed:
+                    break
+                before = after
         return context.get_time() - start
 
-    def speed(self, toy: str) -> float:
-        """An upper bound on the speed of every point of ``toy``: its centre of mass's plus its angular speed
-        times its reach radius (m/s)."""
-        plant = self.station.plant
-        plant_context = plant.GetMyContextFromRoot(self.context)
-        body = plant.GetBodyByName(toy)
-        velocity = plant.EvalBodySpatialVelocityInWorld(plant_context, body)
-        offset = body.EvalPoseInWorld(plant_context).rotation() @ body.CalcCenterOfMassInBodyFrame(plant_context)
-        centre = velocity.translational() + np.cross(velocity.rotational(), offset)
-        return float(np.linalg.norm(centre) + np.linalg.norm(velocity.rotational()) * self.radii[toy])
+    def mean_speed(self, toy: str, X_before, X_after, seconds: float) -> float:
+        """An upper bound on the mean speed of every point of ``toy`` between two of its poses ``seconds``
+        apart: its centre of mass's displacement plus its turn (rad) times its reach radius, over the time.
+        Not the velocity now: point contact keeps a resting toy vibrating by about 1e-4 rad at tens of hertz,
+        whose angular velocity (0.15 rad/s for the dog) says nothing of where the camera sees it."""
+        from pydrake.common.eigen_geometry import AngleAxis
+
+        com = self.station.plant.GetBodyByName(toy).default_com()
+        moved = np.linalg.norm(X_after @ com - X_before @ com)
+        turned = AngleAxis((X_before.rotation().inverse() @ X_after.rotation()).matrix()).angle()
+        return float((moved + abs(turned) * self.radii[toy]) / seconds)
 
     def show(self, toy: str, pose: tuple[float, float, float, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`present`, then the camera's (RGB, depth)."""

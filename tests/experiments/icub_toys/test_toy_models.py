@@ -139,7 +139,10 @@ def test_the_textured_ball_sent_rolling_comes_to_rest_within_the_settle_limit(wo
 
         world.station.plant.SetFreeBodySpatialVelocity(plant_context, body, SpatialVelocity([0, 3, 0], [0.3, 0, 0]))
         took = world.settle("ball")
-        assert took < 5.0 and world.speed("ball") <= 0.01
+        assert took < 5.0
+        resting = world.toy_pose("ball")
+        world.simulator.AdvanceTo(world.context.get_time() + 1.0)
+        assert world.mean_speed("ball", resting, world.toy_pose("ball"), 1.0) < 0.005
     finally:
         world.config = dc.replace(world.config, rest_speed=0.0)
     assert world.radii["ball"] == pytest.approx(0.05, abs=1e-6)

@@ -37,6 +37,9 @@ def test_a_short_run_logs_episodes_of_one_toy_and_strategy_and_evaluates_the_rec
         assert all(r["outcome"]["toy"] == r["goal"] for r in episode)
         assert all(-1.0 <= r["competence"] for r in episode)
     assert records[0]["competence"] == -1.0  # nothing known yet: gamma = c1
+    # the opening (seed 000 Sec. V-B): the caregiver presents each object in turn, one ask episode each
+    assert [(r["goal"], r["strategy"], r["chosen"]) for r in records] == [
+        (toy, "ask", "opening") for toy in TOYS[:3] for _ in range(2)]
     header, *rows = (out / "evaluation.csv").read_text().splitlines()
     assert header == "episode,correct," + ",".join(f"f_{toy}" for toy in sorted(TOYS))
     assert [row.split(",")[0] for row in rows] == ["0", "3", "6"]

@@ -53,12 +53,25 @@ def test_a_settle_without_a_rest_check_lasts_its_time_and_with_one_ends_at_rest_
         world.put_down(world.simulator.get_mutable_context(), "car", 0.35, 0.0, 0.0, 2)
         world.simulator.Initialize()
         took = world.settle("car")
-        assert 0.2 <= took <= 3.0 + 1e-9
-        assert world.speed("car") <= 0.002 or took == pytest.approx(3.0)
+        assert 0.2 <= took < 3.0
+        resting = world.toy_pose("car")
+        world.simulator.AdvanceTo(world.context.get_time() + 0.5)
+        assert world.mean_speed("car", resting, world.toy_pose("car"), 0.5) < 0.004
         world.config = dc.replace(original, settle=0.2, rest_speed=1e-9, settle_limit=0.5)
         assert world.settle("car") == pytest.approx(0.5)  # never at rest: the limit ends it
     finally:
         world.config = original
+
+
+def test_the_mean_speed_bounds_every_point_by_the_centre_s_displacement_and_the_turn(world):
+    from pydrake.math import RigidTransform, RotationMatrix
+
+    com = world.station.plant.GetBodyByName("car").default_com()
+    start = RigidTransform([0.3, 0.0, 0.5])
+    assert world.mean_speed("car", start, RigidTransform([0.31, 0.0, 0.5]), 0.1) == pytest.approx(0.1)
+    turn = RigidTransform(RotationMatrix.MakeZRotation(0.1), [0.3, 0.0, 0.5])
+    turned_about_com = RigidTransform(turn.rotation(), start @ com - turn.rotation() @ com)
+    assert world.mean_speed("car", start, turned_about_com, 0.1) == pytest.approx(world.radii["car"], rel=1e-6)
 
 
 def test_an_unknown_toy_set_is_refused_by_name():
