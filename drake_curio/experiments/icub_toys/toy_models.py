@@ -201,18 +201,9 @@ class Atlas:
         """The half (x >= 0 for ``axis_sign`` 1, x <= 0 for -1) of a sphere about the x axis, its longitude
         along the tile's u and its latitude along v."""
         theta = np.linspace(0, np.pi / 2, n // 2 + 1) if axis_sign > 0 else np.linspace(np.pi / 2, np.pi, n // 2 + 1)
-        phi = np.linspace(0, 2 * np.pi, 2 * n + 1)
-        t, p = np.meshgrid(theta, phi, indexing="ij")
-        points = np.asarray(centre) + radius * np.stack([np.cos(t), np.sin(t) * np.cos(p), np.sin(t) * np.sin(p)], -1)
+        points, faces, t, p = lat_long(theta, np.linspace(0, 2 * np.pi, 2 * n + 1))
         u, v = p / (2 * np.pi), (t - theta[0]) / (np.pi / 2)
-        rows, columns = t.shape
-        index = np.arange(rows * columns).reshape(rows, columns)
-        faces = []
-        for i in range(rows - 1):
-            for j in range(columns - 1):
-                a, b, c, d = index[i, j], index[i + 1, j], index[i + 1, j + 1], index[i, j + 1]
-                faces += [[a, b, c], [a, c, d]]
-        self.add(points.reshape(-1, 3), self.uv(tile, u.ravel(), v.ravel()), faces)
+        self.add(np.asarray(centre) + radius * points, self.uv(tile, u, v), faces)
 
     def write(self, folder: Path, name: str) -> None:
         image = np.zeros((self.rows * TILE, self.columns * TILE, 3), dtype=np.uint8)
@@ -223,6 +214,25 @@ class Atlas:
         write_atomic(folder / f"{name}.mtl", f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nmap_Kd {name}.png\n")
         write_obj(folder / f"{name}.obj", np.concatenate(self.vertices), np.concatenate(self.faces),
                   np.concatenate(self.uvs), (f"{name}.mtl", name))
+
+
+def lat_long(theta: np.ndarray, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(points, faces, theta, phi) of the unit sphere's grid about the x axis at polar angles ``theta`` and
+    longitudes ``phi``: the points and each one's angles flattened alike, two triangles per grid cell."""
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    points = np.stack([np.cos(t), np.sin(t) * np.cos(p), np.sin(t) * np.sin(p)], -1).reshape(-1, 3)
+    index = np.arange(t.size).reshape(t.shape)
+    a, b, c, d = index[:-1, :-1], index[1:, :-1], index[1:, 1:], index[:-1, 1:]
+    faces = np.stack([np.stack([a, b, c], -1), np.stack([a, c, d], -1)], -2).reshape(-1, 3)
+    return points, faces, t.ravel(), p.ravel()
+
+
+def uv_sphere(n: int = 24) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(vertices, faces, uvs) of a unit sphere whose texture wraps once around it (longitude along u, polar
+    angle along v): Drake's renderer gives its own spheres no texture coordinates, so a furred sphere is drawn
+    as this mesh, scaled."""
+    points, faces, t, p = lat_long(np.linspace(0, np.pi, n + 1), np.linspace(0, 2 * np.pi, 2 * n + 1))
+    return points, faces, np.c_[p / (2 * np.pi), 1 - t / np.pi]
 
 
 def icosphere(subdivisions: int = 1) -> tuple[np.ndarray, np.ndarray]:
@@ -320,8 +330,9 @@ FUR = {GREY: "grey", (0.4, 0.4, 0.41): "dark_grey", (0.7, 0.7, 0.7): "light_grey
 
 def furred(toy: str, plain: Path, folder: Path) -> str:
     """The dog or the bear: the plain model's parts, its spheres and boxes of the furred colours in fur
-    (Drake's renderer gives a cylinder no texture coordinates: the legs, arms and tail keep their colour)."""
-    lines, parts = _plain(toy, plain), []
+    (Drake's renderer gives a cylinder no texture coordinates: the legs, arms and tail keep their colour;
+    its spheres are drawn as :func:`uv_sphere` meshes, which have them)."""
+    lines, visuals, physics = _plain(toy, plain), [], []
     for line in lines:
         found = re.search(r"<diffuse>([^<]*) 1</diffuse>", line)
         colour = tuple(float(c) for c in found.group(1).split()) if found else None
@@ -330,10 +341,15 @@ def furred(toy: str, plain: Path, folder: Path) -> str:
             write_png(folder / texture, fur(RED if FUR[colour] == "red" else colour, f"{toy}-{texture}"))
             line = line.replace(found.group(0),
                                 f"<diffuse>1 1 1 1</diffuse><drake:diffuse_map>{texture}</drake:diffuse_map>")
-        if line.strip().startswith(("<visual", "<inertial", "<collision")):  # the physics of _physics
-            parts.append(line)
+            line = re.sub(r"<sphere><radius>([^<]*)</radius></sphere>",
+                          lambda r: f"<mesh><uri>package://drake_curio/toys/textured/uv_sphere.obj</uri>"
+                                    f"<scale>{r.group(1)} {r.group(1)} {r.group(1)}</scale></mesh>", line)
+        if line.strip().startswith("<visual"):
+            visuals.append(line)
+    physics = _physics(lines)
     comment = re.search(r"<!-- (.*?) -->", "\n".join(lines)).group(1)
-    return _sdf(toy, f"{comment} Its fur is textured; its spheres collide as polyhedra.", _convex_spheres(parts))
+    return _sdf(toy, f"{comment} Its fur is textured; its spheres collide as polyhedra.",
+                [physics[0], *visuals, *_convex_spheres(physics[1:])])
 
 
 def ball(plain: Path, folder: Path) -> str:
@@ -414,6 +430,7 @@ def write_toys(plain: Path, folder: Path) -> list[Path]:
     """Every textured toy's files into ``folder``, from the plain models in ``plain``; the SDFs written."""
     folder.mkdir(parents=True, exist_ok=True)
     write_obj(folder / "icosphere.obj", *icosphere())
+    write_obj(folder / "uv_sphere.obj", *uv_sphere())
     sdfs = {"dog": furred("dog", plain, folder), "ball": ball(plain, folder), "bear": furred("bear", plain, folder),
             "car": car(plain, folder), "cubes": cubes(folder)}
     for toy, text in sdfs.items():

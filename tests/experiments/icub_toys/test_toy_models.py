@@ -78,6 +78,31 @@ def test_the_icosphere_is_closed_on_the_unit_sphere_and_faces_outwards():
     assert len(vertices) - len(edges) + len(faces) == 2  # Euler: a closed surface of genus 0
 
 
+def test_the_uv_sphere_lies_on_the_unit_sphere_faces_outwards_and_wraps_its_texture_once():
+    vertices, faces, uvs = toy_models.uv_sphere(8)
+    assert np.allclose(np.linalg.norm(vertices, axis=1), 1)
+    corners = vertices[faces]
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    area = np.linalg.norm(normals, axis=1)
+    assert np.all(np.einsum("ij,ij->i", normals, corners.mean(axis=1))[area > 1e-9] > 0)
+    assert np.isclose(area.sum() / 2, 4 * np.pi, rtol=0.05)  # it covers the sphere once
+    assert uvs.min() == 0 and uvs.max() == 1
+    longitude = np.arctan2(vertices[:, 2], vertices[:, 1]) % (2 * np.pi)
+    seam = np.isclose(uvs[:, 0], 1) | (np.linalg.norm(vertices[:, 1:], axis=1) < 1e-9)
+    assert np.allclose(uvs[~seam, 0], longitude[~seam] / (2 * np.pi))
+
+
+def test_every_furred_visual_has_texture_coordinates():
+    """Drake's renderer draws a sphere or a cylinder given a diffuse map plain white (it has no texture
+    coordinates): a furred part is a box or a mesh."""
+    import re
+
+    for toy in ("dog", "bear"):
+        for visual in re.findall(r"<visual.*?</visual>", (TEXTURED / f"{toy}.sdf").read_text()):
+            if "diffuse_map" in visual:
+                assert "<box>" in visual or "uv_sphere.obj" in visual, (toy, visual)
+
+
 def test_the_ball_mesh_has_a_purple_and_a_blue_half():
     """The half x >= 0 takes the atlas's first tile (purple), x <= 0 its second (blue)."""
     vertices, uvs, faces = _read_obj(TEXTURED / "ball.obj")
@@ -124,6 +149,12 @@ def test_the_cubes_look_yellow_from_one_large_face_and_red_and_green_from_the_ot
     assert abs(under[0] - under[1]) < 0.25 and under[1] < top[1] - 0.15
     lateral, lateral_pixels = _mean_colour(world, "cubes", 4)  # on a lateral face: two blocks seen
     assert lateral_pixels < 0.7 * top_pixels and abs(under_pixels - top_pixels) < 0.2 * top_pixels
+
+
+def test_the_bear_looks_red(world):
+    """Its fur red, not the white of a diffuse map on geometry without texture coordinates."""
+    front, _ = _mean_colour(world, "bear", 0)
+    assert front[0] > 0.45 and front[1] < 0.3 and front[2] < 0.3, front
 
 
 def test_the_textured_ball_sent_rolling_comes_to_rest_within_the_settle_limit(world):
