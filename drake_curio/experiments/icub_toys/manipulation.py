@@ -10,7 +10,10 @@ that consecutive poses stay close), joined in joint space by a cubic
 Hermite spline with zero velocity at each waypoint
 (``PiecewisePolynomial.CubicHermite``).  The robot starts and ends in its
 looking pose (:data:`~.views.LOOKING`), and passes ``HOVER`` above the
-table on its way to and from the toy.  The policy theta of both is
+table on its way to and from the toy; where the joint-space line between
+the looking pose and that first or last waypoint would cross the toys'
+ground lower than ``PASS_OVER``, waypoints are put in above it
+(:meth:`ArmPlanner.detour`).  The policy theta of both is
 (x, y, s): a point of the table, the ``target``, and a share s in [0, 1]:
 
 push            the hand comes down behind the toy (on the line from the
@@ -49,6 +52,7 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
+from drake_curio.experiments.icub_toys.views import AREA
 from drake_curio.scenes.icub_body import PALM, PALM_NORMAL
 from drake_curio.systems.maybe import Maybe
 
@@ -80,6 +84,15 @@ RETURN = 1.0
 """Seconds to move between the looking pose and the first or last waypoint."""
 TABLE_HEIGHT = 0.5
 """The table top's height (m; models/directives/icub_toys.dmd.yaml)."""
+PASS_OVER = 0.18
+"""The lowest height (m) above the table at which the palm centre may cross the toys' ground (the
+manipulation area widened by ``NEAR``) on the moves from and to the looking pose: a joint-space line
+that dips lower (it did, to 10 cm, and struck the 16 cm bear) gets a waypoint ``HOVER`` above the
+table halfway between its ends, up to ``DETOURS`` times."""
+NEAR = 0.10
+DETOURS = 2
+LEG_SAMPLES = 24
+"""Points along a leg at which the palm's height is checked."""
 
 
 @dc.dataclass(frozen=True)
@@ -193,15 +206,59 @@ class ArmPlanner:
             if q is None:
                 return None
             poses.append(q[self.controlled])
-        poses.append(poses[0])
-        times = [t0, t0 + RETURN]
+        out, back = self.detour(poses[0], poses[1]), self.detour(poses[-1], poses[0])
+        if out is None or back is None:
+            return None
+        poses = [poses[0], *out, *poses[1:], *back, poses[0]]
+        times = [t0 + k * RETURN / (len(out) + 1) for k in range(len(out) + 2)]
         for a, b in zip(palms[:-1], palms[1:]):
             times.append(times[-1] + max(MIN_SEGMENT, np.linalg.norm(np.subtract(b, a)) / SPEED))
-        times.append(times[-1] + RETURN)
+        times += [times[-1] + k * RETURN / (len(back) + 1) for k in range(1, len(back) + 2)]
         knots = np.array(poses).T
         trajectory = PiecewisePolynomial.CubicHermite(times, knots, np.zeros_like(knots))
-        grip = None if grip_at is None else (times[1 + grip_at[0]], times[1 + grip_at[1]])
+        first = 1 + len(out)
+        grip = None if grip_at is None else (times[first + grip_at[0]], times[first + grip_at[1]])
         return Motion(strategy, toy, trajectory, grip)
+
+    def palm(self, q_controlled: np.ndarray) -> np.ndarray:
+        """The palm centre (world) with the controlled joints at ``q_controlled``, the rest at the posture."""
+        q = self.rest.copy()
+        q[self.controlled] = q_controlled
+        self.plant.SetPositions(self.context, q)
+        return self.plant.CalcPointsPositions(self.context, self.hand, np.reshape(PALM, (3, 1)),
+                                              self.plant.world_frame())[:, 0]
+
+    def lowest_pass(self, q_a: np.ndarray, q_b: np.ndarray) -> float:
+        """The palm centre's lowest height above the table over the toys' ground (``PASS_OVER``) along
+        the leg from ``q_a`` to ``q_b``; infinity if it does not cross it.  Between two knots of zero
+        velocity the cubic Hermite spline runs along the joint-space line, so the line is the path."""
+        (x0, x1), (y0, y1) = AREA
+        lowest = np.inf
+        for s in np.linspace(0.0, 1.0, LEG_SAMPLES):
+            x, y, z = self.palm(q_a + s * (q_b - q_a))
+            if x0 - NEAR <= x <= x1 + NEAR and y0 - NEAR <= y <= y1 + NEAR:
+                lowest = min(lowest, z - TABLE_HEIGHT)
+        return lowest
+
+    def detour(self, q_a: np.ndarray, q_b: np.ndarray, depth: int | None = None) -> list[np.ndarray] | None:
+        """The controlled joints' waypoints to put between ``q_a`` and ``q_b`` so that no leg passes
+        lower than ``PASS_OVER`` over the toys' ground: none if the line clears it, else the pose with the
+        palm ``HOVER`` above the table halfway between the ends' palms, and the detours of the two
+        halves (``depth`` more times, ``DETOURS`` at first); None when such a pose is out of reach."""
+        depth = DETOURS if depth is None else depth
+        if depth == 0 or self.lowest_pass(q_a, q_b) >= PASS_OVER:
+            return []
+        middle = _hover((self.palm(q_a) + self.palm(q_b)) / 2)
+        q = self.rest.copy()
+        q[self.controlled] = q_a
+        q = self.solve(q, middle)
+        if q is None:
+            return None
+        q_m = q[self.controlled]
+        before, after = self.detour(q_a, q_m, depth - 1), self.detour(q_m, q_b, depth - 1)
+        if before is None or after is None:
+            return None
+        return [*before, q_m, *after]
 
     def push(self, toy: str, centre, target, share: float, q_now: np.ndarray, t0: float) -> Motion | None:
         """Push (module docstring): ``centre`` the toy's centre of mass, ``target`` (x, y), ``share`` s."""

@@ -93,3 +93,40 @@ def test_the_world_state_continues_a_run_exactly(world):
     assert first.pose == second.pose and np.array_equal(first.depth, second.depth)
     with pytest.raises(ValueError, match="toy on the table is 'kite'"):
         twin.state = {**state, "shown": "kite"}
+
+
+def test_the_moves_from_and_to_the_looking_pose_pass_over_the_toys(world, monkeypatch):
+    """Every leg of a plan between knots at or above HOVER crosses the toys' ground at least PASS_OVER
+    above the table; without the detours the joint-space line from the looking pose dips lower for
+    some of the same plans (it struck the bear)."""
+    from drake_curio.experiments.icub_toys import manipulation
+
+    planner = world.planner
+    plant = world.station.plant
+    q_look = plant.GetPositions(plant.GetMyContextFromRoot(world.context))[world._controlled]
+    rng = np.random.default_rng(3)
+
+    def lowest(detours: int) -> list[float]:
+        monkeypatch.setattr(manipulation, "DETOURS", detours)
+        found = []
+        for _ in range(10):
+            centre, target = np.r_[rng.uniform(0.28, 0.42), rng.uniform(-0.12, 0.12), 0.55], rng.uniform(
+                [0.28, -0.12], [0.42, 0.12])
+            motion = planner.push("bear", centre, target, 0.5, q_look, 0.0)
+            if motion is None:
+                continue
+            knots = [motion.trajectory.value(t).ravel() for t in motion.trajectory.get_segment_times()]
+            high = [planner.palm(q)[2] - manipulation.TABLE_HEIGHT >= manipulation.HOVER - manipulation.POSITION_TOLERANCE
+                    for q in knots]
+            high[0] = high[-1] = True  # the looking pose
+            first, last = high.index(False), len(high) - high[::-1].index(False)
+            legs = [*zip(knots[:first - 1], knots[1:first]), *zip(knots[last:-1], knots[last + 1:])]
+            found.append(min(planner.lowest_pass(a, b) for a, b in legs))
+        return found
+
+    rng = np.random.default_rng(3)
+    with_detours = lowest(manipulation.DETOURS)
+    rng = np.random.default_rng(3)
+    without = lowest(0)
+    assert len(with_detours) >= 7 and min(with_detours) >= manipulation.PASS_OVER
+    assert min(without) < manipulation.PASS_OVER - 0.02
