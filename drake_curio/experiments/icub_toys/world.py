@@ -56,6 +56,9 @@ VIEWS = 7
 """The stream of the views' generators, (seed, VIEWS, k): apart from the caregiver's (seed)."""
 REST_STEP = 0.1
 """Seconds between two checks of the settling toy's speed."""
+PLAIN_WORLD = {"toys": "plain", "rest_speed": 0.0, "lightings": 1, "gain": 0.0, "view_shift": 0.0, "view_turn": 0.0,
+               "blur": 0.0, "rgb_noise": 0.0, "depth_noise": 0.0}
+"""The world settings of the first reported runs (:class:`IcubToysConfig`'s docstring), the others default."""
 REACH_MARGIN = 0.08
 """A toy whose centre ends farther than this (m) outside the manipulation area, or below the table
 top (knocked off the table), is out of the robot's reach: the caregiver puts it back before the next trial."""
@@ -63,16 +66,22 @@ top (knocked off the table), is out of the robot's reach: the caregiver puts it 
 
 @dc.dataclass(frozen=True)
 class IcubToysConfig:
+    """The world.  The defaults are the task calibrated in docs/results/icub-toys.md ("How hard the task
+    is"): the textured toys, settled to rest, seen by a camera whose light, place and noise vary per view
+    so that Random's first 150 trials recognise about 75-80 % of the database (the source's Random: 50 of
+    64).  ``IcubToysConfig(**PLAIN_WORLD)`` is the world of the first runs: the plain toys in the
+    renderer's exact images, settled for ``settle`` s."""
+
     mode: str = bounded("dynamic", choices=("dynamic",))
     seed: int = bounded(0, ge=0)
     teacher: str = bounded("unbiased", choices=TEACHERS)
-    toys: str = bounded("plain", choices=TOY_SETS)
+    toys: str = bounded("textured", choices=TOY_SETS)
     """The toys' models (:data:`~.views.TOY_SETS`): coloured primitives, or printed faces and fur."""
     plant_step: float = bounded(0.002, gt=0, le=0.01, unit="s")
     settle: float = bounded(1.0, gt=0, le=10, unit="s")
     """Simulated seconds a toy put down, pushed or dropped is left before the camera looks; then, with
     ``rest_speed``, more until it is at rest."""
-    rest_speed: float = bounded(0.0, ge=0, le=1, unit="m/s")
+    rest_speed: float = bounded(0.01, ge=0, le=1, unit="m/s")
     """At rest: every point of the toy moved slower than this over the last ``REST_STEP`` s
     (:meth:`IcubToysWorld.mean_speed`); the world runs on by ``REST_STEP`` until then, ``settle_limit`` s at
     the most.  0: no check, ``settle`` s alone."""
@@ -80,19 +89,19 @@ class IcubToysConfig:
     """The most simulated seconds a settle lasts, however the toy still moves (a rolling ball)."""
     database: int = bounded(64, ge=1, le=64, unit="views per toy")
     """Views per toy of the evaluation database (Sec. V-C: 64), the first of the poses file's; fewer for a quick look."""
-    lightings: int = bounded(1, ge=1, le=len(LIGHTS))
+    lightings: int = bounded(3, ge=1, le=len(LIGHTS))
     """Light setups a view is lit by, one drawn per view (:mod:`.appearance`); 1: the camera's headlight alone."""
-    gain: float = bounded(0.0, ge=0, le=1)
+    gain: float = bounded(0.3, ge=0, le=1)
     """Spread of the per-view brightness and colour gain, exp(N(0, gain)) per channel (:mod:`.appearance`)."""
-    view_shift: float = bounded(0.0, ge=0, le=0.05, unit="m")
+    view_shift: float = bounded(0.03, ge=0, le=0.05, unit="m")
     """Standard deviation of the camera's per-view displacement along each axis (:mod:`.appearance`)."""
-    view_turn: float = bounded(0.0, ge=0, le=5, unit="deg")
+    view_turn: float = bounded(3.0, ge=0, le=5, unit="deg")
     """Standard deviation of the camera's per-view turn about a random axis (:mod:`.appearance`)."""
     blur: float = bounded(0.0, ge=0, le=5, unit="pixels")
     """Standard deviation of the colour image's Gaussian blur (:mod:`.appearance`)."""
-    rgb_noise: float = bounded(0.0, ge=0, le=50, unit="8-bit levels")
+    rgb_noise: float = bounded(16.0, ge=0, le=50, unit="8-bit levels")
     """Standard deviation of the colour image's additive noise (:mod:`.appearance`)."""
-    depth_noise: float = bounded(0.0, ge=0, le=0.02, unit="m at 1 m")
+    depth_noise: float = bounded(0.005, ge=0, le=0.02, unit="m at 1 m")
     """The depth image's noise: standard deviation depth_noise z^2 at depth z (:mod:`.appearance`)."""
 
     def __post_init__(self):

@@ -6,15 +6,17 @@ import dataclasses as dc
 import numpy as np
 import pytest
 
-from drake_curio.experiments.icub_toys.world import IcubToysConfig, IcubToysWorld
+from drake_curio.experiments.icub_toys.world import PLAIN_WORLD, IcubToysConfig, IcubToysWorld
 
 POSE = (0.42, 0.02, 0.4, 0)
-VARIED = IcubToysConfig(lightings=3, gain=0.1, view_shift=0.01, view_turn=1.0, rgb_noise=6.0, depth_noise=0.004)
+EXACT = IcubToysConfig(**PLAIN_WORLD)
+"""The renderer's images: every amount 0."""
+VARIED = dc.replace(EXACT, lightings=3, gain=0.1, view_shift=0.01, view_turn=1.0, rgb_noise=6.0, depth_noise=0.004)
 
 
 @pytest.fixture(scope="module")
 def clean():
-    world = IcubToysWorld()
+    world = IcubToysWorld(EXACT)
     world.present("bear", POSE)
     return world
 
@@ -57,7 +59,7 @@ def test_each_view_has_its_own_look_drawn_from_its_own_generator_and_the_camera_
 
 
 def test_the_noise_has_the_configured_spread_in_colour_and_grows_with_depth_squared(clean):
-    still = dc.replace(IcubToysConfig(), rgb_noise=6.0, depth_noise=0.004)
+    still = dc.replace(EXACT, rgb_noise=6.0, depth_noise=0.004)
     world = IcubToysWorld(still)
     world.present("bear", POSE)
     colour, depth = world.images()

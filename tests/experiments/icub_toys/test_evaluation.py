@@ -6,7 +6,7 @@ import pytest
 from drake_curio.experiments.icub_toys.evaluation import (DATA, IMAGES_PER_TOY, EvaluationSet, draw_poses, f_measures,
                                                           load_poses)
 from drake_curio.experiments.icub_toys.views import AREA, AREA_IN_IMAGE, TOYS
-from drake_curio.experiments.icub_toys.world import SIDES, IcubToysWorld
+from drake_curio.experiments.icub_toys.world import PLAIN_WORLD, SIDES, IcubToysConfig, IcubToysWorld
 from drake_curio.learning.recognition import Recognizer, RecognizerConfig
 
 
@@ -33,8 +33,8 @@ def test_the_stored_database_is_the_drawn_one_inside_the_manipulation_area():
 def test_a_trained_recogniser_scores_on_rendered_views_and_learns_nothing_from_them():
     """Trained on four views of each toy as the unbiased caregiver shows
     them (random sides), the recogniser names most of 20 new views, each
-    toy put down on a side and simulated to rest."""
-    world = IcubToysWorld()
+    toy put down on a side and simulated to rest (the plain world's exact images)."""
+    world = IcubToysWorld(IcubToysConfig(**PLAIN_WORLD))
     recognizer = Recognizer(RecognizerConfig(area=AREA_IN_IMAGE))
     fresh = EvaluationSet(recognizer, world, {toy: np.asarray(draw_poses(4, seed=5)[toy]) for toy in TOYS})
     before = fresh.evaluate(recognizer)

@@ -8,12 +8,12 @@ import pytest
 from pydrake.trajectories import PiecewisePolynomial
 
 from drake_curio.experiments.icub_toys.manipulation import ArmController, Motion
-from drake_curio.experiments.icub_toys.world import IcubToysConfig, IcubToysWorld
+from drake_curio.experiments.icub_toys.world import PLAIN_WORLD, IcubToysConfig, IcubToysWorld
 
 
 @pytest.fixture(scope="module")
 def world():
-    return IcubToysWorld(IcubToysConfig(seed=2))
+    return IcubToysWorld(IcubToysConfig(seed=2, **PLAIN_WORLD))
 
 
 def test_the_arm_controller_follows_its_motion_holds_its_end_and_grips_in_its_window():
@@ -87,12 +87,23 @@ def test_a_trial_switches_to_the_asked_toy_and_reports_what_happened(world):
 def test_the_world_state_continues_a_run_exactly(world):
     world.perform("ask", "car", None)
     state = world.state
-    twin = IcubToysWorld(IcubToysConfig(seed=9))
+    twin = IcubToysWorld(IcubToysConfig(seed=9, **PLAIN_WORLD))
     twin.state = state
     first, second = world.perform("push", "car", [0.40, -0.05, 0.7]), twin.perform("push", "car", [0.40, -0.05, 0.7])
     assert first.pose == second.pose and np.array_equal(first.depth, second.depth)
     with pytest.raises(ValueError, match="toy on the table is 'kite'"):
         twin.state = {**state, "shown": "kite"}
+
+
+def test_the_default_world_s_state_continues_a_run_exactly():
+    """With the rest check and the camera's per-view draws: the same config, the state carried over."""
+    world = IcubToysWorld(IcubToysConfig(seed=5))
+    world.perform("ask", "bear", None)
+    twin = IcubToysWorld(IcubToysConfig(seed=5))
+    twin.state = world.state
+    first, second = (w.perform("take-lift-drop", "bear", [0.33, 0.05, 0.4]) for w in (world, twin))
+    assert first.pose == second.pose and np.array_equal(first.colour, second.colour)
+    assert np.array_equal(first.depth, second.depth, equal_nan=True)
 
 
 def test_the_moves_from_and_to_the_looking_pose_pass_over_the_toys(world, monkeypatch):

@@ -126,9 +126,9 @@ def test_a_bad_drawing_is_refused_by_name():
 
 @pytest.fixture(scope="module")
 def world():
-    from drake_curio.experiments.icub_toys.world import IcubToysConfig, IcubToysWorld
+    from drake_curio.experiments.icub_toys.world import PLAIN_WORLD, IcubToysConfig, IcubToysWorld
 
-    return IcubToysWorld(IcubToysConfig(toys="textured"))
+    return IcubToysWorld(IcubToysConfig(**{**PLAIN_WORLD, "toys": "textured"}))
 
 
 def _mean_colour(world, toy, side):

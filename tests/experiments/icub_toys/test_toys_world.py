@@ -5,13 +5,13 @@ import numpy as np
 import pytest
 
 from drake_curio.experiments.icub_toys.views import AREA_IN_IMAGE, TABLE_TOP, TOYS
-from drake_curio.experiments.icub_toys.world import SIDES, IcubToysConfig, IcubToysWorld, presentation
+from drake_curio.experiments.icub_toys.world import PLAIN_WORLD, SIDES, IcubToysConfig, IcubToysWorld, presentation
 from drake_curio.learning.recognition import segment
 
 
 @pytest.fixture(scope="module")
 def world():
-    return IcubToysWorld()
+    return IcubToysWorld(IcubToysConfig(**PLAIN_WORLD))
 
 
 def test_the_biased_caregiver_always_shows_the_same_view_and_the_unbiased_one_varies():
