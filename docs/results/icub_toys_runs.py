@@ -114,6 +114,19 @@ def main(root: Path) -> None:
             cells += [f"{n}", f"{100 * weighted['side_changed']:.0f} %", f"{100 * weighted['lost']:.0f} %",
                       f"{distance:.3f}"]
         print(f"| {algorithm}, {teacher} | " + " | ".join(cells) + " |")
+    print("\n## The share of the strategies' trials that left the toy on another side, per toy (all conditions; "
+          "trials with a before)\n")
+    every = [run for group in runs.values() for _, run in group]
+    print("| strategy | " + " | ".join(TOYS) + " |")
+    print("|---|" + "---|" * len(TOYS))
+    for strategy in ("push", "take-lift-drop"):
+        cells = []
+        for toy in TOYS:
+            shares = [outcome_shares([r for r in run.records if r["outcome"]["toy"] == toy], strategy) for run in every]
+            n = sum(o["trials"] for o in shares)
+            changed = sum(o["side_changed"] * o["trials"] for o in shares if o["trials"])
+            cells.append(f"{100 * changed / n:.0f} % of {n}" if n else "-")
+        print(f"| {strategy} | " + " | ".join(cells) + " |")
     print("\n## What the trials did (% of each strategy's trials, all runs)\n")
     print("| condition | push acted | take-lift-drop acted | take-lift-drop held | toy out of reach | "
           "episodes with a toy switch |")
