@@ -17,7 +17,7 @@ import numpy as np
 from drake_curio.experiments.icub_toys.views import TOYS
 from drake_curio.runner.learning_run import read_finished_run
 
-SETTINGS = ("lightings", "gain", "view_shift", "view_turn", "rgb_noise", "depth_noise")
+SETTINGS = ("toys", "plant_step", "lightings", "gain", "view_shift", "view_turn", "blur", "rgb_noise", "depth_noise")
 AT = (20, 50, 100, 150)
 
 
