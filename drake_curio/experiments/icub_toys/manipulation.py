@@ -87,7 +87,7 @@ TABLE_HEIGHT = 0.5
 PASS_OVER = 0.18
 """The lowest height (m) above the table at which the palm centre may cross the toys' ground (the
 manipulation area widened by ``NEAR``) on the moves from and to the looking pose: a joint-space line
-that dips lower (it did, to 10 cm, and struck the 16 cm bear) gets a waypoint ``HOVER`` above the
+that dips lower (it did, to 11 cm, and struck the 16 cm bear) gets a waypoint ``HOVER`` above the
 table halfway between its ends, up to ``DETOURS`` times."""
 NEAR = 0.10
 DETOURS = 2
@@ -220,11 +220,15 @@ class ArmPlanner:
         grip = None if grip_at is None else (times[first + grip_at[0]], times[first + grip_at[1]])
         return Motion(strategy, toy, trajectory, grip)
 
-    def palm(self, q_controlled: np.ndarray) -> np.ndarray:
-        """The palm centre (world) with the controlled joints at ``q_controlled``, the rest at the posture."""
+    def _full(self, q_controlled: np.ndarray) -> np.ndarray:
+        """Every joint's position: the controlled ones at ``q_controlled``, the rest at the posture."""
         q = self.rest.copy()
         q[self.controlled] = q_controlled
-        self.plant.SetPositions(self.context, q)
+        return q
+
+    def palm(self, q_controlled: np.ndarray) -> np.ndarray:
+        """The palm centre (world) with the controlled joints at ``q_controlled``, the rest at the posture."""
+        self.plant.SetPositions(self.context, self._full(q_controlled))
         return self.plant.CalcPointsPositions(self.context, self.hand, np.reshape(PALM, (3, 1)),
                                               self.plant.world_frame())[:, 0]
 
@@ -248,10 +252,7 @@ class ArmPlanner:
         depth = DETOURS if depth is None else depth
         if depth == 0 or self.lowest_pass(q_a, q_b) >= PASS_OVER:
             return []
-        middle = _hover((self.palm(q_a) + self.palm(q_b)) / 2)
-        q = self.rest.copy()
-        q[self.controlled] = q_a
-        q = self.solve(q, middle)
+        q = self.solve(self._full(q_a), _hover((self.palm(q_a) + self.palm(q_b)) / 2))
         if q is None:
             return None
         q_m = q[self.controlled]
