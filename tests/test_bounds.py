@@ -64,14 +64,15 @@ def test_one_sided_bounds_read_as_inequalities():
 
 def test_every_scalar_parameter_of_every_experiment_declares_its_bounds():
     """The one way to bound a value is used by every world and learner
-    configuration (the algorithm is checked against its family's presets)."""
+    configuration (the algorithm is checked against its family's presets, the opening strategy against
+    the preset's strategies)."""
     missing = []
     for name in experiments.names():
         experiment = experiments.get(name)
         for cls in (experiment.config_type, experiment.learner_config_type):
             for field in dc.fields(cls):
                 value = getattr(cls(), field.name)
-                if (isinstance(value, (int, float, str)) and not isinstance(value, bool) and field.name != "algorithm"
-                        and bounds_of(cls, field.name) is None):
+                if (isinstance(value, (int, float, str)) and not isinstance(value, bool)
+                        and field.name not in ("algorithm", "opening") and bounds_of(cls, field.name) is None):
                     missing.append(f"{cls.__name__}.{field.name}")
     assert missing == []

@@ -152,8 +152,9 @@ class LearnerConfig(AgentConfig):
     untried, before interest chooses; 0: interest from the first choice, an option without competences at
     interest 0."""
     opening: str = ""
-    """A strategy: the run opens with one goal episode of it per label of each discrete task space, in order,
-    before any choice (module docstring); empty: none."""
+    """A strategy (one of the preset's, checked in ``__post_init__`` as the algorithm is): the run opens
+    with one goal episode of it per label of each discrete task space, in order, before any choice (module
+    docstring); empty: none."""
 
     presets: ClassVar[dict[str, Preset]] = PRESETS
     """The algorithm names this configuration knows (an experiment's own
