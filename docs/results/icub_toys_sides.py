@@ -18,7 +18,7 @@ import numpy as np
 
 from drake_curio.experiments.icub_toys.evaluation import evaluation_set, load_poses
 from drake_curio.experiments.icub_toys.learner import IcubToysLearnerConfig
-from drake_curio.experiments.icub_toys.outcomes import SIDE_CHANGE, up_in_toy
+from drake_curio.experiments.icub_toys.outcomes import SIDE_CHANGE, degrees_between, up_in_toy
 from drake_curio.experiments.icub_toys.views import AREA, TOYS
 from drake_curio.experiments.icub_toys.world import SIDES, IcubToysConfig, IcubToysWorld
 from drake_curio.learning.recognition import Recognizer
@@ -28,7 +28,7 @@ def sides(ups: np.ndarray) -> np.ndarray:
     """Each up direction's group: the first earlier direction within SIDE_CHANGE degrees, else its own."""
     groups, centres = [], []
     for up in ups:
-        found = [k for k, c in enumerate(centres) if np.degrees(np.arccos(np.clip(up @ c, -1, 1))) < SIDE_CHANGE]
+        found = [k for k, c in enumerate(centres) if degrees_between(up, c) < SIDE_CHANGE]
         if not found:
             centres.append(up)
             found = [len(centres) - 1]

@@ -24,9 +24,14 @@ def up_in_toy(pose) -> np.ndarray:
     return np.array([-np.sin(pitch), np.cos(pitch) * np.sin(roll), np.cos(pitch) * np.cos(roll)])
 
 
+def degrees_between(a, b) -> float:
+    """Degrees between two unit vectors."""
+    return float(np.degrees(np.arccos(np.clip(np.dot(a, b), -1.0, 1.0))))
+
+
 def side_turn(before, after) -> float:
     """Degrees between the toy's up directions in its frame before and after."""
-    return float(np.degrees(np.arccos(np.clip(up_in_toy(before) @ up_in_toy(after), -1.0, 1.0))))
+    return degrees_between(up_in_toy(before), up_in_toy(after))
 
 
 def trial_changes(records: list[dict]) -> list[dict]:

@@ -276,14 +276,19 @@ def _middle(points: list, middles: dict, a: int, b: int) -> int:
     return middles[key]
 
 
+def _spheres_as(line: str, mesh: str, convex: bool = False) -> str:
+    """``line`` with every sphere replaced by the unit mesh ``mesh`` (in models/toys/textured) scaled to its radius."""
+    def scaled(found) -> str:
+        r = found.group(1)
+        return (f"<mesh><uri>package://drake_curio/toys/textured/{mesh}</uri><scale>{r} {r} {r}</scale>"
+                + ("<drake:declare_convex/>" if convex else "") + "</mesh>")
+
+    return re.sub(r"<sphere><radius>([^<]*)</radius></sphere>", scaled, line)
+
+
 def _convex_spheres(lines: list[str]) -> list[str]:
     """The collision lines with every sphere replaced by the inscribed :func:`icosphere` (module docstring)."""
-    def polyhedron(found) -> str:
-        r = found.group(1)
-        return (f"<mesh><uri>package://drake_curio/toys/textured/icosphere.obj</uri><scale>{r} {r} {r}</scale>"
-                "<drake:declare_convex/></mesh>")
-
-    return _contact([re.sub(r"<sphere><radius>([^<]*)</radius></sphere>", polyhedron, line) for line in lines])
+    return _contact([_spheres_as(line, "icosphere.obj", convex=True) for line in lines])
 
 
 def write_png(path: Path, image: np.ndarray) -> None:
@@ -332,7 +337,7 @@ def furred(toy: str, plain: Path, folder: Path) -> str:
     """The dog or the bear: the plain model's parts, its spheres and boxes of the furred colours in fur
     (Drake's renderer gives a cylinder no texture coordinates: the legs, arms and tail keep their colour;
     its spheres are drawn as :func:`uv_sphere` meshes, which have them)."""
-    lines, visuals, physics = _plain(toy, plain), [], []
+    lines, visuals = _plain(toy, plain), []
     for line in lines:
         found = re.search(r"<diffuse>([^<]*) 1</diffuse>", line)
         colour = tuple(float(c) for c in found.group(1).split()) if found else None
@@ -341,9 +346,7 @@ def furred(toy: str, plain: Path, folder: Path) -> str:
             write_png(folder / texture, fur(RED if FUR[colour] == "red" else colour, f"{toy}-{texture}"))
             line = line.replace(found.group(0),
                                 f"<diffuse>1 1 1 1</diffuse><drake:diffuse_map>{texture}</drake:diffuse_map>")
-            line = re.sub(r"<sphere><radius>([^<]*)</radius></sphere>",
-                          lambda r: f"<mesh><uri>package://drake_curio/toys/textured/uv_sphere.obj</uri>"
-                                    f"<scale>{r.group(1)} {r.group(1)} {r.group(1)}</scale></mesh>", line)
+            line = _spheres_as(line, "uv_sphere.obj")
         if line.strip().startswith("<visual"):
             visuals.append(line)
     physics = _physics(lines)
